@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.18)
+project(winglbm VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options --------------------------------------------------------------------------
+option(WINGLBM_NATIVE "Tune for this machine (-march=native); OFF for portable cluster builds" ON)
+option(WINGLBM_WERROR "Warnings as errors on winglbm's own code (CI builds)" OFF)
+option(WINGLBM_TESTS "Build the test suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# ---- dependencies (all from Debian packages) -------------------------------------------
+macro(winglbm_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "winglbm needs ${what}: install the Debian package '${package}' "
+                        "(apt-get install ${package}), or run ./scripts/setup.sh")
+  endif()
+endmacro()
+
+find_package(MPI COMPONENTS CXX)
+winglbm_require(MPI_CXX_FOUND "MPI (OpenMPI)" "libopenmpi-dev openmpi-bin")
+
+set(HDF5_PREFER_PARALLEL ON)
+if(EXISTS /usr/bin/h5pcc AND NOT HDF5_C_COMPILER_EXECUTABLE)
+  set(HDF5_C_COMPILER_EXECUTABLE /usr/bin/h5pcc)
+endif()
+find_package(HDF5 COMPONENTS C)
+winglbm_require(HDF5_FOUND "parallel HDF5" "libhdf5-openmpi-dev")
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "winglbm needs the parallel (MPI) build of HDF5, found a serial one: "
+                      "apt-get install libhdf5-openmpi-dev")
+endif()
+
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+winglbm_require(Eigen3_FOUND "Eigen3" "libeigen3-dev")
+find_package(toml11 QUIET)
+winglbm_require(toml11_FOUND "toml11" "libtoml11-dev")
+find_package(CLI11 QUIET)
+winglbm_require(CLI11_FOUND "CLI11" "libcli11-dev")
+
+# ---- flags for winglbm's own code --------------------------------------------------------
+add_library(winglbm_flags INTERFACE)
+target_compile_options(winglbm_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(WINGLBM_WERROR)
+  target_compile_options(winglbm_flags INTERFACE -Werror)
+endif()
+if(WINGLBM_NATIVE)
+  target_compile_options(winglbm_flags INTERFACE -march=native)
+endif()
+
+# ---- the library and the executable ------------------------------------------------------
+file(GLOB_RECURSE WINGLBM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM WINGLBM_SOURCES ${PROJECT_SOURCE_DIR}/src/main.cpp)
+add_library(winglbm_core STATIC ${WINGLBM_SOURCES})
+target_include_directories(winglbm_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(winglbm_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(winglbm_core PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(winglbm_core PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} Eigen3::Eigen
+                                          toml11::toml11 CLI11::CLI11
+                                   PRIVATE winglbm_flags)
+
+add_executable(winglbm src/main.cpp)
+target_link_libraries(winglbm PRIVATE winglbm_core winglbm_flags)
+
+# ---- tests -------------------------------------------------------------------------------
+if(WINGLBM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

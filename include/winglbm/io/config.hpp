@@ -1,0 +1,128 @@
+// The resolved input of a run: every key of DESIGN.md section 5 with its default, after the
+// TOML file and the --set overrides have been merged and checked. Nothing here allocates
+// field memory, so every rank can parse and validate before the solver exists.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace winglbm {
+
+// An input error. The message always names the key (`section.key`), the offending value
+// and what is allowed, so that a user can fix the file without reading the code.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Model { revolving, flapping, translating, none };
+enum class BoundaryKind { periodic, wall };
+enum class Precision { double_, float_ };
+enum class InitialFlow { rest, taylor_green };
+
+struct CaseSection {
+  std::string name = "winglbm";
+  Model model = Model::revolving;
+};
+
+struct FlowSection {
+  double Re = 100.0;
+  InitialFlow initial = InitialFlow::rest;
+  // Uniform body force in fine-lattice units (acceleration per fine step), used by
+  // verification cases such as plane Poiseuille flow; zero for the paper's cases.
+  std::array<double, 3> body_force{0.0, 0.0, 0.0};
+};
+
+struct GridSection {
+  int L_cells = 20;        // wing side L in fine cells
+  double domain_L = 12.0;  // W / L
+  double fine_L = 3.0;     // D / L (0: no fine block, one uniform level)
+  double height_L = 6.0;   // H / L, body-centre height above the bottom wall
+};
+
+struct TimeSection {
+  int period_steps = 1000;  // T in fine steps
+  double periods = 1.0;     // how long to run, in periods (a float)
+};
+
+struct RevolvingSection {
+  double alpha_deg = 45.0;  // alpha_r
+};
+
+struct FlappingSection {
+  double alpha_m_deg = 90.0;
+  double theta_m_deg = 45.0;
+  double gamma_deg = 90.0;
+};
+
+struct BodySection {
+  bool free = false;
+  double N_M = 10.0;
+  bool gravity = true;
+};
+
+struct IbSection {
+  int iterations = 5;
+  bool body_points = true;
+};
+
+struct OutputSection {
+  std::string dir = "output";
+  int forces_every_steps = 1;
+  double fields_every_periods = 1.0;
+  int checkpoint_every_steps = 0;  // 0: only at the end of the run
+  int keep_checkpoints = 2;
+  double progress_seconds = 5.0;
+};
+
+struct ParallelSection {
+  std::array<int, 3> ranks{0, 0, 0};  // 0 in a component: chosen by MPI_Dims_create
+};
+
+// Domain faces: x periodic and y, z walls is the paper's domain (DESIGN.md section 2);
+// verification cases change them.
+struct BoundarySection {
+  std::array<BoundaryKind, 3> kind{BoundaryKind::periodic, BoundaryKind::wall,
+                                   BoundaryKind::wall};
+};
+
+struct LatticeSection {
+  Precision precision = Precision::double_;
+};
+
+struct Config {
+  CaseSection case_;
+  FlowSection flow;
+  GridSection grid;
+  TimeSection time;
+  RevolvingSection revolving;
+  FlappingSection flapping;
+  BodySection body;
+  IbSection ib;
+  OutputSection output;
+  ParallelSection parallel;
+  BoundarySection boundary;
+  LatticeSection lattice;
+};
+
+// Parses TOML text (`source_name` is used in messages), applies the overrides
+// ("section.key=value", value in TOML syntax, strings may be unquoted) in order, and checks
+// every key: unknown section or key, wrong type, value out of range. Throws ConfigError.
+Config parse_config(const std::string& toml_text, const std::string& source_name,
+                    const std::vector<std::string>& overrides = {});
+
+// Reads the file and calls parse_config; a missing or unreadable file is a ConfigError.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The resolved configuration written back as TOML (every key, defaults included), for the
+// run directory and for checkpoints. parse_config(to_toml(c)) == c.
+std::string to_toml(const Config& config);
+
+const char* to_string(Model m);
+const char* to_string(BoundaryKind b);
+const char* to_string(Precision p);
+const char* to_string(InitialFlow f);
+
+}  // namespace winglbm
