@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(winglbm VERSION 0.1.0 LANGUAGES CXX)
+project(winglbm VERSION 0.1.0 LANGUAGES C CXX)
 
 # ---- options --------------------------------------------------------------------------
 option(WINGLBM_NATIVE "Tune for this machine (-march=native); OFF for portable cluster builds" ON)
@@ -45,7 +45,7 @@ winglbm_require(CLI11_FOUND "CLI11" "libcli11-dev")
 
 # ---- flags for winglbm's own code --------------------------------------------------------
 add_library(winglbm_flags INTERFACE)
-target_compile_options(winglbm_flags INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(winglbm_flags INTERFACE -Wall -Wextra -Wpedantic -fopenmp-simd)
 if(WINGLBM_WERROR)
   target_compile_options(winglbm_flags INTERFACE -Werror)
 endif()

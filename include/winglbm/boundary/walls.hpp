@@ -1,0 +1,46 @@
+// No-slip walls on the non-periodic domain faces (paper, Appendix A.4).
+//
+// The wall lies on the outermost nodes. After streaming, the populations of a wall node that
+// would have come from outside the domain are unknown; they are set by bounce-back from the
+// opposite population that has just arrived from the fluid, eq. (A.19): f_i* = f_opp(i).
+// At an edge or corner node some pairs (i, opp(i)) both come from outside; each of them then
+// takes the population of its partner that this node pushed out through the wall (found in
+// the ghost layer), which keeps the node's mass. Bounce-back leaves a slip velocity u*,
+// eq. (A.6), on the wall node; the body force g = -u* (Sh/dt = 1 with dx = 1) added by
+// eq. (A.9) cancels it, which the paper reports keeps the run stable for tau < 0.53.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "winglbm/grid/field.hpp"
+#include "winglbm/parallel/decomposition.hpp"
+
+namespace winglbm {
+
+template <class T>
+class Walls {
+ public:
+  Walls(const Decomposition& decomposition, const Field<T>& layout);
+  // Bounce-back and slip-cancelling force on every wall node this rank owns.
+  void apply(Field<T>& f) const;
+  std::size_t owned_wall_nodes() const { return nodes_.size(); }
+  // The owned nodes that are not wall nodes, as a box in local coordinates.
+  const Box& fluid_box() const { return fluid_box_; }
+
+ private:
+  struct Refill {
+    int population;
+    int from_population;
+    std::int64_t from_offset;  // relative to the node's index
+  };
+  struct Node {
+    std::int64_t index;
+    int first, count;  // range in refills_
+  };
+  std::vector<Node> nodes_;
+  std::vector<Refill> refills_;
+  Box fluid_box_;
+};
+
+}  // namespace winglbm

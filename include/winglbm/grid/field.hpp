@@ -1,0 +1,73 @@
+// A field of `components` values per node on one rank's box, in structure-of-arrays order
+// (component-major, x fastest) with one ghost layer on every side. It knows nothing of MPI:
+// the halo exchange (parallel/halo.hpp) reads and writes its ghost and boundary layers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include "winglbm/grid/box.hpp"
+
+namespace winglbm {
+
+template <class T>
+class Field {
+ public:
+  Field() = default;
+  // `interior`: the number of owned nodes per axis. Local node coordinates run from -1
+  // (ghost) through 0 .. n-1 (owned) to n (ghost).
+  Field(int components, Index3 interior) : components_(components), n_(interior) {
+    // Rows padded to 64 bytes so that every row of every component starts aligned.
+    const std::int64_t per_line = 64 / sizeof(T);
+    sy_ = ((n_[0] + 2 + per_line - 1) / per_line) * per_line;
+    sz_ = sy_ * (n_[1] + 2);
+    stride_ = sz_ * (n_[2] + 2);
+    const std::size_t bytes = std::size_t(stride_) * components_ * sizeof(T);
+    data_.reset(static_cast<T*>(std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
+    if (!data_) throw std::bad_alloc();
+    fill(T(0));
+  }
+
+  int components() const { return components_; }
+  const Index3& interior() const { return n_; }
+  std::int64_t stride() const { return stride_; }  // distance between components
+  std::int64_t sy() const { return sy_; }
+  std::int64_t sz() const { return sz_; }
+  std::size_t bytes() const { return std::size_t(stride_) * components_ * sizeof(T); }
+
+  // Linear offset of local node (x, y, z) within one component.
+  std::int64_t index(int x, int y, int z) const {
+    return std::int64_t(z + 1) * sz_ + std::int64_t(y + 1) * sy_ + (x + 1);
+  }
+  T* component(int c) { return data_.get() + std::int64_t(c) * stride_; }
+  const T* component(int c) const { return data_.get() + std::int64_t(c) * stride_; }
+  T& operator()(int c, int x, int y, int z) { return component(c)[index(x, y, z)]; }
+  const T& operator()(int c, int x, int y, int z) const { return component(c)[index(x, y, z)]; }
+
+  void fill(T v) {
+    T* d = data_.get();
+    for (std::int64_t k = 0; k < stride_ * components_; ++k) d[k] = v;
+  }
+  void swap(Field& other) noexcept {
+    std::swap(components_, other.components_);
+    std::swap(n_, other.n_);
+    std::swap(sy_, other.sy_);
+    std::swap(sz_, other.sz_);
+    std::swap(stride_, other.stride_);
+    data_.swap(other.data_);
+  }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  int components_ = 0;
+  Index3 n_{0, 0, 0};
+  std::int64_t sy_ = 0, sz_ = 0, stride_ = 0;
+  std::unique_ptr<T, Free> data_;
+};
+
+}  // namespace winglbm

@@ -1,0 +1,60 @@
+// The D3Q15 lattice of the paper (Appendix A.2), in the paper's velocity order: index i here
+// is the paper's c_{i+1}. Lattice units: dx = dt = 1, particle speed c = 1.
+#pragma once
+
+#include <array>
+
+namespace winglbm::d3q15 {
+
+inline constexpr int Q = 15;
+
+// eq. (A.2)
+inline constexpr int cx[Q] = {0, 1, 0, 0, -1, 0, 0, 1, -1, 1, 1, -1, 1, -1, -1};
+inline constexpr int cy[Q] = {0, 0, 1, 0, 0, -1, 0, 1, 1, -1, 1, -1, -1, 1, -1};
+inline constexpr int cz[Q] = {0, 0, 0, 1, 0, 0, -1, 1, 1, 1, -1, -1, -1, -1, 1};
+
+inline constexpr int c(int i, int axis) { return axis == 0 ? cx[i] : axis == 1 ? cy[i] : cz[i]; }
+
+// E_i of eq. (A.4): 2/9 at rest, 1/9 along the axes, 1/72 along the cube diagonals.
+inline constexpr double E[Q] = {2.0 / 9,  1.0 / 9,  1.0 / 9,  1.0 / 9,  1.0 / 9,
+                                1.0 / 9,  1.0 / 9,  1.0 / 72, 1.0 / 72, 1.0 / 72,
+                                1.0 / 72, 1.0 / 72, 1.0 / 72, 1.0 / 72, 1.0 / 72};
+
+// opposite[i]: the index of -c_i (bounce-back, eq. (A.19)).
+inline constexpr int opposite[Q] = {0, 4, 5, 6, 1, 2, 3, 11, 12, 13, 14, 7, 8, 9, 10};
+
+// He & Luo incompressible equilibrium, eq. (A.4).
+template <class T>
+inline T equilibrium(int i, T p, T ux, T uy, T uz) {
+  const T cu = T(cx[i]) * ux + T(cy[i]) * uy + T(cz[i]) * uz;
+  const T uu = ux * ux + uy * uy + uz * uz;
+  return T(E[i]) * (T(3) * p + T(3) * cu + T(4.5) * cu * cu - T(1.5) * uu);
+}
+
+struct Moments {
+  double p = 0, ux = 0, uy = 0, uz = 0;
+};
+
+// p = (1/3) sum f_i (eq. A.5), u = sum c_i f_i (eq. A.6).
+template <class T>
+inline Moments moments(const T* f) {
+  Moments m;
+  double s = 0;
+  for (int i = 0; i < Q; ++i) {
+    s += f[i];
+    m.ux += cx[i] * double(f[i]);
+    m.uy += cy[i] * double(f[i]);
+    m.uz += cz[i] * double(f[i]);
+  }
+  m.p = s / 3.0;
+  return m;
+}
+
+// The forcing step, eq. (A.9) with dx = 1: f_i += 3 E_i c_i . g. It changes u by g and
+// leaves p unchanged.
+template <class T>
+inline void add_force(T* f, double gx, double gy, double gz) {
+  for (int i = 0; i < Q; ++i) f[i] += T(3.0 * E[i] * (cx[i] * gx + cy[i] * gy + cz[i] * gz));
+}
+
+}  // namespace winglbm::d3q15

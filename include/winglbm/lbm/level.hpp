@@ -1,0 +1,62 @@
+// One grid level: its populations on this rank's box, the collision operator, the halo
+// exchange and the walls, and the time step of DESIGN.md section 3 for a single level.
+#pragma once
+
+#include <mpi.h>
+
+#include <array>
+#include <functional>
+
+#include "winglbm/boundary/walls.hpp"
+#include "winglbm/collision/bgk.hpp"
+#include "winglbm/grid/field.hpp"
+#include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/parallel/decomposition.hpp"
+#include "winglbm/parallel/population_halo.hpp"
+
+namespace winglbm {
+
+struct LevelSpec {
+  Index3 nodes{0, 0, 0};                  // global node counts
+  std::array<bool, 3> periodic{true, true, true};
+  double tau = 0.6;                        // relaxation time on this level's lattice
+  Index3 rank_grid{1, 1, 1};               // from choose_rank_grid
+  std::array<double, 3> body_force{0, 0, 0};  // uniform g on the non-wall nodes
+};
+
+// The state held between steps is the post-streaming, post-forcing f(x, t) of eq. (A.9),
+// from which p and u follow by eqs. (A.5), (A.6).
+template <class T>
+class Level {
+ public:
+  Level(MPI_Comm comm, const LevelSpec& spec);
+
+  // One step: collide and stream (A.8), halo exchange, walls (A.19 + slip force), uniform
+  // body force (A.9).
+  void step();
+
+  // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
+  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
+
+  d3q15::Moments moments_at(int x, int y, int z) const;  // local coordinates
+  // sum over all nodes of all ranks of |u|^2 / 2 (collective)
+  double kinetic_energy() const;
+
+  const LevelSpec& spec() const { return spec_; }
+  const Decomposition& decomposition() const { return dec_; }
+  const Field<T>& populations() const { return f_; }
+  Field<T>& populations() { return f_; }
+  std::size_t bytes() const { return f_.bytes() + f_next_.bytes(); }
+
+ private:
+  void add_body_force(Field<T>& f) const;
+
+  LevelSpec spec_;
+  Decomposition dec_;
+  Field<T> f_, f_next_;
+  PopulationHalo<T> halo_;
+  Walls<T> walls_;
+  BGK<T> collision_;
+};
+
+}  // namespace winglbm

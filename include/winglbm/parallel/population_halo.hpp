@@ -1,0 +1,48 @@
+// Halo exchange for populations streamed by the push sweep (lbm/stream_collide.hpp).
+//
+// After the sweep, a population that left this rank's box sits in a ghost node of the
+// destination field. The exchange moves exactly those values, and no others, to the rank
+// that owns the node: for the region beyond each of the 26 faces, edges and corners, only the
+// populations whose velocity points into that region, and for each of them only the ghost
+// nodes that an owned node streamed into. Every owned node's population therefore arrives
+// from exactly one place. Beyond a wall (MPI_PROC_NULL) nothing is sent: the ghost values
+// stay where the wall treatment (boundary/walls.hpp) reads them.
+#pragma once
+
+#include <mpi.h>
+
+#include <vector>
+
+#include "winglbm/grid/field.hpp"
+#include "winglbm/parallel/decomposition.hpp"
+
+namespace winglbm {
+
+template <class T>
+class PopulationHalo {
+ public:
+  PopulationHalo(const Decomposition& decomposition, const Field<T>& layout);
+  // Non-blocking: posts all receives, packs and sends, waits, unpacks.
+  void exchange(Field<T>& f);
+  std::size_t bytes_per_exchange() const;  // sent by this rank
+
+ private:
+  struct Slab {
+    int population;
+    Box box;  // local node coordinates (ghosts at -1 and n)
+  };
+  // Direction d: ghost values beyond d go to the neighbour in d; the neighbour in -d sends
+  // its values beyond d, which land on this rank's owned nodes facing -d. Tag: index of d.
+  struct Link {
+    int to = MPI_PROC_NULL, from = MPI_PROC_NULL, tag = 0;
+    std::vector<Slab> send;  // ghost nodes of this rank
+    std::vector<Slab> recv;  // owned nodes of this rank
+    std::size_t send_count = 0, recv_count = 0;
+  };
+  MPI_Comm comm_;
+  std::vector<Link> links_;
+  std::vector<std::vector<T>> send_buf_, recv_buf_;
+  std::vector<MPI_Request> requests_;
+};
+
+}  // namespace winglbm

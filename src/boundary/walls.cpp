@@ -1,0 +1,63 @@
+#include "winglbm/boundary/walls.hpp"
+
+#include "winglbm/lattice/d3q15.hpp"
+
+namespace winglbm {
+
+template <class T>
+Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout) {
+  using namespace d3q15;
+  const Index3 n = layout.interior();
+  auto inside = [&](const Index3& g) {
+    for (int a = 0; a < 3; ++a)
+      if (!dec.periodic[a] && (g[a] < 0 || g[a] >= dec.global[a])) return false;
+    return true;
+  };
+  fluid_box_ = Box{{0, 0, 0}, n};
+  for (int a = 0; a < 3; ++a) {
+    if (dec.periodic[a]) continue;
+    if (dec.box.lo[a] == 0) fluid_box_.lo[a] = 1;
+    if (dec.box.hi[a] == dec.global[a]) fluid_box_.hi[a] = n[a] - 1;
+  }
+  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+    const Index3 g{dec.box.lo[0] + x, dec.box.lo[1] + y, dec.box.lo[2] + z};
+    Node node{layout.index(x, y, z), int(refills_.size()), 0};
+    for (int i = 1; i < Q; ++i) {
+      const Index3 source{g[0] - cx[i], g[1] - cy[i], g[2] - cz[i]};
+      if (inside(source)) continue;
+      const Index3 partner_source{g[0] + cx[i], g[1] + cy[i], g[2] + cz[i]};
+      Refill r{i, opposite[i], 0};
+      if (!inside(partner_source)) {
+        // Edge or corner pair: the partner this node pushed out sits at x - c_i.
+        r.from_offset = layout.index(x - cx[i], y - cy[i], z - cz[i]) - node.index;
+      }
+      refills_.push_back(r);
+      ++node.count;
+    }
+    if (node.count > 0) nodes_.push_back(node);
+  });
+}
+
+template <class T>
+void Walls<T>::apply(Field<T>& f) const {
+  using namespace d3q15;
+  const std::int64_t stride = f.stride();
+  T* base = f.component(0);
+  for (const Node& node : nodes_) {
+    T* p = base + node.index;
+    for (int k = node.first; k < node.first + node.count; ++k) {
+      const Refill& r = refills_[k];
+      p[r.population * stride] = p[r.from_population * stride + r.from_offset];  // eq. (A.19)
+    }
+    T fi[Q];
+    for (int i = 0; i < Q; ++i) fi[i] = p[i * stride];
+    const Moments m = moments(fi);
+    add_force(fi, -m.ux, -m.uy, -m.uz);  // g = -u* Sh/dt, then eq. (A.9)
+    for (int i = 0; i < Q; ++i) p[i * stride] = fi[i];
+  }
+}
+
+template class Walls<double>;
+template class Walls<float>;
+
+}  // namespace winglbm

@@ -1,0 +1,110 @@
+#include "winglbm/parallel/decomposition.hpp"
+
+#include <limits>
+#include <sstream>
+
+#include "winglbm/io/config.hpp"
+
+namespace winglbm {
+
+namespace {
+
+std::string str(const Index3& v) {
+  std::ostringstream s;
+  s << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+  return s.str();
+}
+
+bool fits(const Index3& dims, const Index3& global, int min_nodes) {
+  for (int a = 0; a < 3; ++a)
+    if (global[a] / dims[a] < min_nodes) return false;
+  return true;
+}
+
+}  // namespace
+
+Index3 choose_rank_grid(int nranks, const Index3& global, const Index3& requested,
+                        int min_nodes) {
+  for (int a = 0; a < 3; ++a) {
+    if (requested[a] < 0)
+      throw ConfigError("parallel.ranks = " + str(requested) +
+                        ": components must be >= 0 (0 = automatic)");
+  }
+  Index3 best{0, 0, 0};
+  double best_surface = std::numeric_limits<double>::max();
+  for (int px = 1; px <= nranks; ++px) {
+    if (nranks % px || (requested[0] > 0 && px != requested[0])) continue;
+    for (int py = 1; py <= nranks / px; ++py) {
+      if ((nranks / px) % py || (requested[1] > 0 && py != requested[1])) continue;
+      const int pz = nranks / px / py;
+      if (requested[2] > 0 && pz != requested[2]) continue;
+      const Index3 d{px, py, pz};
+      if (!fits(d, global, min_nodes)) continue;
+      const double bx = double(global[0]) / px, by = double(global[1]) / py,
+                   bz = double(global[2]) / pz;
+      const double surface = bx * by + by * bz + bx * bz;
+      if (surface < best_surface - 1e-9) {
+        best_surface = surface;
+        best = d;
+      }
+    }
+  }
+  if (best[0] == 0) {
+    std::ostringstream msg;
+    msg << "parallel.ranks = " << str(requested) << ": no rank grid of " << nranks
+        << " ranks fits the level of " << str(global) << " nodes";
+    const bool all_given = requested[0] > 0 && requested[1] > 0 && requested[2] > 0;
+    if (all_given && requested[0] * requested[1] * requested[2] != nranks)
+      msg << " (the product " << requested[0] * requested[1] * requested[2]
+          << " must equal the number of MPI ranks, " << nranks << ")";
+    else
+      msg << " with at least " << min_nodes << " nodes per rank along every axis";
+    msg << "; use 0 for automatic components";
+    throw ConfigError(msg.str());
+  }
+  return best;
+}
+
+Decomposition::Decomposition(MPI_Comm parent, const Index3& global_nodes,
+                             const std::array<bool, 3>& periodic_axes, const Index3& rank_grid)
+    : dims(rank_grid), global(global_nodes), periodic(periodic_axes) {
+  int periods[3] = {periodic[0], periodic[1], periodic[2]};
+  // MPI's Cartesian order is row-major (last index fastest); we keep x as the first index.
+  MPI_Cart_create(parent, 3, dims.data(), periods, /*reorder=*/0, &comm);
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  MPI_Cart_coords(comm, rank, 3, coords.data());
+  box = box_of(coords);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        Index3 c{coords[0] + dx, coords[1] + dy, coords[2] + dz};
+        bool outside = false;
+        for (int a = 0; a < 3; ++a) {
+          if (c[a] < 0 || c[a] >= dims[a]) {
+            if (periodic[a])
+              c[a] = (c[a] + dims[a]) % dims[a];
+            else
+              outside = true;
+          }
+        }
+        int r = MPI_PROC_NULL;
+        if (!outside) MPI_Cart_rank(comm, c.data(), &r);
+        neighbour[direction_index(dx, dy, dz)] = r;
+      }
+}
+
+Decomposition::~Decomposition() {
+  if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+}
+
+Box Decomposition::box_of(const Index3& c) const {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = split_lo(global[a], dims[a], c[a]);
+    b.hi[a] = split_lo(global[a], dims[a], c[a] + 1);
+  }
+  return b;
+}
+
+}  // namespace winglbm

@@ -1,0 +1,3 @@
+winglbm_test(test_poiseuille SOURCES test_poiseuille.cpp PROCESSES 1 2 LABELS verification mpi)
+winglbm_test(test_taylor_green SOURCES test_taylor_green.cpp PROCESSES 1 2 4
+             LABELS verification mpi)
