@@ -1,1 +1,62 @@
-int main() { return 0; }
+// winglbm: immersed-boundary lattice Boltzmann for flapping and revolving wings.
+// The command line of DESIGN.md section 5: run, check, bench.
+#include <CLI/CLI.hpp>
+#include <mpi.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "winglbm/app/commands.hpp"
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+
+  CLI::App app{"winglbm: MPI-parallel IB-LBM (D3Q15) for flapping and revolving wings"};
+  app.require_subcommand(1);
+
+  winglbm::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "run a case");
+  run_cmd->add_option("config", run.config_path, "input file (TOML)")->required();
+  run_cmd->add_option("--set", run.overrides, "override an input key: section.key=value");
+  run_cmd->add_option("--out", run.out_dir, "output directory (overrides output.dir)");
+  run_cmd->add_option("--restart", run.restart, "restart from a checkpoint: latest or FILE");
+
+  winglbm::CheckOptions check;
+  auto* check_cmd = app.add_subcommand(
+      "check", "print derived parameters, grid, decomposition and memory; report input errors");
+  check_cmd->add_option("config", check.config_path, "input file (TOML)")->required();
+  check_cmd->add_option("--set", check.overrides, "override an input key: section.key=value");
+  check_cmd->add_option("--ranks", check.ranks,
+                        "plan for this many ranks (default: the ranks running the check)");
+
+  winglbm::BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "LBM kernel speed in MLUPS");
+  bench_cmd->add_option("--cells", bench.cells, "nodes per side of the periodic cube");
+  bench_cmd->add_option("--steps", bench.steps, "timed steps");
+  bench_cmd->add_option("--precision", bench.precision, "double or float")
+      ->check(CLI::IsMember({"double", "float"}));
+
+  int status = 0;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    status = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
+    if (status != 0) status = 2;
+    MPI_Finalize();
+    return status;
+  }
+
+  try {
+    if (*run_cmd) status = winglbm::run_command(run, MPI_COMM_WORLD);
+    if (*check_cmd) status = winglbm::check_command(check, MPI_COMM_WORLD);
+    if (*bench_cmd) status = winglbm::bench_command(bench, MPI_COMM_WORLD);
+  } catch (const std::exception& e) {
+    // An error on one rank only: the others may be waiting in a collective, so abort all.
+    std::fprintf(stderr, "winglbm: rank %d: fatal error: %s\n", rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  MPI_Finalize();
+  return status;
+}

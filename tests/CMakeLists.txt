@@ -41,16 +41,18 @@ function(winglbm_cli_test name)
   if(NOT T_PROCESSES)
     set(T_PROCESSES 1)
   endif()
+  set(cmd ${WINGLBM_MPIEXEC} ${WINGLBM_MPIEXEC_FLAGS} -np ${T_PROCESSES} $<TARGET_FILE:winglbm>
+          ${T_ARGS})
+  string(REPLACE ";" "|" cmd "${cmd}")
   add_test(NAME ${name}
-           COMMAND ${CMAKE_COMMAND}
-                   -DCOMMAND=${WINGLBM_MPIEXEC}|${WINGLBM_MPIEXEC_FLAGS}|-np|${T_PROCESSES}|$<TARGET_FILE:winglbm>|${T_ARGS}
-                   -DEXPECT_RC=${T_EXPECT_RC} -DEXPECT_REGEX=${T_EXPECT_REGEX}
-                   -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${cmd}" -DEXPECT_RC=${T_EXPECT_RC}
+                   "-DEXPECT_REGEX=${T_EXPECT_REGEX}" -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${name}
+                   -P ${WINGLBM_EXPECT_SCRIPT})
   set_tests_properties(${name} PROPERTIES PROCESSORS ${T_PROCESSES} LABELS "${T_LABELS}"
                                           TIMEOUT 300)
 endfunction()
 
+set(WINGLBM_EXPECT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
 set(WINGLBM_INPUTS ${PROJECT_SOURCE_DIR}/inputs)
 set(WINGLBM_TEST_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs)
 

@@ -1,0 +1,36 @@
+// The three subcommands of DESIGN.md section 5. Each returns the process exit status:
+// 0 success, 2 an input error (reported by rank 0, naming the key), 1 anything else.
+#pragma once
+
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+namespace winglbm {
+
+struct RunOptions {
+  std::string config_path;
+  std::vector<std::string> overrides;  // --set section.key=value
+  std::string out_dir;                 // --out, overrides output.dir when not empty
+  std::string restart;                 // --restart latest|FILE (issue #5)
+};
+
+struct CheckOptions {
+  std::string config_path;
+  std::vector<std::string> overrides;
+  int ranks = 0;  // --ranks N: plan for N ranks instead of the ranks running the check
+};
+
+struct BenchOptions {
+  int cells = 128;  // nodes per side of the periodic cube
+  int steps = 50;
+  std::string precision = "double";
+  int warmup = 5;
+};
+
+int run_command(const RunOptions& options, MPI_Comm world);
+int check_command(const CheckOptions& options, MPI_Comm world);
+int bench_command(const BenchOptions& options, MPI_Comm world);
+
+}  // namespace winglbm

@@ -1,0 +1,35 @@
+// Per-step time series (forces, energies, body state) as extendible 1-D HDF5 datasets, one
+// per column, written by one rank. Rows are buffered and written at flush(), which also
+// flushes the file, so a crash loses at most the rows since the last flush.
+#pragma once
+
+#include <hdf5.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace winglbm {
+
+class TimeSeriesWriter {
+ public:
+  // Creates (truncates) `path` with one dataset per column and the given scalar attributes.
+  TimeSeriesWriter(const std::string& path, const std::vector<std::string>& columns,
+                   const std::map<std::string, double>& attributes);
+  TimeSeriesWriter(const TimeSeriesWriter&) = delete;
+  TimeSeriesWriter& operator=(const TimeSeriesWriter&) = delete;
+  ~TimeSeriesWriter();
+
+  void append(const std::vector<double>& row);  // one value per column, in order
+  void flush();
+  std::size_t rows() const { return written_ + buffered_rows(); }
+
+ private:
+  std::size_t buffered_rows() const { return buffer_.empty() ? 0 : buffer_[0].size(); }
+  hid_t file_ = -1;
+  std::vector<hid_t> datasets_;
+  std::vector<std::vector<double>> buffer_;  // per column
+  std::size_t written_ = 0;
+};
+
+}  // namespace winglbm

@@ -1,0 +1,82 @@
+#include "winglbm/io/time_series.hpp"
+
+#include <stdexcept>
+
+namespace winglbm {
+
+namespace {
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5 error: " + what);
+}
+hid_t checked(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5 error: " + what);
+  return id;
+}
+}  // namespace
+
+TimeSeriesWriter::TimeSeriesWriter(const std::string& path,
+                                   const std::vector<std::string>& columns,
+                                   const std::map<std::string, double>& attributes)
+    : buffer_(columns.size()) {
+  file_ = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                  "cannot create " + path);
+  const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 1024;
+  for (const std::string& name : columns) {
+    const hid_t space = H5Screate_simple(1, &zero, &unlimited);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(props, 1, &chunk);
+    datasets_.push_back(checked(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space,
+                                           H5P_DEFAULT, props, H5P_DEFAULT),
+                                "cannot create dataset " + name + " in " + path));
+    H5Pclose(props);
+    H5Sclose(space);
+  }
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  for (const auto& [name, value] : attributes) {
+    const hid_t attr = checked(
+        H5Acreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT),
+        "cannot create attribute " + name);
+    check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "writing attribute " + name);
+    H5Aclose(attr);
+  }
+  H5Sclose(scalar);
+}
+
+TimeSeriesWriter::~TimeSeriesWriter() {
+  try {
+    flush();
+  } catch (...) {
+    // A destructor must not throw; the rows since the last flush are lost.
+  }
+  for (hid_t d : datasets_) H5Dclose(d);
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void TimeSeriesWriter::append(const std::vector<double>& row) {
+  if (row.size() != buffer_.size())
+    throw std::logic_error("TimeSeriesWriter::append: wrong number of columns");
+  for (std::size_t c = 0; c < row.size(); ++c) buffer_[c].push_back(row[c]);
+}
+
+void TimeSeriesWriter::flush() {
+  const hsize_t n = buffered_rows();
+  if (n > 0) {
+    const hsize_t start = written_, total = written_ + n;
+    for (std::size_t c = 0; c < datasets_.size(); ++c) {
+      check(H5Dset_extent(datasets_[c], &total), "extending a time series");
+      const hid_t file_space = H5Dget_space(datasets_[c]);
+      H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &start, nullptr, &n, nullptr);
+      const hid_t mem_space = H5Screate_simple(1, &n, nullptr);
+      check(H5Dwrite(datasets_[c], H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT,
+                     buffer_[c].data()),
+            "writing a time series");
+      H5Sclose(mem_space);
+      H5Sclose(file_space);
+      buffer_[c].clear();
+    }
+    written_ = total;
+  }
+  if (file_ >= 0) H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+}  // namespace winglbm

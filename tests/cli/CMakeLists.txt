@@ -1,0 +1,25 @@
+# The command line: each class of bad input must exit with status 2 and a message that names
+# the key; the good default input must pass `check` and `run`.
+set(tg ${WINGLBM_INPUTS}/taylor_green_re100.toml)
+
+winglbm_cli_test(cli_check_default EXPECT_RC 0 EXPECT_REGEX "tau_fine = 0.53.*: ok"
+                 LABELS unit ARGS check ${tg})
+winglbm_cli_test(cli_error_unknown_key EXPECT_RC 2 EXPECT_REGEX "grid\\.L_cels"
+                 LABELS unit ARGS check ${WINGLBM_TEST_INPUTS}/unknown_key.toml)
+winglbm_cli_test(cli_error_unknown_override EXPECT_RC 2 EXPECT_REGEX "flow\\.Reynolds"
+                 LABELS unit ARGS check ${tg} --set flow.Reynolds=10)
+winglbm_cli_test(cli_error_wrong_type EXPECT_RC 2 EXPECT_REGEX "flow\\.Re.*one hundred"
+                 LABELS unit ARGS check ${WINGLBM_TEST_INPUTS}/wrong_type.toml)
+winglbm_cli_test(cli_error_tau EXPECT_RC 2 EXPECT_REGEX "flow\\.Re.*tau"
+                 LABELS unit ARGS run ${tg} --set flow.Re=1e15)
+winglbm_cli_test(cli_error_mach EXPECT_RC 2 EXPECT_REGEX "time\\.period_steps.*Mach"
+                 LABELS unit ARGS run ${tg} --set time.period_steps=100)
+winglbm_cli_test(cli_error_rank_product EXPECT_RC 2 EXPECT_REGEX "parallel\\.ranks.*product"
+                 PROCESSES 2 LABELS unit mpi ARGS run ${tg} --set parallel.ranks=[3,1,1])
+winglbm_cli_test(cli_error_rank_fit EXPECT_RC 2 EXPECT_REGEX "parallel\\.ranks.*fits"
+                 LABELS unit ARGS check ${tg} --ranks 64 --set parallel.ranks=[64,1,1])
+winglbm_cli_test(cli_error_model EXPECT_RC 2 EXPECT_REGEX "case\\.model"
+                 LABELS unit ARGS check ${tg} --set case.model=flapping)
+winglbm_cli_test(cli_run_default EXPECT_RC 0 EXPECT_REGEX "finished after 320 steps.*output in"
+                 PROCESSES 2 LABELS unit mpi
+                 ARGS run ${tg} --set time.periods=0.2 --out tg_short)
