@@ -1,8 +1,8 @@
 // winglbm: immersed-boundary lattice Boltzmann for flapping and revolving wings.
 // The command line of DESIGN.md section 5: run, check, bench.
-#include <CLI/CLI.hpp>
 #include <mpi.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   winglbm::BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "LBM kernel speed in MLUPS");
   bench_cmd->add_option("--cells", bench.cells, "nodes per side of the periodic cube");
-  bench_cmd->add_option("--steps", bench.steps, "timed steps");
+  bench_cmd->add_option("--steps", bench.steps, "timed steps per repeat");
+  bench_cmd->add_option("--repeat", bench.repeats, "timed repeats (the best is reported)");
   bench_cmd->add_option("--precision", bench.precision, "double or float")
       ->check(CLI::IsMember({"double", "float"}));
 

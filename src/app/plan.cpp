@@ -38,12 +38,10 @@ RunPlan plan_run(const Config& config, int ranks) {
   const long long w_cells = std::llround(w);
   if (std::abs(w - double(w_cells)) > 1e-9)
     throw ConfigError("grid.domain_L = " + num(config.grid.domain_L) +
-                      ": domain_L * L_cells = " + num(w) +
-                      " must be a whole number of cells");
+                      ": domain_L * L_cells = " + num(w) + " must be a whole number of cells");
   if (w_cells < 2 || w_cells > 100000)
-    throw ConfigError("grid.domain_L = " + num(config.grid.domain_L) +
-                      ": the domain would be " + std::to_string(w_cells) +
-                      " cells wide; allowed 2 .. 100000");
+    throw ConfigError("grid.domain_L = " + num(config.grid.domain_L) + ": the domain would be " +
+                      std::to_string(w_cells) + " cells wide; allowed 2 .. 100000");
   LevelSpec& level = plan.level;
   for (int a = 0; a < 3; ++a) {
     level.periodic[a] = config.boundary.kind[a] == BoundaryKind::periodic;
@@ -75,14 +73,13 @@ std::string describe(const RunPlan& p) {
     << "relaxation  tau_fine = " << d.tau_fine << ", tau_coarse = " << d.tau_coarse << "\n"
     << "time        T = " << c.time.period_steps << " steps, " << c.time.periods
     << " periods = " << d.total_steps << " steps\n"
-    << "level       " << p.level.nodes[0] << " x " << p.level.nodes[1] << " x "
-    << p.level.nodes[2] << " = " << p.cells << " nodes, spacing 1 (fine), boundaries x "
+    << "level       " << p.level.nodes[0] << " x " << p.level.nodes[1] << " x " << p.level.nodes[2]
+    << " = " << p.cells << " nodes, spacing 1 (fine), boundaries x "
     << (p.level.periodic[0] ? "periodic" : "wall") << ", y "
     << (p.level.periodic[1] ? "periodic" : "wall") << ", z "
     << (p.level.periodic[2] ? "periodic" : "wall") << "\n"
-    << "ranks       " << p.ranks << " as " << p.level.rank_grid[0] << " x "
-    << p.level.rank_grid[1] << " x " << p.level.rank_grid[2] << ", largest box "
-    << p.max_cells_per_rank << " nodes\n"
+    << "ranks       " << p.ranks << " as " << p.level.rank_grid[0] << " x " << p.level.rank_grid[1]
+    << " x " << p.level.rank_grid[2] << ", largest box " << p.max_cells_per_rank << " nodes\n"
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
     << to_string(c.lattice.precision) << "\n";

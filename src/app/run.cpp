@@ -91,7 +91,8 @@ RunResult run_level(const RunPlan& plan, const std::filesystem::path& dir, MPI_C
   std::unique_ptr<TimeSeriesWriter> history;
   if (rank == 0)
     history = std::make_unique<TimeSeriesWriter>(
-        (dir / "history.h5").string(), std::vector<std::string>{"step", "t_over_T", "kinetic_energy"},
+        (dir / "history.h5").string(),
+        std::vector<std::string>{"step", "t_over_T", "kinetic_energy"},
         std::map<std::string, double>{{"Re", c.flow.Re},
                                       {"U_ref", plan.derived.U_ref},
                                       {"L_cells", double(c.grid.L_cells)},

@@ -14,8 +14,7 @@ hid_t checked(hid_t id, const std::string& what) {
 }
 }  // namespace
 
-TimeSeriesWriter::TimeSeriesWriter(const std::string& path,
-                                   const std::vector<std::string>& columns,
+TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const std::vector<std::string>& columns,
                                    const std::map<std::string, double>& attributes)
     : buffer_(columns.size()) {
   file_ = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
@@ -25,9 +24,9 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path,
     const hid_t space = H5Screate_simple(1, &zero, &unlimited);
     const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(props, 1, &chunk);
-    datasets_.push_back(checked(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space,
-                                           H5P_DEFAULT, props, H5P_DEFAULT),
-                                "cannot create dataset " + name + " in " + path));
+    datasets_.push_back(checked(
+        H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props, H5P_DEFAULT),
+        "cannot create dataset " + name + " in " + path));
     H5Pclose(props);
     H5Sclose(space);
   }

@@ -22,7 +22,7 @@ template <class T>
 void Level<T>::step() {
   stream_collide(f_, f_next_, collision_);  // eq. (A.8)
   halo_.exchange(f_next_);
-  walls_.apply(f_next_);  // eq. (A.19) and the slip-cancelling force
+  walls_.apply(f_next_);    // eq. (A.19) and the slip-cancelling force
   add_body_force(f_next_);  // eq. (A.9)
   f_.swap(f_next_);
 }
@@ -33,8 +33,8 @@ void Level<T>::add_body_force(Field<T>& f) const {
   if (g[0] == 0 && g[1] == 0 && g[2] == 0) return;
   const Box& b = walls_.fluid_box();
   for (int i = 0; i < d3q15::Q; ++i) {
-    const T df = T(3.0 * d3q15::E[i] *
-                   (d3q15::cx[i] * g[0] + d3q15::cy[i] * g[1] + d3q15::cz[i] * g[2]));
+    const T df =
+        T(3.0 * d3q15::E[i] * (d3q15::cx[i] * g[0] + d3q15::cy[i] * g[1] + d3q15::cz[i] * g[2]));
     if (df == T(0)) continue;
     T* fi = f.component(i);
     for (int z = b.lo[2]; z < b.hi[2]; ++z)

@@ -23,8 +23,7 @@ bool fits(const Index3& dims, const Index3& global, int min_nodes) {
 
 }  // namespace
 
-Index3 choose_rank_grid(int nranks, const Index3& global, const Index3& requested,
-                        int min_nodes) {
+Index3 choose_rank_grid(int nranks, const Index3& global, const Index3& requested, int min_nodes) {
   for (int a = 0; a < 3; ++a) {
     if (requested[a] < 0)
       throw ConfigError("parallel.ranks = " + str(requested) +

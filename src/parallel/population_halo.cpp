@@ -55,7 +55,7 @@ Box owned_slab(const Index3& n, const Index3& d, int i) {
 
 template <class T>
 PopulationHalo<T>::PopulationHalo(const Decomposition& dec, const Field<T>& layout)
-    : comm_(dec.comm) {
+    : comm_(dec.comm), rank_(dec.rank) {
   const Index3 n = layout.interior();
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
@@ -102,23 +102,39 @@ void PopulationHalo<T>::exchange(Field<T>& f) {
   int nreq = 0;
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
-    if (l.recv_count > 0)
+    if (l.recv_count > 0 && l.from != rank_)
       MPI_Irecv(recv_buf_[k].data(), int(l.recv_count), type, l.from, l.tag, comm_,
                 &requests_[nreq++]);
   }
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
-    if (l.send_count == 0) continue;
+    if (l.send_count == 0 || l.to == rank_) continue;
     T* out = send_buf_[k].data();
     for (const Slab& s : l.send) {
       const T* src = f.component(s.population);
       for_each_node(s.box, [&](int x, int y, int z) { *out++ = src[f.index(x, y, z)]; });
     }
-    MPI_Isend(send_buf_[k].data(), int(l.send_count), type, l.to, l.tag, comm_,
-              &requests_[nreq++]);
+    MPI_Isend(send_buf_[k].data(), int(l.send_count), type, l.to, l.tag, comm_, &requests_[nreq++]);
+  }
+  // A periodic axis with a single rank along it: this rank is its own neighbour, and a
+  // direct copy from the ghost layer to the owned nodes replaces the message.
+  for (const Link& l : links_) {
+    if (l.to != rank_ || l.from != rank_) continue;
+    for (std::size_t s = 0; s < l.send.size(); ++s) {
+      T* data = f.component(l.send[s].population);
+      const Box& from = l.send[s].box;
+      const Box& to = l.recv[s].box;
+      const std::int64_t shift =
+          f.index(to.lo[0], to.lo[1], to.lo[2]) - f.index(from.lo[0], from.lo[1], from.lo[2]);
+      for_each_node(from, [&](int x, int y, int z) {
+        const std::int64_t k = f.index(x, y, z);
+        data[k + shift] = data[k];
+      });
+    }
   }
   MPI_Waitall(nreq, requests_.data(), MPI_STATUSES_IGNORE);
   for (std::size_t k = 0; k < links_.size(); ++k) {
+    if (links_[k].from == rank_) continue;
     const T* in = recv_buf_[k].data();
     for (const Slab& s : links_[k].recv) {
       T* dst = f.component(s.population);

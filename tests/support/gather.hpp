@@ -25,9 +25,9 @@ GlobalState gather_state(const Level<T>& level) {
   std::vector<double> mine;  // per owned node: global index, p, ux, uy, uz
   for_each_node(Box{{0, 0, 0}, level.populations().interior()}, [&](int x, int y, int z) {
     const auto m = level.moments_at(x, y, z);
-    const double g = (double(dec.box.lo[2] + z) * dec.global[1] + dec.box.lo[1] + y) *
-                         dec.global[0] +
-                     dec.box.lo[0] + x;
+    const double g =
+        (double(dec.box.lo[2] + z) * dec.global[1] + dec.box.lo[1] + y) * dec.global[0] +
+        dec.box.lo[0] + x;
     mine.insert(mine.end(), {g, m.p, m.ux, m.uy, m.uz});
   });
   int count = int(mine.size());
@@ -39,8 +39,8 @@ GlobalState gather_state(const Level<T>& level) {
     total += counts[r];
   }
   std::vector<double> all(dec.rank == 0 ? total : 0);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, dec.comm);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, dec.comm);
   GlobalState s;
   s.nodes = dec.global;
   if (dec.rank != 0) return s;

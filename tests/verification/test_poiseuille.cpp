@@ -56,8 +56,7 @@ TEST(Poiseuille, SecondOrderAgainstTheAnalyticProfile) {
   for (double tau : {0.8, 0.6}) {
     const double e16 = poiseuille_error(16, tau);
     const double e32 = poiseuille_error(32, tau);
-    std::printf("tau %.2f: L2 error h=16 %.3e, h=32 %.3e, ratio %.2f\n", tau, e16, e32,
-                e16 / e32);
+    std::printf("tau %.2f: L2 error h=16 %.3e, h=32 %.3e, ratio %.2f\n", tau, e16, e32, e16 / e32);
     EXPECT_LT(e16, 0.01) << "tau " << tau;
     EXPECT_GE(e16 / e32, 3.5) << "tau " << tau;
   }

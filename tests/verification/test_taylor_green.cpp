@@ -32,11 +32,10 @@ template <class T>
 void set_taylor_green(Level<T>& level, int n, double u0) {
   const double k = 2 * M_PI / n;
   level.set_equilibrium([=](int x, int y, int z) {
-    return d3q15::Moments{
-        1.0 / 3 + u0 * u0 / 16 * (std::cos(2 * k * x) + std::cos(2 * k * y)) *
-                      (std::cos(2 * k * z) + 2),
-        u0 * std::sin(k * x) * std::cos(k * y) * std::cos(k * z),
-        -u0 * std::cos(k * x) * std::sin(k * y) * std::cos(k * z), 0.0};
+    return d3q15::Moments{1.0 / 3 + u0 * u0 / 16 * (std::cos(2 * k * x) + std::cos(2 * k * y)) *
+                                        (std::cos(2 * k * z) + 2),
+                          u0 * std::sin(k * x) * std::cos(k * y) * std::cos(k * z),
+                          -u0 * std::cos(k * x) * std::sin(k * y) * std::cos(k * z), 0.0};
   });
 }
 

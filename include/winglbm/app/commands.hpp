@@ -27,6 +27,7 @@ struct BenchOptions {
   int steps = 50;
   std::string precision = "double";
   int warmup = 5;
+  int repeats = 3;  // timed repeats; the best is reported
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);

@@ -18,9 +18,9 @@ struct RunPlan {
   Derived derived;
   LevelSpec level;  // the single uniform level (the two-level grid comes with issue #3)
   int ranks = 1;
-  std::int64_t cells = 0;                // nodes of the level
-  std::int64_t max_cells_per_rank = 0;   // the largest box
-  std::size_t bytes_per_rank = 0;        // populations (two copies) of the largest box
+  std::int64_t cells = 0;               // nodes of the level
+  std::int64_t max_cells_per_rank = 0;  // the largest box
+  std::size_t bytes_per_rank = 0;       // populations (two copies) of the largest box
 };
 
 // Throws ConfigError for any input the solver cannot run.

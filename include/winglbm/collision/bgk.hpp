@@ -3,6 +3,8 @@
 // any of them, so TRT or an MRT operator can sit beside BGK without touching the streaming.
 #pragma once
 
+#include <utility>
+
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
@@ -16,23 +18,20 @@ struct BGK {
   explicit BGK(double tau) : omega(T(1.0 / tau)) {}
 
   void apply(T (&f)[d3q15::Q]) const {
-    using namespace d3q15;
-    T s = 0, ux = 0, uy = 0, uz = 0;
+    const d3q15::Velocity<T> u = d3q15::velocity(f);
+    // sum f = 3p, so the 3p of eq. (A.4) is the plain sum.
+    T s = 0;
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) {
-      s += f[i];
-      ux += T(cx[i]) * f[i];
-      uy += T(cy[i]) * f[i];
-      uz += T(cz[i]) * f[i];
-    }
-    // sum f = 3p, so the 3p of eq. (A.4) is s.
-    const T uu = T(1.5) * (ux * ux + uy * uy + uz * uz);
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) {
-      const T cu = T(cx[i]) * ux + T(cy[i]) * uy + T(cz[i]) * uz;
-      const T feq = T(E[i]) * (s + T(3) * cu + T(4.5) * cu * cu - uu);
-      f[i] += omega * (feq - f[i]);
-    }
+    for (int i = 0; i < d3q15::Q; ++i) s += f[i];
+    relax(f, s, u, T(1.5) * (u.x * u.x + u.y * u.y + u.z * u.z),
+          std::make_integer_sequence<int, d3q15::Q>{});
+  }
+
+ private:
+  template <int... I>
+  void relax(T (&f)[d3q15::Q], T three_p, const d3q15::Velocity<T>& u, T uu15,
+             std::integer_sequence<int, I...>) const {
+    ((f[I] += omega * (d3q15::equilibrium_from<I>(three_p, u, uu15) - f[I])), ...);
   }
 };
 

@@ -84,8 +84,7 @@ struct ParallelSection {
 // Domain faces: x periodic and y, z walls is the paper's domain (DESIGN.md section 2);
 // verification cases change them.
 struct BoundarySection {
-  std::array<BoundaryKind, 3> kind{BoundaryKind::periodic, BoundaryKind::wall,
-                                   BoundaryKind::wall};
+  std::array<BoundaryKind, 3> kind{BoundaryKind::periodic, BoundaryKind::wall, BoundaryKind::wall};
 };
 
 struct LatticeSection {

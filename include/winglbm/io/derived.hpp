@@ -10,11 +10,11 @@
 namespace winglbm {
 
 struct Derived {
-  double U_ref = 0.0;       // 2 pi L / T (revolving, none, translating) or 4 theta_m L / T
-  double nu = 0.0;          // U_ref L / Re
-  double tau_fine = 0.0;    // 1/2 + 3 nu                         (eq. A.7 with dx = 1)
-  double tau_coarse = 0.0;  // 1/2 + (tau_fine - 1/2) / 2         (eq. A.7 with dx = 2)
-  double mach = 0.0;        // U_ref * sqrt(3)
+  double U_ref = 0.0;         // 2 pi L / T (revolving, none, translating) or 4 theta_m L / T
+  double nu = 0.0;            // U_ref L / Re
+  double tau_fine = 0.0;      // 1/2 + 3 nu                         (eq. A.7 with dx = 1)
+  double tau_coarse = 0.0;    // 1/2 + (tau_fine - 1/2) / 2         (eq. A.7 with dx = 2)
+  double mach = 0.0;          // U_ref * sqrt(3)
   long long total_steps = 0;  // round(periods * period_steps), fine steps
   std::vector<std::string> warnings;  // e.g. Mach above 0.15
 };

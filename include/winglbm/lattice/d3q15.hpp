@@ -31,6 +31,51 @@ inline T equilibrium(int i, T p, T ux, T uy, T uz) {
   return T(E[i]) * (T(3) * p + T(3) * cu + T(4.5) * cu * cu - T(1.5) * uu);
 }
 
+// The kernels' forms of eqs. (A.4) and (A.6): written per velocity at compile time, so that no
+// multiplication by a zero component of c_i is left for the processor to do.
+template <class T>
+struct Velocity {
+  T x, y, z;
+};
+
+template <class T>
+inline Velocity<T> velocity(const T (&f)[Q]) {
+  return {(f[1] + f[7] + f[9] + f[10] + f[12]) - (f[4] + f[8] + f[11] + f[13] + f[14]),
+          (f[2] + f[7] + f[8] + f[10] + f[13]) - (f[5] + f[9] + f[11] + f[12] + f[14]),
+          (f[3] + f[7] + f[8] + f[9] + f[14]) - (f[6] + f[10] + f[11] + f[12] + f[13])};
+}
+
+template <int s, class T>
+inline T signed_component(T u) {
+  if constexpr (s > 0)
+    return u;
+  else
+    return -u;
+}
+
+// c_i . u
+template <int i, class T>
+inline T c_dot(const Velocity<T>& u) {
+  if constexpr (cx[i] == 0 && cy[i] == 0 && cz[i] == 0)
+    return T(0);
+  else if constexpr (cy[i] == 0 && cz[i] == 0)
+    return signed_component<cx[i]>(u.x);
+  else if constexpr (cx[i] == 0 && cz[i] == 0)
+    return signed_component<cy[i]>(u.y);
+  else if constexpr (cx[i] == 0 && cy[i] == 0)
+    return signed_component<cz[i]>(u.z);
+  else
+    return signed_component<cx[i]>(u.x) + signed_component<cy[i]>(u.y) +
+           signed_component<cz[i]>(u.z);
+}
+
+// eq. (A.4) given 3p and (3/2) u.u
+template <int i, class T>
+inline T equilibrium_from(T three_p, const Velocity<T>& u, T uu15) {
+  const T cu = c_dot<i>(u);
+  return T(E[i]) * (three_p + T(3) * cu + T(4.5) * cu * cu - uu15);
+}
+
 struct Moments {
   double p = 0, ux = 0, uy = 0, uz = 0;
 };

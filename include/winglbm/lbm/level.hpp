@@ -17,10 +17,10 @@
 namespace winglbm {
 
 struct LevelSpec {
-  Index3 nodes{0, 0, 0};                  // global node counts
+  Index3 nodes{0, 0, 0};  // global node counts
   std::array<bool, 3> periodic{true, true, true};
-  double tau = 0.6;                        // relaxation time on this level's lattice
-  Index3 rank_grid{1, 1, 1};               // from choose_rank_grid
+  double tau = 0.6;                           // relaxation time on this level's lattice
+  Index3 rank_grid{1, 1, 1};                  // from choose_rank_grid
   std::array<double, 3> body_force{0, 0, 0};  // uniform g on the non-wall nodes
 };
 

@@ -12,28 +12,42 @@
 
 namespace winglbm {
 
+namespace detail {
+
+// One row of owned nodes; `in` and `out` are function parameters so that `__restrict`
+// reliably tells the compiler the two fields do not overlap.
 template <class T, class Collision>
-void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision) {
+inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::int64_t stride,
+                               const std::int64_t (&shift)[d3q15::Q], int n,
+                               const Collision& collision) {
   using namespace d3q15;
+#pragma omp simd
+  for (int x = 0; x < n; ++x) {
+    T f[Q];
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) f[i] = in[i * stride + x];
+    collision.apply(f);
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) out[i * stride + x + shift[i]] = f[i];
+  }
+}
+
+}  // namespace detail
+
+template <class T, class Collision>
+void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision_params) {
+  using namespace d3q15;
+  // A local copy: its parameters then cannot alias the stores and stay in registers.
+  const Collision collision = collision_params;
   const Index3 n = src.interior();
   const std::int64_t stride = src.stride();
   std::int64_t shift[Q];
   for (int i = 0; i < Q; ++i) shift[i] = cx[i] + cy[i] * src.sy() + cz[i] * src.sz();
-  const T* __restrict in = src.component(0);
-  T* __restrict out = dst.component(0);
   for (int z = 0; z < n[2]; ++z)
     for (int y = 0; y < n[1]; ++y) {
       const std::int64_t row = src.index(0, y, z);
-#pragma omp simd
-      for (int x = 0; x < n[0]; ++x) {
-        const std::int64_t k = row + x;
-        T f[Q];
-#pragma GCC unroll 15
-        for (int i = 0; i < Q; ++i) f[i] = in[i * stride + k];
-        collision.apply(f);
-#pragma GCC unroll 15
-        for (int i = 0; i < Q; ++i) out[i * stride + k + shift[i]] = f[i];
-      }
+      detail::stream_collide_row(src.component(0) + row, dst.component(0) + row, stride, shift,
+                                 n[0], collision);
     }
 }
 

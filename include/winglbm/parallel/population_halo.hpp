@@ -40,6 +40,7 @@ class PopulationHalo {
     std::size_t send_count = 0, recv_count = 0;
   };
   MPI_Comm comm_;
+  int rank_;
   std::vector<Link> links_;
   std::vector<std::vector<T>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
