@@ -17,21 +17,23 @@ struct BGK {
 
   explicit BGK(double tau) : omega(T(1.0 / tau)) {}
 
-  void apply(T (&f)[d3q15::Q]) const {
-    const d3q15::Velocity<T> u = d3q15::velocity(f);
+  // V is T, or a SIMD vector of T (the sweep relaxes several nodes at once).
+  template <class V>
+  void apply(V (&f)[d3q15::Q]) const {
+    const d3q15::Velocity<V> u = d3q15::velocity(f);
     // sum f = 3p, so the 3p of eq. (A.4) is the plain sum.
-    T s = 0;
+    V s = f[0];
 #pragma GCC unroll 15
-    for (int i = 0; i < d3q15::Q; ++i) s += f[i];
+    for (int i = 1; i < d3q15::Q; ++i) s += f[i];
     relax(f, s, u, T(1.5) * (u.x * u.x + u.y * u.y + u.z * u.z),
           std::make_integer_sequence<int, d3q15::Q>{});
   }
 
  private:
-  template <int... I>
-  void relax(T (&f)[d3q15::Q], T three_p, const d3q15::Velocity<T>& u, T uu15,
+  template <class V, int... I>
+  void relax(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15,
              std::integer_sequence<int, I...>) const {
-    ((f[I] += omega * (d3q15::equilibrium_from<I>(three_p, u, uu15) - f[I])), ...);
+    ((f[I] += omega * (d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I])), ...);
   }
 };
 

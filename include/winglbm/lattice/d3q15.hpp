@@ -31,22 +31,23 @@ inline T equilibrium(int i, T p, T ux, T uy, T uz) {
   return T(E[i]) * (T(3) * p + T(3) * cu + T(4.5) * cu * cu - T(1.5) * uu);
 }
 
-// The kernels' forms of eqs. (A.4) and (A.6): written per velocity at compile time, so that no
-// multiplication by a zero component of c_i is left for the processor to do.
-template <class T>
+// The kernels' forms of eqs. (A.4) and (A.6), for a scalar or a SIMD vector V of lanes:
+// written per velocity at compile time, so that no multiplication by a zero component of c_i
+// is left for the processor to do.
+template <class V>
 struct Velocity {
-  T x, y, z;
+  V x, y, z;
 };
 
-template <class T>
-inline Velocity<T> velocity(const T (&f)[Q]) {
+template <class V>
+inline Velocity<V> velocity(const V (&f)[Q]) {
   return {(f[1] + f[7] + f[9] + f[10] + f[12]) - (f[4] + f[8] + f[11] + f[13] + f[14]),
           (f[2] + f[7] + f[8] + f[10] + f[13]) - (f[5] + f[9] + f[11] + f[12] + f[14]),
           (f[3] + f[7] + f[8] + f[9] + f[14]) - (f[6] + f[10] + f[11] + f[12] + f[13])};
 }
 
-template <int s, class T>
-inline T signed_component(T u) {
+template <int s, class V>
+inline V signed_component(V u) {
   if constexpr (s > 0)
     return u;
   else
@@ -54,10 +55,10 @@ inline T signed_component(T u) {
 }
 
 // c_i . u
-template <int i, class T>
-inline T c_dot(const Velocity<T>& u) {
+template <int i, class V>
+inline V c_dot(const Velocity<V>& u) {
   if constexpr (cx[i] == 0 && cy[i] == 0 && cz[i] == 0)
-    return T(0);
+    return V{};
   else if constexpr (cy[i] == 0 && cz[i] == 0)
     return signed_component<cx[i]>(u.x);
   else if constexpr (cx[i] == 0 && cz[i] == 0)
@@ -69,11 +70,11 @@ inline T c_dot(const Velocity<T>& u) {
            signed_component<cz[i]>(u.z);
 }
 
-// eq. (A.4) given 3p and (3/2) u.u
-template <int i, class T>
-inline T equilibrium_from(T three_p, const Velocity<T>& u, T uu15) {
-  const T cu = c_dot<i>(u);
-  return T(E[i]) * (three_p + T(3) * cu + T(4.5) * cu * cu - uu15);
+// eq. (A.4) given 3p and (3/2) u.u; S is the scalar type of the lanes of V.
+template <int i, class S, class V>
+inline V equilibrium_from(V three_p, const Velocity<V>& u, V uu15) {
+  const V cu = c_dot<i>(u);
+  return S(E[i]) * (three_p + S(3) * cu + S(4.5) * cu * cu - uu15);
 }
 
 struct Moments {

@@ -3,9 +3,26 @@
 // destination field. Populations that leave the box land in the destination's ghost layer,
 // where the halo exchange (parallel/population_halo.hpp) and the walls pick them up.
 // The kernel knows nothing of ranks, boundaries or forces.
+//
+// Contract: afterwards every slot of `dst` that an owned node streams into holds its value
+// (owned nodes and ghost nodes alike). Every other slot (an owned node's population whose
+// source is a ghost node, ghost slots no owned node streams into, row padding) is left
+// undefined, and is filled by the halo exchange, the walls or the grid interface.
+//
+// The production sweep works on whole 64-byte lines: it relaxes a line of nodes at a time as
+// one SIMD vector and writes each population's destination line with a non-temporal store,
+// so the destination is never read into the cache first. That saves the third of the memory
+// traffic that ordinary stores spend on reading lines they then overwrite (the bandwidth
+// ceiling of ../shared/tools/roofline counts 2 x 15 values per node). Populations that move
+// along x land one lane to the side; a lane shift across two consecutive vectors re-aligns
+// them to the destination lines.
 #pragma once
 
 #include <cstdint>
+
+#if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
@@ -14,8 +31,92 @@ namespace winglbm {
 
 namespace detail {
 
-// One row of owned nodes; `in` and `out` are function parameters so that `__restrict`
-// reliably tells the compiler the two fields do not overlap.
+template <class T>
+struct Line;  // a 64-byte SIMD vector of T (GCC/Clang vector extension)
+template <>
+struct Line<double> {
+  typedef double type __attribute__((vector_size(64)));
+  typedef long long index __attribute__((vector_size(64)));
+};
+template <>
+struct Line<float> {
+  typedef float type __attribute__((vector_size(64)));
+  typedef int index __attribute__((vector_size(64)));
+};
+
+// Stores one line without reading it first (non-temporal) where the processor allows.
+template <class T>
+inline void store_line(T* p, const typename Line<T>::type& v) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(T) == 8)
+    _mm512_stream_pd(reinterpret_cast<double*>(p), reinterpret_cast<const __m512d&>(v));
+  else
+    _mm512_stream_ps(reinterpret_cast<float*>(p), reinterpret_cast<const __m512&>(v));
+#elif defined(__AVX__)
+  const auto* half = reinterpret_cast<const __m256i*>(&v);
+  _mm256_stream_si256(reinterpret_cast<__m256i*>(p), half[0]);
+  _mm256_stream_si256(reinterpret_cast<__m256i*>(p) + 1, half[1]);
+#else
+  *reinterpret_cast<typename Line<T>::type*>(p) = v;
+#endif
+}
+
+inline void store_fence() {
+#if defined(__SSE2__) || defined(__AVX__) || defined(__AVX512F__)
+  _mm_sfence();  // non-temporal stores are weakly ordered: complete them before the halo
+#endif
+}
+
+template <class T, int shift>
+inline typename Line<T>::index lane_shift_mask() {
+  // shift = +1: [prev[last], cur[0 .. last-1]]; shift = -1: [prev[1 .. last], cur[0]]
+  constexpr int lanes = 64 / sizeof(T);
+  typename Line<T>::index m{};
+  for (int k = 0; k < lanes; ++k) m[k] = shift > 0 ? lanes - 1 + k : 1 + k;
+  return m;
+}
+
+// One row: `in` and `out` point at the row's ghost node x = -1, which starts a 64-byte line
+// (grid/field.hpp pads rows to whole lines); `row_shift[i]` is the y/z part of c_i's offset.
+template <class T, class Collision>
+inline void stream_collide_row_lines(const T* __restrict in, T* __restrict out, std::int64_t stride,
+                                     const std::int64_t (&row_shift)[d3q15::Q], int lines,
+                                     const Collision& collision) {
+  using namespace d3q15;
+  using V = typename Line<T>::type;
+  constexpr int lanes = 64 / sizeof(T);
+  const auto right = lane_shift_mask<T, +1>();
+  const auto left = lane_shift_mask<T, -1>();
+  V prev[Q] = {};
+  for (int j = 0; j < lines; ++j) {
+    const std::int64_t at = std::int64_t(j) * lanes;
+    V f[Q];
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const V*>(in + i * stride + at);
+    collision.apply(f);
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) {
+      T* dst = out + i * stride + row_shift[i];
+      if (cx[i] == 0) {
+        store_line<T>(dst + at, f[i]);
+      } else if (cx[i] > 0) {
+        store_line<T>(dst + at, __builtin_shuffle(prev[i], f[i], right));
+      } else if (j > 0) {
+        store_line<T>(dst + at - lanes, __builtin_shuffle(prev[i], f[i], left));
+      }
+      prev[i] = f[i];
+    }
+  }
+  // The last line of the populations moving to -x: its final lane lies beyond the row.
+#pragma GCC unroll 15
+  for (int i = 0; i < Q; ++i)
+    if (cx[i] < 0)
+      store_line<T>(out + i * stride + row_shift[i] + std::int64_t(lines - 1) * lanes,
+                    __builtin_shuffle(prev[i], V{}, left));
+}
+
+// The plain node-by-node form of the same sweep: the reference the line kernel is tested
+// against, and the fallback for fields whose rows are not whole lines.
 template <class T, class Collision>
 inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::int64_t stride,
                                const std::int64_t (&shift)[d3q15::Q], int n,
@@ -34,21 +135,36 @@ inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::i
 
 }  // namespace detail
 
+enum class SweepKernel { lines, nodes };
+
 template <class T, class Collision>
-void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision_params) {
+void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision_params,
+                    SweepKernel kernel = SweepKernel::lines) {
   using namespace d3q15;
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = src.interior();
   const std::int64_t stride = src.stride();
-  std::int64_t shift[Q];
-  for (int i = 0; i < Q; ++i) shift[i] = cx[i] + cy[i] * src.sy() + cz[i] * src.sz();
+  constexpr int lanes = 64 / sizeof(T);
+  const bool whole_lines = src.sy() % lanes == 0 && src.stride() % lanes == 0;
+  std::int64_t shift[Q], row_shift[Q];
+  for (int i = 0; i < Q; ++i) {
+    row_shift[i] = cy[i] * src.sy() + cz[i] * src.sz();
+    shift[i] = cx[i] + row_shift[i];
+  }
   for (int z = 0; z < n[2]; ++z)
     for (int y = 0; y < n[1]; ++y) {
-      const std::int64_t row = src.index(0, y, z);
-      detail::stream_collide_row(src.component(0) + row, dst.component(0) + row, stride, shift,
-                                 n[0], collision);
+      if (kernel == SweepKernel::lines && whole_lines) {
+        const std::int64_t row = src.index(-1, y, z);
+        detail::stream_collide_row_lines(src.component(0) + row, dst.component(0) + row, stride,
+                                         row_shift, int(src.sy() / lanes), collision);
+      } else {
+        const std::int64_t row = src.index(0, y, z);
+        detail::stream_collide_row(src.component(0) + row, dst.component(0) + row, stride, shift,
+                                   n[0], collision);
+      }
     }
+  detail::store_fence();
 }
 
 }  // namespace winglbm

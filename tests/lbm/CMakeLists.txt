@@ -1,0 +1,1 @@
+winglbm_test(test_lbm_stream_collide SOURCES test_stream_collide.cpp PROCESSES 1 LABELS unit)
