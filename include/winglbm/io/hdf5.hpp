@@ -1,0 +1,69 @@
+// Thin RAII helpers over the HDF5 C API for winglbm's files: files opened collectively with
+// MPI-IO, attributes, and global node datasets that every rank writes (or reads) as the
+// hyperslab of its own box, so no rank ever gathers a level.
+#pragma once
+
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "winglbm/grid/box.hpp"
+
+namespace winglbm::h5 {
+
+// An HDF5 identifier closed by the right H5?close when it goes out of scope.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept;
+  ~Handle() { reset(); }
+  void reset();
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+// Collective create (truncate) or open of a file with the MPI-IO driver. Throws
+// std::runtime_error naming the path when HDF5 fails.
+Handle create_parallel(const std::string& path, MPI_Comm comm);
+Handle open_parallel(const std::string& path, MPI_Comm comm, bool writable = false);
+Handle create_group(hid_t parent, const std::string& name);
+Handle open_group(hid_t parent, const std::string& name);
+bool exists(hid_t parent, const std::string& name);
+
+void write_attribute(hid_t loc, const std::string& name, double value);
+void write_attribute(hid_t loc, const std::string& name, const std::vector<double>& values);
+void write_attribute(hid_t loc, const std::string& name, const std::string& value);
+double read_attribute_double(hid_t loc, const std::string& name);
+std::vector<double> read_attribute_doubles(hid_t loc, const std::string& name);
+std::string read_attribute_string(hid_t loc, const std::string& name);
+
+// A dataset of shape (components?, nz, ny, nx) over a level of `global` nodes, C order with
+// x fastest; `components_first` puts the component axis first (populations), otherwise last
+// (vectors, as XDMF wants them). Every rank passes its own `box` (global indices) and the
+// values of its nodes through `value(c, x, y, z)` with local coordinates. Collective.
+struct NodeLayout {
+  Index3 global{0, 0, 0};
+  Box box;
+  int components = 1;
+  bool components_first = false;
+};
+void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout, hid_t file_type,
+                 const std::function<double(int, int, int, int)>& value);
+// Reads this rank's box of a dataset written by write_nodes (any rank count), calling
+// `store(c, x, y, z, v)`. Throws when the dataset's shape does not match `layout`.
+void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
+                const std::function<void(int, int, int, int, double)>& store);
+
+}  // namespace winglbm::h5

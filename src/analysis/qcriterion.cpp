@@ -1,0 +1,47 @@
+#include "winglbm/analysis/qcriterion.hpp"
+
+namespace winglbm {
+
+Field<double> q_criterion(Field<double>& u, const FaceExchange& faces, double h) {
+  faces.exchange(u);
+  const Index3 n = u.interior();
+  std::array<std::array<bool, 2>, 3> ghost{};
+  for (int a = 0; a < 3; ++a) {
+    ghost[a][0] = faces.has_neighbour(a, -1);
+    ghost[a][1] = faces.has_neighbour(a, +1);
+  }
+  Field<double> q(1, n);
+  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+    const Index3 p{x, y, z};
+    double g[3][3];  // g[i][j] = du_i / dx_j
+    for (int j = 0; j < 3; ++j) {
+      Index3 lo = p, hi = p, lo2 = p, hi2 = p;
+      const bool has_lo = p[j] > 0 || ghost[j][0], has_hi = p[j] < n[j] - 1 || ghost[j][1];
+      lo[j] -= 1;
+      hi[j] += 1;
+      lo2[j] -= 2;
+      hi2[j] += 2;
+      for (int i = 0; i < 3; ++i) {
+        const double c = u(i, x, y, z);
+        if (has_lo && has_hi) {
+          g[i][j] = (u(i, hi[0], hi[1], hi[2]) - u(i, lo[0], lo[1], lo[2])) / (2 * h);
+        } else if (has_hi) {  // (-3 u0 + 4 u1 - u2) / 2h
+          g[i][j] =
+              (-3 * c + 4 * u(i, hi[0], hi[1], hi[2]) - u(i, hi2[0], hi2[1], hi2[2])) / (2 * h);
+        } else if (has_lo) {
+          g[i][j] =
+              (3 * c - 4 * u(i, lo[0], lo[1], lo[2]) + u(i, lo2[0], lo2[1], lo2[2])) / (2 * h);
+        } else {
+          g[i][j] = 0;
+        }
+      }
+    }
+    double tr = 0;  // (du_i/dx_j)(du_j/dx_i)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) tr += g[i][j] * g[j][i];
+    q(0, x, y, z) = -tr;  // eq. (13)
+  });
+  return q;
+}
+
+}  // namespace winglbm

@@ -1,0 +1,212 @@
+#include "winglbm/io/hdf5.hpp"
+
+#include <stdexcept>
+
+namespace winglbm::h5 {
+
+namespace {
+
+hid_t check(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5: " + what);
+  return id;
+}
+
+void check_status(herr_t s, const std::string& what) {
+  if (s < 0) throw std::runtime_error("HDF5: " + what);
+}
+
+// Dataset dimensions in file order and this box's hyperslab.
+void shape(const NodeLayout& l, std::vector<hsize_t>& dims, std::vector<hsize_t>& start,
+           std::vector<hsize_t>& count) {
+  dims = {hsize_t(l.global[2]), hsize_t(l.global[1]), hsize_t(l.global[0])};
+  start = {hsize_t(l.box.lo[2]), hsize_t(l.box.lo[1]), hsize_t(l.box.lo[0])};
+  count = {hsize_t(l.box.size(2)), hsize_t(l.box.size(1)), hsize_t(l.box.size(0))};
+  if (l.components > 1 || l.components_first) {
+    if (l.components_first) {
+      dims.insert(dims.begin(), hsize_t(l.components));
+      start.insert(start.begin(), 0);
+      count.insert(count.begin(), hsize_t(l.components));
+    } else {
+      dims.push_back(hsize_t(l.components));
+      start.push_back(0);
+      count.push_back(hsize_t(l.components));
+    }
+  }
+}
+
+// Calls fn(c, x, y, z, k): k the position of the value in this box's C-order buffer.
+template <class Fn>
+void for_each_value(const NodeLayout& l, Fn&& fn) {
+  const Index3 n{l.box.size(0), l.box.size(1), l.box.size(2)};
+  std::size_t k = 0;
+  const int nc = l.components;
+  if (l.components_first) {
+    for (int c = 0; c < nc; ++c)
+      for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) { fn(c, x, y, z, k++); });
+  } else {
+    for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+      for (int c = 0; c < nc; ++c) fn(c, x, y, z, k++);
+    });
+  }
+}
+
+Handle transfer_collective() {
+  Handle p(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(p, H5FD_MPIO_COLLECTIVE);
+  return p;
+}
+
+Handle file_access(MPI_Comm comm) {
+  Handle p(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check_status(H5Pset_fapl_mpio(p, comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  return p;
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+void Handle::reset() {
+  if (id_ >= 0 && close_) close_(id_);
+  id_ = -1;
+}
+
+Handle create_parallel(const std::string& path, MPI_Comm comm) {
+  Handle fapl = file_access(comm);
+  return Handle(
+      check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "cannot create " + path),
+      H5Fclose);
+}
+
+Handle open_parallel(const std::string& path, MPI_Comm comm, bool writable) {
+  Handle fapl = file_access(comm);
+  hid_t id = -1;
+  H5E_BEGIN_TRY { id = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl); }
+  H5E_END_TRY;
+  return Handle(check(id, "cannot open " + path + " (missing, or not an HDF5 file)"), H5Fclose);
+}
+
+Handle create_group(hid_t parent, const std::string& name) {
+  return Handle(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                      "cannot create group " + name),
+                H5Gclose);
+}
+
+Handle open_group(hid_t parent, const std::string& name) {
+  return Handle(check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "no group " + name), H5Gclose);
+}
+
+bool exists(hid_t parent, const std::string& name) {
+  htri_t r = 0;
+  H5E_BEGIN_TRY { r = H5Lexists(parent, name.c_str(), H5P_DEFAULT); }
+  H5E_END_TRY;
+  return r > 0;
+}
+
+void write_attribute(hid_t loc, const std::string& name, double value) {
+  write_attribute(loc, name, std::vector<double>{value});
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::vector<double>& values) {
+  const hsize_t n = values.size();
+  Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle attr(
+      check(H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+            "cannot create attribute " + name),
+      H5Aclose);
+  check_status(H5Awrite(attr, H5T_NATIVE_DOUBLE, values.data()), "writing attribute " + name);
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, value.size() + 1);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(check(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create attribute " + name),
+              H5Aclose);
+  check_status(H5Awrite(attr, type, value.c_str()), "writing attribute " + name);
+}
+
+std::vector<double> read_attribute_doubles(hid_t loc, const std::string& name) {
+  Handle attr(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "no attribute " + name), H5Aclose);
+  Handle space(H5Aget_space(attr), H5Sclose);
+  std::vector<double> v(std::size_t(H5Sget_simple_extent_npoints(space)));
+  check_status(H5Aread(attr, H5T_NATIVE_DOUBLE, v.data()), "reading attribute " + name);
+  return v;
+}
+
+double read_attribute_double(hid_t loc, const std::string& name) {
+  const auto v = read_attribute_doubles(loc, name);
+  if (v.size() != 1) throw std::runtime_error("HDF5: attribute " + name + " is not a scalar");
+  return v[0];
+}
+
+std::string read_attribute_string(hid_t loc, const std::string& name) {
+  Handle attr(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "no attribute " + name), H5Aclose);
+  Handle type(H5Aget_type(attr), H5Tclose);
+  std::string s(H5Tget_size(type), '\0');
+  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem, s.size());
+  check_status(H5Aread(attr, mem, s.data()), "reading attribute " + name);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout, hid_t file_type,
+                 const std::function<double(int, int, int, int)>& value) {
+  std::vector<hsize_t> dims, start, count;
+  shape(layout, dims, start, count);
+  Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle dataset(check(H5Dcreate2(parent, name.c_str(), file_type, file_space, H5P_DEFAULT,
+                                  H5P_DEFAULT, H5P_DEFAULT),
+                       "cannot create dataset " + name),
+                 H5Dclose);
+  std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
+  for_each_value(layout,
+                 [&](int c, int x, int y, int z, std::size_t k) { buffer[k] = value(c, x, y, z); });
+  Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
+  if (layout.box.empty()) {
+    H5Sselect_none(file_space);
+    H5Sselect_none(mem_space);
+  } else {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  }
+  Handle xfer = transfer_collective();
+  check_status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data()),
+               "writing dataset " + name);
+}
+
+void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
+                const std::function<void(int, int, int, int, double)>& store) {
+  std::vector<hsize_t> dims, start, count;
+  shape(layout, dims, start, count);
+  Handle dataset(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name),
+                 H5Dclose);
+  Handle file_space(H5Dget_space(dataset), H5Sclose);
+  std::vector<hsize_t> file_dims(std::size_t(H5Sget_simple_extent_ndims(file_space)));
+  H5Sget_simple_extent_dims(file_space, file_dims.data(), nullptr);
+  if (file_dims != dims) throw std::runtime_error("HDF5: dataset " + name + " has another shape");
+  Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
+  if (layout.box.empty()) {
+    H5Sselect_none(file_space);
+    H5Sselect_none(mem_space);
+  } else {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  }
+  std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
+  Handle xfer = transfer_collective();
+  check_status(H5Dread(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data()),
+               "reading dataset " + name);
+  for_each_value(layout,
+                 [&](int c, int x, int y, int z, std::size_t k) { store(c, x, y, z, buffer[k]); });
+}
+
+}  // namespace winglbm::h5

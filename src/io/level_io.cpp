@@ -1,0 +1,82 @@
+#include "winglbm/io/level_io.hpp"
+
+#include <stdexcept>
+#include <type_traits>
+
+#include "winglbm/analysis/qcriterion.hpp"
+#include "winglbm/io/hdf5.hpp"
+
+namespace winglbm {
+
+namespace {
+
+template <class T>
+h5::NodeLayout layout_of(const Level<T>& level, int components, bool components_first) {
+  const Decomposition& d = level.decomposition();
+  return h5::NodeLayout{d.global, d.box, components, components_first};
+}
+
+}  // namespace
+
+template <class T>
+void write_level_fields(hid_t file, const std::string& name, const Level<T>& level,
+                        const LevelPlacement& placement) {
+  const Index3 n = level.populations().interior();
+  Field<double> u(3, n), p(1, n);
+  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+    const d3q15::Moments m = level.moments_at(x, y, z);
+    p(0, x, y, z) = m.p;
+    u(0, x, y, z) = m.ux;
+    u(1, x, y, z) = m.uy;
+    u(2, x, y, z) = m.uz;
+  });
+  const FaceExchange faces(level.decomposition());
+  const Field<double> q = q_criterion(u, faces, placement.spacing);
+
+  h5::Handle group = h5::create_group(file, name);
+  h5::write_attribute(group, "origin",
+                      std::vector<double>(placement.origin.begin(), placement.origin.end()));
+  h5::write_attribute(group, "spacing", std::vector<double>(3, placement.spacing));
+  h5::write_attribute(group, "Q_convention", std::string(kQConvention));
+  h5::write_nodes(group, "u", layout_of(level, 3, false), H5T_NATIVE_FLOAT,
+                  [&](int c, int x, int y, int z) { return u(c, x, y, z); });
+  h5::write_nodes(group, "p", layout_of(level, 1, false), H5T_NATIVE_FLOAT,
+                  [&](int, int x, int y, int z) { return p(0, x, y, z); });
+  h5::write_nodes(group, "Q", layout_of(level, 1, false), H5T_NATIVE_FLOAT,
+                  [&](int, int x, int y, int z) { return q(0, x, y, z); });
+}
+
+template <class T>
+void write_level_populations(hid_t file, const std::string& name, const Level<T>& level) {
+  h5::Handle group = h5::create_group(file, name);
+  const Index3& g = level.decomposition().global;
+  h5::write_attribute(group, "nodes",
+                      std::vector<double>{double(g[0]), double(g[1]), double(g[2])});
+  const Field<T>& f = level.populations();
+  h5::write_nodes(group, "f", layout_of(level, d3q15::Q, true),
+                  std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT,
+                  [&](int c, int x, int y, int z) { return double(f(c, x, y, z)); });
+}
+
+template <class T>
+void read_level_populations(hid_t file, const std::string& name, Level<T>& level) {
+  h5::Handle group = h5::open_group(file, name);
+  const Index3& g = level.decomposition().global;
+  const auto nodes = h5::read_attribute_doubles(group, "nodes");
+  if (nodes.size() != 3 || nodes[0] != g[0] || nodes[1] != g[1] || nodes[2] != g[2])
+    throw std::runtime_error("checkpoint level " + name + " has another number of nodes");
+  Field<T>& f = level.populations();
+  h5::read_nodes(group, "f", layout_of(level, d3q15::Q, true),
+                 [&](int c, int x, int y, int z, double v) { f(c, x, y, z) = T(v); });
+}
+
+template void write_level_fields(hid_t, const std::string&, const Level<double>&,
+                                 const LevelPlacement&);
+template void write_level_fields(hid_t, const std::string&, const Level<float>&,
+                                 const LevelPlacement&);
+template void write_level_populations(hid_t, const std::string&, const Level<double>&);
+template void write_level_populations(hid_t, const std::string&, const Level<float>&);
+template void read_level_populations(hid_t, const std::string&, Level<double>&);
+template void read_level_populations(hid_t, const std::string&, Level<float>&);
+
+}  // namespace winglbm
