@@ -1,0 +1,65 @@
+// The immersed boundary of the paper (Appendix A.3): Wang et al. (2008) multi-direct forcing
+// with Peskin's 4-point delta, then the forcing step (A.9), and the force (A.20) and power
+// (A.21) it implies.
+//
+// Parallel scheme (DESIGN.md section 4): each rank evaluates the delta sums only over the
+// nodes it owns; the per-point partial sums of interpolated velocity are added up over all
+// ranks with one MPI_Allreduce of 3N doubles per iteration. Spreading then needs no ghost
+// nodes: every rank adds to its own nodes the share of every point's force.
+//
+// Units: the level's lattice units with node spacing 1 (the fine level), positions measured
+// from the level's global node (0, 0, 0). Sh/dt = 1/dx = 1, so eq. (A.13) is g = U - u* and
+// eq. (A.15) is u = u* + g.
+#pragma once
+
+#include <mpi.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "winglbm/grid/field.hpp"
+#include "winglbm/ib/lagrangian_points.hpp"
+#include "winglbm/parallel/decomposition.hpp"
+
+namespace winglbm::ib {
+
+struct ForcingResult {
+  Eigen::Vector3d force{0, 0, 0};  // F_aero = -sum_x g(x) dx^3, eq. (A.20)
+  double power = 0;                // P = sum_k g(X_k) . u(X_k) dV, eq. (A.21)
+  double rms_slip = 0;             // sqrt(mean_k |U_k - u(X_k)|^2) after the forcing
+  double max_slip = 0;
+};
+
+template <class T>
+class MultiDirectForcing {
+ public:
+  // `iterations`: the corrections of eqs. (A.14)-(A.17) after the initial force (A.13); the
+  // paper uses 5. Zero gives plain direct forcing.
+  MultiDirectForcing(const Decomposition& decomposition, int iterations);
+
+  // `f`: this rank's populations after streaming and walls (eq. (A.8)): u* = sum c_i f_i.
+  // Adds the forcing term of eq. (A.9) to them and returns force and power. `points.X` in
+  // the level's node coordinates. Collective over the decomposition's communicator.
+  ForcingResult apply(Field<T>& f, const LagrangianPoints& points);
+
+  // True when every point's 4 x 4 x 4 support lies inside the level's nodes [0, n) on every
+  // axis (margin: nodes that must stay clear of the level's edges, e.g. 1 for an interface).
+  static bool supports_inside(const LagrangianPoints& points, const Index3& nodes, int margin);
+
+ private:
+  // For the nodes of this rank that some support touches: their local index and u*; per
+  // point, the (slot, weight) pairs of its owned support nodes.
+  void build_stencils(const Field<T>& f, const LagrangianPoints& points);
+  void interpolate(const std::vector<double>& node_u, std::vector<double>& point_u) const;
+
+  const Decomposition& dec_;
+  int iterations_;
+  std::vector<std::int64_t> node_index_;  // local linear index of each touched owned node
+  std::vector<double> node_u_star_;       // 3 per touched node
+  std::vector<std::int32_t> stencil_slot_;
+  std::vector<double> stencil_weight_;
+  std::vector<std::int32_t> stencil_begin_;  // per point, into stencil_slot_/weight_
+};
+
+}  // namespace winglbm::ib

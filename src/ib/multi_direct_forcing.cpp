@@ -1,0 +1,181 @@
+#include "winglbm/ib/multi_direct_forcing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "winglbm/ib/peskin_delta.hpp"
+#include "winglbm/lattice/d3q15.hpp"
+
+namespace winglbm::ib {
+
+template <class T>
+MultiDirectForcing<T>::MultiDirectForcing(const Decomposition& decomposition, int iterations)
+    : dec_(decomposition), iterations_(iterations) {}
+
+template <class T>
+bool MultiDirectForcing<T>::supports_inside(const LagrangianPoints& points, const Index3& nodes,
+                                            int margin) {
+  for (Eigen::Index k = 0; k < points.size(); ++k) {
+    const DeltaSupport s = peskin_support(points.X.col(k));
+    for (int a = 0; a < 3; ++a)
+      if (s.first[a] < margin || s.first[a] + 3 > nodes[a] - 1 - margin) return false;
+  }
+  return true;
+}
+
+template <class T>
+void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const LagrangianPoints& points) {
+  const Box& box = dec_.box;
+  const Eigen::Index n = points.size();
+  // First pass: every (point, owned node, weight) triple, keyed by the node's local index.
+  struct Entry {
+    std::int64_t index;
+    std::int32_t point;
+    double weight;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(std::size_t(n) * 64);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const DeltaSupport s = peskin_support(points.X.col(k));
+    for (int c = 0; c < 4; ++c) {
+      const int z = s.first[2] + c;
+      if (z < box.lo[2] || z >= box.hi[2]) continue;
+      for (int b = 0; b < 4; ++b) {
+        const int y = s.first[1] + b;
+        if (y < box.lo[1] || y >= box.hi[1]) continue;
+        for (int a = 0; a < 4; ++a) {
+          const int x = s.first[0] + a;
+          if (x < box.lo[0] || x >= box.hi[0]) continue;
+          const double w = s.weight(a, b, c);
+          if (w == 0.0) continue;
+          entries.push_back(
+              {f.index(x - box.lo[0], y - box.lo[1], z - box.lo[2]), std::int32_t(k), w});
+        }
+      }
+    }
+  }
+  // Unique touched nodes, and u* there (eq. (A.6) on the streamed populations).
+  node_index_.clear();
+  for (const Entry& e : entries) node_index_.push_back(e.index);
+  std::sort(node_index_.begin(), node_index_.end());
+  node_index_.erase(std::unique(node_index_.begin(), node_index_.end()), node_index_.end());
+  node_u_star_.assign(3 * node_index_.size(), 0.0);
+  const std::int64_t stride = f.stride();
+  const T* base = f.component(0);
+  for (std::size_t m = 0; m < node_index_.size(); ++m) {
+    T fi[d3q15::Q];
+    for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[i * stride + node_index_[m]];
+    const d3q15::Moments mo = d3q15::moments(fi);
+    node_u_star_[3 * m] = mo.ux;
+    node_u_star_[3 * m + 1] = mo.uy;
+    node_u_star_[3 * m + 2] = mo.uz;
+  }
+  // Per point, its stencil as (slot, weight), in point order.
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.point < b.point; });
+  stencil_slot_.resize(entries.size());
+  stencil_weight_.resize(entries.size());
+  stencil_begin_.assign(std::size_t(n) + 1, 0);
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    stencil_slot_[e] =
+        std::int32_t(std::lower_bound(node_index_.begin(), node_index_.end(), entries[e].index) -
+                     node_index_.begin());
+    stencil_weight_[e] = entries[e].weight;
+    ++stencil_begin_[std::size_t(entries[e].point) + 1];
+  }
+  for (Eigen::Index k = 0; k < n; ++k) stencil_begin_[k + 1] += stencil_begin_[k];
+}
+
+template <class T>
+void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
+                                        std::vector<double>& point_u) const {
+  // eqs. (A.10), (A.16): the partial sums over this rank's nodes, then the sum over ranks.
+  const std::size_t n = stencil_begin_.size() - 1;
+  std::vector<double> partial(3 * n, 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
+      const double w = stencil_weight_[e];
+      const double* u = &node_u[3 * std::size_t(stencil_slot_[e])];
+      partial[3 * k] += w * u[0];
+      partial[3 * k + 1] += w * u[1];
+      partial[3 * k + 2] += w * u[2];
+    }
+  point_u.resize(3 * n);
+  MPI_Allreduce(partial.data(), point_u.data(), int(3 * n), MPI_DOUBLE, MPI_SUM, dec_.comm);
+}
+
+template <class T>
+ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const LagrangianPoints& points) {
+  const Eigen::Index n = points.size();
+  build_stencils(f, points);
+  const std::size_t nodes = node_index_.size();
+
+  // Step 0, eq. (A.13): g_0(X_k) = U_k - u*(X_k).
+  std::vector<double> u_at_points;
+  interpolate(node_u_star_, u_at_points);
+  std::vector<double> g_points(3 * std::size_t(n));
+  for (Eigen::Index k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) g_points[3 * k + a] = points.U(a, k) - u_at_points[3 * k + a];
+
+  std::vector<double> g_nodes(3 * nodes), u_nodes(3 * nodes);
+  auto spread = [&] {  // eq. (A.14): g(x) = sum_k g(X_k) W(x - X_k) dV
+    std::fill(g_nodes.begin(), g_nodes.end(), 0.0);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double dv = points.dV(k);
+      for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
+        const double wd = stencil_weight_[e] * dv;
+        double* g = &g_nodes[3 * std::size_t(stencil_slot_[e])];
+        g[0] += wd * g_points[3 * k];
+        g[1] += wd * g_points[3 * k + 1];
+        g[2] += wd * g_points[3 * k + 2];
+      }
+    }
+    // eq. (A.15): u_l(x) = u*(x) + g_l(x)
+    for (std::size_t m = 0; m < 3 * nodes; ++m) u_nodes[m] = node_u_star_[m] + g_nodes[m];
+  };
+  for (int l = 0; l < iterations_; ++l) {
+    spread();
+    interpolate(u_nodes, u_at_points);    // eq. (A.16)
+    for (Eigen::Index k = 0; k < n; ++k)  // eq. (A.17)
+      for (int a = 0; a < 3; ++a) g_points[3 * k + a] += points.U(a, k) - u_at_points[3 * k + a];
+  }
+  spread();  // the final g(x), and u(x) after forcing
+
+  // The forcing step, eq. (A.9), on this rank's touched nodes.
+  ForcingResult r;
+  Eigen::Vector3d local_g(0, 0, 0);
+  const std::int64_t stride = f.stride();
+  T* base = f.component(0);
+  for (std::size_t m = 0; m < nodes; ++m) {
+    T fi[d3q15::Q];
+    T* p = base + node_index_[m];
+    for (int i = 0; i < d3q15::Q; ++i) fi[i] = p[i * stride];
+    d3q15::add_force(fi, g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
+    for (int i = 0; i < d3q15::Q; ++i) p[i * stride] = fi[i];
+    local_g += Eigen::Vector3d(g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
+  }
+  Eigen::Vector3d total_g;
+  MPI_Allreduce(local_g.data(), total_g.data(), 3, MPI_DOUBLE, MPI_SUM, dec_.comm);
+  r.force = -total_g;  // eq. (A.20)
+
+  // Power (A.21) and the remaining slip, from the fluid velocity after forcing.
+  interpolate(u_nodes, u_at_points);
+  double slip2 = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    double s2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      r.power += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
+      const double d = points.U(a, k) - u_at_points[3 * k + a];
+      s2 += d * d;
+    }
+    slip2 += s2;
+    r.max_slip = std::max(r.max_slip, std::sqrt(s2));
+  }
+  r.rms_slip = n > 0 ? std::sqrt(slip2 / double(n)) : 0.0;
+  return r;
+}
+
+template class MultiDirectForcing<double>;
+template class MultiDirectForcing<float>;
+
+}  // namespace winglbm::ib
