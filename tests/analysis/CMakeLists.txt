@@ -1,2 +1,3 @@
 winglbm_test(test_analysis_qcriterion SOURCES test_qcriterion.cpp PROCESSES 1 2 4
              LABELS unit mpi)
+winglbm_test(test_analysis_coefficients SOURCES test_coefficients.cpp PROCESSES 1 LABELS unit)
