@@ -1,0 +1,57 @@
+// checkpoints/checkpoint_<step>.h5 (DESIGN.md section 5): every population of every level as
+// global arrays (so a run restarts on any number of ranks), the step, the body state, the
+// fine-block origin, the per-period means so far and the full resolved configuration.
+//
+// Crash safety: the file is written as checkpoint_<step>.h5.tmp, closed (which flushes it),
+// fsync'ed, and only then renamed; a directory listing ignores *.tmp, so a kill at any moment
+// leaves the newest complete checkpoint usable.
+#pragma once
+
+#include <mpi.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "winglbm/analysis/coefficients.hpp"
+#include "winglbm/lbm/level.hpp"
+
+namespace winglbm {
+
+struct CheckpointState {
+  long long step = 0;
+  std::string config_toml;  // to_toml of the resolved configuration
+  std::array<double, 3> body_centre{0, 0, 0}, body_velocity{0, 0, 0};
+  std::array<int, 3> block_origin{0, 0, 0};
+  std::vector<PeriodMean> periods;
+};
+
+template <class T>
+struct CheckpointLevel {
+  std::string name;
+  Level<T>* level;
+};
+
+// Writes dir/checkpoints/checkpoint_<step>.h5 (collective) and removes all but the newest
+// `keep` complete checkpoints. Returns the path. Test hook: with the environment variable
+// WINGLBM_TEST_ABORT_CHECKPOINT set, the write stops after the populations (before the
+// rename), as a kill during the write would.
+template <class T>
+std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
+                             const std::vector<CheckpointLevel<T>>& levels,
+                             const CheckpointState& state, int keep);
+
+// The metadata of a checkpoint, without the populations (before anything is allocated).
+// Throws std::runtime_error for a missing or unreadable file.
+CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm);
+
+// Fills the levels' populations from the checkpoint (any rank count). Collective.
+template <class T>
+void read_checkpoint_levels(const std::string& path, MPI_Comm comm,
+                            const std::vector<CheckpointLevel<T>>& levels);
+
+// The newest complete checkpoint in dir/checkpoints, if any.
+std::optional<std::string> latest_checkpoint(const std::string& dir);
+
+}  // namespace winglbm

@@ -1,0 +1,132 @@
+#include "winglbm/io/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <stdexcept>
+
+#include "winglbm/io/hdf5.hpp"
+#include "winglbm/io/level_io.hpp"
+
+namespace winglbm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The complete checkpoints of a directory, oldest first.
+std::vector<std::pair<long long, fs::path>> complete_checkpoints(const fs::path& dir) {
+  std::vector<std::pair<long long, fs::path>> found;
+  if (!fs::is_directory(dir)) return found;
+  const std::regex name("checkpoint_([0-9]+)\\.h5");
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string file = entry.path().filename().string();
+    if (std::regex_match(file, m, name)) found.emplace_back(std::stoll(m[1]), entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+void fsync_path(const fs::path& p) {
+  const int fd = ::open(p.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+template <class T>
+std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
+                             const std::vector<CheckpointLevel<T>>& levels,
+                             const CheckpointState& s, int keep) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fs::path folder = fs::path(dir) / "checkpoints";
+  if (rank == 0) fs::create_directories(folder);
+  MPI_Barrier(comm);
+  const fs::path final_path = folder / ("checkpoint_" + std::to_string(s.step) + ".h5");
+  const fs::path temp_path = final_path.string() + ".tmp";
+  {
+    h5::Handle file = h5::create_parallel(temp_path.string(), comm);
+    h5::write_attribute(file, "step", double(s.step));
+    h5::write_attribute(file, "config", s.config_toml);
+    h5::write_attribute(file, "body_centre",
+                        std::vector<double>(s.body_centre.begin(), s.body_centre.end()));
+    h5::write_attribute(file, "body_velocity",
+                        std::vector<double>(s.body_velocity.begin(), s.body_velocity.end()));
+    h5::write_attribute(file, "block_origin",
+                        std::vector<double>{double(s.block_origin[0]), double(s.block_origin[1]),
+                                            double(s.block_origin[2])});
+    std::vector<double> periods;  // k, CL, CT, CP, samples per closed period
+    for (const PeriodMean& p : s.periods)
+      periods.insert(periods.end(), {double(p.period), p.CL, p.CT, p.CP, double(p.samples)});
+    if (periods.empty()) periods.push_back(-1);  // HDF5 attributes cannot be empty
+    h5::write_attribute(file, "periods", periods);
+    for (const CheckpointLevel<T>& l : levels) write_level_populations(file, l.name, *l.level);
+  }
+  if (std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT"))
+    throw std::runtime_error("checkpoint write aborted by WINGLBM_TEST_ABORT_CHECKPOINT");
+  MPI_Barrier(comm);
+  if (rank == 0) {
+    fsync_path(temp_path);
+    fs::rename(temp_path, final_path);
+    fsync_path(folder);
+    const auto all = complete_checkpoints(folder);
+    for (std::size_t k = 0; k + std::size_t(std::max(keep, 1)) < all.size(); ++k)
+      fs::remove(all[k].second);
+  }
+  MPI_Barrier(comm);
+  return final_path.string();
+}
+
+CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
+  h5::Handle file = h5::open_parallel(path, comm);
+  CheckpointState s;
+  s.step = static_cast<long long>(h5::read_attribute_double(file, "step"));
+  s.config_toml = h5::read_attribute_string(file, "config");
+  const auto c = h5::read_attribute_doubles(file, "body_centre");
+  const auto v = h5::read_attribute_doubles(file, "body_velocity");
+  const auto o = h5::read_attribute_doubles(file, "block_origin");
+  for (int a = 0; a < 3; ++a) {
+    s.body_centre[a] = c.at(a);
+    s.body_velocity[a] = v.at(a);
+    s.block_origin[a] = int(o.at(a));
+  }
+  const auto p = h5::read_attribute_doubles(file, "periods");
+  for (std::size_t k = 0; k + 5 <= p.size(); k += 5)
+    s.periods.push_back({int(p[k]), p[k + 1], p[k + 2], p[k + 3], int(p[k + 4])});
+  return s;
+}
+
+template <class T>
+void read_checkpoint_levels(const std::string& path, MPI_Comm comm,
+                            const std::vector<CheckpointLevel<T>>& levels) {
+  h5::Handle file = h5::open_parallel(path, comm);
+  for (const CheckpointLevel<T>& l : levels) read_level_populations(file, l.name, *l.level);
+}
+
+std::optional<std::string> latest_checkpoint(const std::string& dir) {
+  const auto all = complete_checkpoints(fs::path(dir) / "checkpoints");
+  if (all.empty()) return std::nullopt;
+  return all.back().second.string();
+}
+
+template std::string write_checkpoint(const std::string&, MPI_Comm,
+                                      const std::vector<CheckpointLevel<double>>&,
+                                      const CheckpointState&, int);
+template std::string write_checkpoint(const std::string&, MPI_Comm,
+                                      const std::vector<CheckpointLevel<float>>&,
+                                      const CheckpointState&, int);
+template void read_checkpoint_levels(const std::string&, MPI_Comm,
+                                     const std::vector<CheckpointLevel<double>>&);
+template void read_checkpoint_levels(const std::string&, MPI_Comm,
+                                     const std::vector<CheckpointLevel<float>>&);
+
+}  // namespace winglbm
