@@ -1,6 +1,7 @@
 #include "winglbm/io/time_series.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace winglbm {
 
@@ -41,7 +42,48 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const std::vector<st
   H5Sclose(scalar);
 }
 
+TimeSeriesWriter TimeSeriesWriter::reopen(const std::string& path,
+                                          const std::vector<std::string>& columns,
+                                          double last_step) {
+  TimeSeriesWriter w;
+  w.buffer_.resize(columns.size());
+  H5E_BEGIN_TRY { w.file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); }
+  H5E_END_TRY;
+  checked(w.file_, "cannot reopen " + path + " to append to it");
+  for (const std::string& name : columns) {
+    hid_t d = -1;
+    H5E_BEGIN_TRY { d = H5Dopen2(w.file_, name.c_str(), H5P_DEFAULT); }
+    H5E_END_TRY;
+    w.datasets_.push_back(checked(d, path + " has no column " + name));
+  }
+  // Rows with step <= last_step stay; steps increase down the file.
+  const hid_t step_set = w.datasets_[0];
+  const hid_t space = H5Dget_space(step_set);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space, &n, nullptr);
+  H5Sclose(space);
+  std::vector<double> steps(n);
+  if (n > 0)
+    check(H5Dread(step_set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data()),
+          "reading the step column of " + path);
+  hsize_t keep = 0;
+  while (keep < n && steps[keep] <= last_step) ++keep;
+  for (hid_t d : w.datasets_) check(H5Dset_extent(d, &keep), "truncating " + path);
+  w.written_ = keep;
+  return w;
+}
+
+TimeSeriesWriter::TimeSeriesWriter(TimeSeriesWriter&& o) noexcept
+    : file_(o.file_),
+      datasets_(std::move(o.datasets_)),
+      buffer_(std::move(o.buffer_)),
+      written_(o.written_) {
+  o.file_ = -1;
+  o.datasets_.clear();
+}
+
 TimeSeriesWriter::~TimeSeriesWriter() {
+  if (file_ < 0) return;
   try {
     flush();
   } catch (...) {

@@ -16,6 +16,12 @@ class TimeSeriesWriter {
   // Creates (truncates) `path` with one dataset per column and the given scalar attributes.
   TimeSeriesWriter(const std::string& path, const std::vector<std::string>& columns,
                    const std::map<std::string, double>& attributes);
+  // Reopens an existing file for a restart: keeps the rows whose `step` column is at most
+  // `last_step` (rows a crashed run wrote after its checkpoint are dropped) and appends after
+  // them, so the series has neither gaps nor duplicates. Throws when the columns differ.
+  static TimeSeriesWriter reopen(const std::string& path, const std::vector<std::string>& columns,
+                                 double last_step);
+  TimeSeriesWriter(TimeSeriesWriter&& other) noexcept;
   TimeSeriesWriter(const TimeSeriesWriter&) = delete;
   TimeSeriesWriter& operator=(const TimeSeriesWriter&) = delete;
   ~TimeSeriesWriter();
@@ -25,6 +31,7 @@ class TimeSeriesWriter {
   std::size_t rows() const { return written_ + buffered_rows(); }
 
  private:
+  TimeSeriesWriter() = default;
   std::size_t buffered_rows() const { return buffer_.empty() ? 0 : buffer_[0].size(); }
   hid_t file_ = -1;
   std::vector<hid_t> datasets_;
