@@ -1,7 +1,9 @@
 #include "winglbm/app/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace winglbm {
 
@@ -19,6 +21,116 @@ std::size_t field_bytes(const Index3& n, std::size_t real_size) {
   return row * (n[1] + 2) * (n[2] + 2) * d3q15::Q * real_size;
 }
 
+// The box of the rank at Cartesian coordinates c (as Decomposition::box_of).
+Box box_of(const LevelSpec& s, const Index3& c) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = split_lo(s.nodes[a], s.rank_grid[a], c[a]);
+    b.hi[a] = split_lo(s.nodes[a], s.rank_grid[a], c[a] + 1);
+  }
+  return b;
+}
+
+// MPI_Cart_create without reordering numbers ranks row-major (last coordinate fastest).
+Index3 cart_coords(const Index3& dims, int rank) {
+  return {rank / (dims[1] * dims[2]), (rank / dims[2]) % dims[1], rank % dims[2]};
+}
+
+// Along one axis, how many of [lo, hi) satisfy `keep`.
+template <class Keep>
+std::int64_t count_axis(int lo, int hi, Keep keep) {
+  std::int64_t n = 0;
+  for (int i = lo; i < hi; ++i) n += keep(i);
+  return n;
+}
+
+// Fine interface nodes and restricted coarse nodes in the given boxes (interface memory).
+std::int64_t interface_nodes_in(const BlockGeometry& g, const Box& fine) {
+  const Index3 n = g.fine_nodes();
+  std::int64_t inner = 1;
+  for (int a = 0; a < 3; ++a)
+    inner *= count_axis(fine.lo[a], fine.hi[a], [&](int q) {
+      return !(g.faces[a][0] == FaceKind::interface && q == 0) &&
+             !(g.faces[a][1] == FaceKind::interface && q == n[a] - 1);
+    });
+  return fine.cells() - inner;
+}
+
+std::int64_t restricted_nodes_in(const BlockGeometry& g, const Box& coarse) {
+  const Index3 n = g.fine_nodes();
+  std::int64_t r = 1;
+  for (int a = 0; a < 3; ++a)
+    r *= count_axis(coarse.lo[a], coarse.hi[a], [&](int c) {
+      const int q = g.fine_index(a, 2 * c);
+      return q >= 0 && !(g.faces[a][0] == FaceKind::interface && q == 0) &&
+             !(g.faces[a][1] == FaceKind::interface && q == n[a] - 1);
+    });
+  return r;
+}
+
+const char* face_name(FaceKind k) {
+  return k == FaceKind::periodic ? "periodic" : k == FaceKind::wall ? "wall" : "interface";
+}
+
+TwoLevelSpec plan_two_level(const Config& config, const Derived& derived, long long w_cells,
+                            int ranks) {
+  const int L = config.grid.L_cells;
+  if (w_cells % 2)
+    throw ConfigError("grid.domain_L = " + num(config.grid.domain_L) + ": with a fine block " +
+                      "(grid.fine_L > 0) the domain, domain_L * L_cells = " +
+                      std::to_string(w_cells) + " fine cells, must be even (whole coarse cells)" +
+                      "; change grid.domain_L or grid.L_cells");
+  const double d = config.grid.fine_L * L;
+  const long long d_cells = std::llround(d);
+  if (std::abs(d - double(d_cells)) > 1e-9 || d_cells % 2)
+    throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) + ": the fine block side " +
+                      "fine_L * L_cells = " + num(d) + " must be an even whole number of fine " +
+                      "cells, so that its faces lie on coarse nodes; change grid.fine_L or " +
+                      "grid.L_cells");
+  if (d_cells < 8)
+    throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) + ": the fine block would be " +
+                      std::to_string(d_cells) + " fine cells wide; at least 8 (4 coarse cells)");
+  std::array<bool, 3> periodic;
+  for (int a = 0; a < 3; ++a) periodic[a] = config.boundary.kind[a] == BoundaryKind::periodic;
+  const Index3 domain{int(w_cells), int(w_cells), int(w_cells)};
+  const Index3 extent{int(d_cells), int(d_cells), int(d_cells)};
+  // The body centre (W/2, H, W/2), DESIGN.md section 2; the block origin rounded to even.
+  const std::array<double, 3> centre{w_cells / 2.0, config.grid.height_L * L, w_cells / 2.0};
+  BlockGeometry block;
+  try {
+    block = place_block(domain, periodic, centred_origin(centre, extent), extent);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) +
+                      ", grid.height_L = " + num(config.grid.height_L) + ": " + e.what());
+  }
+  bool any_interface = false;
+  for (const auto& f : block.faces)
+    any_interface = any_interface || f[0] == FaceKind::interface || f[1] == FaceKind::interface;
+  if (!any_interface)
+    throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) + ": the fine block covers " +
+                      "the whole domain; use grid.fine_L = 0 for one uniform fine level");
+  const Index3 requested{config.parallel.ranks[0], config.parallel.ranks[1],
+                         config.parallel.ranks[2]};
+  return make_two_level_spec(block, derived.tau_fine, config.flow.body_force, ranks, requested);
+}
+
+LevelPlan summarise(const std::string& name, const LevelSpec& spec, int spacing,
+                    const Index3& origin, int ranks) {
+  LevelPlan p;
+  p.name = name;
+  p.spec = spec;
+  p.spacing = spacing;
+  p.origin = origin;
+  p.cells = std::int64_t(spec.nodes[0]) * spec.nodes[1] * spec.nodes[2];
+  p.min_cells_per_rank = p.cells;
+  for (int r = 0; r < ranks; ++r) {
+    const std::int64_t c = box_of(spec, cart_coords(spec.rank_grid, r)).cells();
+    p.min_cells_per_rank = std::min(p.min_cells_per_rank, c);
+    p.max_cells_per_rank = std::max(p.max_cells_per_rank, c);
+  }
+  return p;
+}
+
 }  // namespace
 
 RunPlan plan_run(const Config& config, int ranks) {
@@ -30,10 +142,6 @@ RunPlan plan_run(const Config& config, int ranks) {
     throw ConfigError(std::string("case.model = \"") + to_string(config.case_.model) +
                       "\": this version of winglbm runs only model \"none\" (a flow without "
                       "wings); the wing models are not available yet");
-  if (config.grid.fine_L > 0)
-    throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) +
-                      ": the fine block is not available yet in this version; set "
-                      "grid.fine_L = 0 for one uniform level at the fine spacing");
   const double w = config.grid.domain_L * config.grid.L_cells;
   const long long w_cells = std::llround(w);
   if (std::abs(w - double(w_cells)) > 1e-9)
@@ -42,23 +150,52 @@ RunPlan plan_run(const Config& config, int ranks) {
   if (w_cells < 2 || w_cells > 100000)
     throw ConfigError("grid.domain_L = " + num(config.grid.domain_L) + ": the domain would be " +
                       std::to_string(w_cells) + " cells wide; allowed 2 .. 100000");
-  LevelSpec& level = plan.level;
   for (int a = 0; a < 3; ++a) {
-    level.periodic[a] = config.boundary.kind[a] == BoundaryKind::periodic;
     // Walls lie on the outermost nodes, so a walled axis has one node more than cells.
-    level.nodes[a] = int(w_cells) + (level.periodic[a] ? 0 : 1);
+    plan.domain_nodes[a] =
+        int(w_cells) + (config.boundary.kind[a] == BoundaryKind::periodic ? 0 : 1);
   }
-  level.tau = plan.derived.tau_fine;
-  level.body_force = config.flow.body_force;
-  level.rank_grid = choose_rank_grid(ranks, level.nodes, config.parallel.ranks);
-  plan.cells = std::int64_t(level.nodes[0]) * level.nodes[1] * level.nodes[2];
-  Index3 largest{0, 0, 0};  // split_lo gives parts of floor or ceil(n / p) nodes
-  for (int a = 0; a < 3; ++a)
-    largest[a] = (level.nodes[a] + level.rank_grid[a] - 1) / level.rank_grid[a];
-  plan.max_cells_per_rank = std::int64_t(largest[0]) * largest[1] * largest[2];
   const std::size_t real =
       config.lattice.precision == Precision::double_ ? sizeof(double) : sizeof(float);
-  plan.bytes_per_rank = 2 * field_bytes(largest, real);
+
+  if (config.grid.fine_L > 0) {
+    const TwoLevelSpec& t =
+        *(plan.two_level = plan_two_level(config, plan.derived, w_cells, ranks));
+    plan.levels.push_back(summarise("coarse", t.coarse, 2, {0, 0, 0}, ranks));
+    plan.levels.push_back(summarise("fine", t.fine, 1, t.block.origin, ranks));
+    plan.updates_per_fine_step = (double(t.block.coarse_cells()) + 2.0 * t.block.fine_cells()) / 2;
+    // The most loaded rank: both levels' boxes of that rank (they cover different regions),
+    // two copies of the populations each, and the interface buffers: per fine interface node
+    // three time levels of 15 doubles, up to 16 stencil entries and as many received coarse
+    // nodes; per restricted coarse node one received fine node.
+    for (int r = 0; r < ranks; ++r) {
+      const Box bc = box_of(t.coarse, cart_coords(t.coarse.rank_grid, r));
+      const Box bf = box_of(t.fine, cart_coords(t.fine.rank_grid, r));
+      const Index3 nc{bc.size(0), bc.size(1), bc.size(2)}, nf{bf.size(0), bf.size(1), bf.size(2)};
+      const std::size_t interface =
+          std::size_t(interface_nodes_in(t.block, bf)) * (3 * 15 * 8 + 16 * 16 + 16 * 15 * real) +
+          std::size_t(restricted_nodes_in(t.block, bc)) * (15 * real + 8) * 2;
+      plan.bytes_per_rank = std::max(
+          plan.bytes_per_rank, 2 * field_bytes(nc, real) + 2 * field_bytes(nf, real) + interface);
+      plan.max_cells_per_rank = std::max(plan.max_cells_per_rank, bc.cells() + bf.cells());
+    }
+  } else {
+    LevelSpec& level = plan.level;
+    for (int a = 0; a < 3; ++a)
+      level.periodic[a] = config.boundary.kind[a] == BoundaryKind::periodic;
+    level.nodes = plan.domain_nodes;
+    level.tau = plan.derived.tau_fine;
+    level.body_force = config.flow.body_force;
+    level.rank_grid = choose_rank_grid(ranks, level.nodes, config.parallel.ranks);
+    plan.levels.push_back(summarise("fine", level, 1, {0, 0, 0}, ranks));
+    plan.updates_per_fine_step = double(plan.levels[0].cells);
+    Index3 largest{0, 0, 0};  // split_lo gives parts of floor or ceil(n / p) nodes
+    for (int a = 0; a < 3; ++a)
+      largest[a] = (level.nodes[a] + level.rank_grid[a] - 1) / level.rank_grid[a];
+    plan.max_cells_per_rank = std::int64_t(largest[0]) * largest[1] * largest[2];
+    plan.bytes_per_rank = 2 * field_bytes(largest, real);
+  }
+  for (const LevelPlan& l : plan.levels) plan.cells += l.cells;
   return plan;
 }
 
@@ -72,14 +209,31 @@ std::string describe(const RunPlan& p) {
     << ", nu = " << d.nu << ", Mach = U_ref*sqrt(3) = " << d.mach << "\n"
     << "relaxation  tau_fine = " << d.tau_fine << ", tau_coarse = " << d.tau_coarse << "\n"
     << "time        T = " << c.time.period_steps << " steps, " << c.time.periods
-    << " periods = " << d.total_steps << " steps\n"
-    << "level       " << p.level.nodes[0] << " x " << p.level.nodes[1] << " x " << p.level.nodes[2]
-    << " = " << p.cells << " nodes, spacing 1 (fine), boundaries x "
-    << (p.level.periodic[0] ? "periodic" : "wall") << ", y "
-    << (p.level.periodic[1] ? "periodic" : "wall") << ", z "
-    << (p.level.periodic[2] ? "periodic" : "wall") << "\n"
-    << "ranks       " << p.ranks << " as " << p.level.rank_grid[0] << " x " << p.level.rank_grid[1]
-    << " x " << p.level.rank_grid[2] << ", largest box " << p.max_cells_per_rank << " nodes\n"
+    << " periods = " << d.total_steps << " steps";
+  if (p.two_level) s << " (" << (d.total_steps + 1) / 2 << " coarse steps of 2 fine steps)";
+  s << "\n";
+  for (const LevelPlan& l : p.levels) {
+    const LevelSpec& v = l.spec;
+    s << "level       " << l.name << ": " << v.nodes[0] << " x " << v.nodes[1] << " x "
+      << v.nodes[2] << " = " << l.cells << " nodes, spacing " << l.spacing;
+    if (p.two_level && l.name == "fine")
+      s << ", origin (" << l.origin[0] << ", " << l.origin[1] << ", " << l.origin[2] << ")";
+    s << ", faces";
+    const char* axis = "xyz";
+    for (int a = 0; a < 3; ++a) {
+      const FaceKind lo = v.face(a, 0), hi = v.face(a, 1);
+      s << " " << axis[a] << " " << face_name(lo);
+      if (hi != lo) s << "/" << face_name(hi);
+    }
+    s << "\n            split " << v.rank_grid[0] << " x " << v.rank_grid[1] << " x "
+      << v.rank_grid[2] << " over " << p.ranks << " ranks, " << l.min_cells_per_rank << " .. "
+      << l.max_cells_per_rank << " nodes per rank\n";
+  }
+  if (p.two_level)
+    s << "updates     " << 2 * p.updates_per_fine_step
+      << " lattice updates per coarse step (coarse nodes + 2 x fine nodes)\n";
+  s << "ranks       " << p.ranks << ", most loaded rank " << p.max_cells_per_rank
+    << " nodes of all levels\n"
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
     << to_string(c.lattice.precision) << "\n";

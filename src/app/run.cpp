@@ -1,12 +1,13 @@
 // `winglbm run`: reads top to bottom like the run itself. 1. what the run is (the input,
 // resolved and checked on every rank before anything is allocated); 2. how it is resolved
-// (the level, its decomposition, the initial flow); 3. the time loop with its progress line;
+// (the levels, their decomposition, the initial flow); 3. the time loop with its progress line;
 // 4. what it writes (history.h5 as it goes, summary.json and config.toml).
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -25,8 +26,8 @@ extern "C" void request_stop(int) { stop_requested = 1; }
 // Taylor-Green vortex of wavelength equal to the box, amplitude U_ref (DESIGN: model "none").
 d3q15::Moments taylor_green(const RunPlan& plan, int x, int y, int z) {
   const double u0 = plan.derived.U_ref;
-  const double kx = 2 * M_PI / plan.level.nodes[0], ky = 2 * M_PI / plan.level.nodes[1],
-               kz = 2 * M_PI / plan.level.nodes[2];
+  const double kx = 2 * M_PI / plan.domain_nodes[0], ky = 2 * M_PI / plan.domain_nodes[1],
+               kz = 2 * M_PI / plan.domain_nodes[2];
   return {1.0 / 3 + u0 * u0 / 16 * (std::cos(2 * kx * x) + std::cos(2 * ky * y)) *
                         (std::cos(2 * kz * z) + 2),
           u0 * std::sin(kx * x) * std::cos(ky * y) * std::cos(kz * z),
@@ -65,7 +66,7 @@ void write_summary(const std::filesystem::path& dir, const RunPlan& plan, const 
   if (c.flow.initial == InitialFlow::taylor_green && r.steps_done > 0 && r.energy_end > 0) {
     // Low-Re reference: energy decays as exp(-2 nu |k|^2 t), |k|^2 = kx^2 + ky^2 + kz^2.
     double k2 = 0;
-    for (int a = 0; a < 3; ++a) k2 += std::pow(2 * M_PI / plan.level.nodes[a], 2);
+    for (int a = 0; a < 3; ++a) k2 += std::pow(2 * M_PI / plan.domain_nodes[a], 2);
     const double measured = std::log(r.energy_start / r.energy_end) / double(r.steps_done);
     out << ",\n  \"energy_decay_rate\": " << json_number(measured)
         << ",\n  \"energy_decay_rate_viscous\": " << json_number(2 * plan.derived.nu * k2);
@@ -75,19 +76,50 @@ void write_summary(const std::filesystem::path& dir, const RunPlan& plan, const 
   std::filesystem::rename(dir / "summary.json.tmp", dir / "summary.json");
 }
 
+// The grid the loop advances: one uniform level (grid.fine_L = 0) or the two-level grid.
+template <class T>
+struct Grid {
+  std::unique_ptr<Level<T>> single;
+  std::unique_ptr<TwoLevelGrid<T>> two;
+
+  Grid(MPI_Comm world, const RunPlan& plan) {
+    if (plan.two_level)
+      two = std::make_unique<TwoLevelGrid<T>>(world, *plan.two_level);
+    else
+      single = std::make_unique<Level<T>>(world, plan.level);
+  }
+  // Fine steps done: a coarse step (two fine steps), or one step of the single level.
+  int advance() {
+    if (two) return two->step(), 2;
+    return single->step(), 1;
+  }
+  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
+    two ? two->set_equilibrium(state) : single->set_equilibrium(state);
+  }
+  // Kinetic energy per unit volume (per fine cell), each point of the domain counted once.
+  double kinetic_energy_density() const {
+    if (two) {
+      const Index3& w = two->block().domain_cells;
+      return two->kinetic_energy() / (double(w[0]) * w[1] * w[2]);
+    }
+    const Index3& n = single->decomposition().global;
+    return single->kinetic_energy() / (double(n[0]) * n[1] * n[2]);
+  }
+};
+
 template <class T>
 RunResult run_level(const RunPlan& plan, const std::filesystem::path& dir, MPI_Comm world,
                     int rank) {
   const Config& c = plan.config;
   // 2. How it is resolved.
-  Level<T> level(world, plan.level);
+  Grid<T> grid(world, plan);
   if (c.flow.initial == InitialFlow::taylor_green)
-    level.set_equilibrium([&](int x, int y, int z) { return taylor_green(plan, x, y, z); });
+    grid.set_equilibrium([&](int x, int y, int z) { return taylor_green(plan, x, y, z); });
   else
-    level.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
+    grid.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
 
   // Kinetic energy per node, made dimensionless by U_ref^2.
-  const double energy_scale = 1.0 / (double(plan.cells) * plan.derived.U_ref * plan.derived.U_ref);
+  const double energy_scale = 1.0 / (plan.derived.U_ref * plan.derived.U_ref);
   std::unique_ptr<TimeSeriesWriter> history;
   if (rank == 0)
     history = std::make_unique<TimeSeriesWriter>(
@@ -100,21 +132,21 @@ RunResult run_level(const RunPlan& plan, const std::filesystem::path& dir, MPI_C
                                       {"tau_fine", plan.derived.tau_fine}});
 
   RunResult r;
-  r.energy_start = level.kinetic_energy() * energy_scale;
+  r.energy_start = grid.kinetic_energy_density() * energy_scale;
   double energy = r.energy_start;
   if (history) history->append({0.0, 0.0, energy});
 
   // 3. The time loop.
-  Progress progress(plan.derived.total_steps, c.time.period_steps, double(plan.cells),
+  Progress progress(plan.derived.total_steps, c.time.period_steps, plan.updates_per_fine_step,
                     c.output.progress_seconds, rank == 0);
   std::signal(SIGTERM, request_stop);
   std::signal(SIGUSR1, request_stop);
   std::int64_t step = 0;
   while (step < plan.derived.total_steps) {
-    level.step();
-    ++step;
-    if (step % c.output.forces_every_steps == 0) {
-      energy = level.kinetic_energy() * energy_scale;
+    const int done = grid.advance();
+    step += done;
+    if (step / c.output.forces_every_steps != (step - done) / c.output.forces_every_steps) {
+      energy = grid.kinetic_energy_density() * energy_scale;
       if (history) history->append({double(step), double(step) / c.time.period_steps, energy});
     }
     // Every rank must leave the loop at the same step: agree on a signal every 16 steps.
@@ -134,7 +166,7 @@ RunResult run_level(const RunPlan& plan, const std::filesystem::path& dir, MPI_C
     }
   }
   r.steps_done = step;
-  r.energy_end = level.kinetic_energy() * energy_scale;
+  r.energy_end = grid.kinetic_energy_density() * energy_scale;
   r.seconds = progress.elapsed_seconds();
   r.mlups = progress.mean_mlups(step);
   if (history) history->flush();

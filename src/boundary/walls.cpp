@@ -5,19 +5,19 @@
 namespace winglbm {
 
 template <class T>
-Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout) {
+Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout, const WallFaces& wall) {
   using namespace d3q15;
   const Index3 n = layout.interior();
+  // A source beyond an interface face counts as inside: that face is not the walls' concern.
   auto inside = [&](const Index3& g) {
     for (int a = 0; a < 3; ++a)
-      if (!dec.periodic[a] && (g[a] < 0 || g[a] >= dec.global[a])) return false;
+      if ((wall[a][0] && g[a] < 0) || (wall[a][1] && g[a] >= dec.global[a])) return false;
     return true;
   };
   fluid_box_ = Box{{0, 0, 0}, n};
   for (int a = 0; a < 3; ++a) {
-    if (dec.periodic[a]) continue;
-    if (dec.box.lo[a] == 0) fluid_box_.lo[a] = 1;
-    if (dec.box.hi[a] == dec.global[a]) fluid_box_.hi[a] = n[a] - 1;
+    if (wall[a][0] && dec.box.lo[a] == 0) fluid_box_.lo[a] = 1;
+    if (wall[a][1] && dec.box.hi[a] == dec.global[a]) fluid_box_.hi[a] = n[a] - 1;
   }
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const Index3 g{dec.box.lo[0] + x, dec.box.lo[1] + y, dec.box.lo[2] + z};

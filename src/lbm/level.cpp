@@ -15,7 +15,7 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
       f_(d3q15::Q, box_size(dec_)),
       f_next_(d3q15::Q, box_size(dec_)),
       halo_(dec_, f_),
-      walls_(dec_, f_),
+      walls_(dec_, f_, spec.wall_faces()),
       collision_(spec.tau) {}
 
 template <class T>

@@ -74,6 +74,13 @@ Decomposition::Decomposition(MPI_Comm parent, const Index3& global_nodes,
   MPI_Comm_size(comm, &size);
   MPI_Cart_coords(comm, rank, 3, coords.data());
   box = box_of(coords);
+  rank_of_coords_.resize(std::size_t(dims[0]) * dims[1] * dims[2]);
+  for (int cz = 0; cz < dims[2]; ++cz)
+    for (int cy = 0; cy < dims[1]; ++cy)
+      for (int cx = 0; cx < dims[0]; ++cx) {
+        int c[3] = {cx, cy, cz};
+        MPI_Cart_rank(comm, c, &rank_of_coords_[(std::size_t(cz) * dims[1] + cy) * dims[0] + cx]);
+      }
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
@@ -104,6 +111,12 @@ Box Decomposition::box_of(const Index3& c) const {
     b.hi[a] = split_lo(global[a], dims[a], c[a] + 1);
   }
   return b;
+}
+
+int Decomposition::owner_of(const Index3& node) const {
+  Index3 c;
+  for (int a = 0; a < 3; ++a) c[a] = split_part(global[a], dims[a], node[a]);
+  return rank_of_coords_[(std::size_t(c[2]) * dims[1] + c[1]) * dims[0] + c[0]];
 }
 
 }  // namespace winglbm

@@ -23,3 +23,14 @@ winglbm_cli_test(cli_error_model EXPECT_RC 2 EXPECT_REGEX "case\\.model"
 winglbm_cli_test(cli_run_default EXPECT_RC 0 EXPECT_REGEX "finished after 320 steps.*output in"
                  PROCESSES 2 LABELS unit mpi
                  ARGS run ${tg} --set time.periods=0.2 --out tg_short)
+
+# The two-level grid (grid.fine_L > 0): check reports both levels and their split; run runs it;
+# a block side that is odd in fine cells is refused, naming grid.fine_L.
+winglbm_cli_test(cli_check_two_level EXPECT_RC 0
+                 EXPECT_REGEX "coarse: 32 x 32 x 32.*fine: 33 x 33 x 33.*origin \\(16, 16, 16\\).*split 1 x 2 x 2 over 4 ranks.*MiB per rank.*: ok"
+                 LABELS unit ARGS check ${tg} --ranks 4 --set grid.fine_L=2)
+winglbm_cli_test(cli_error_fine_block_odd EXPECT_RC 2 EXPECT_REGEX "grid\\.fine_L = 1\\.0625.*even"
+                 LABELS unit ARGS check ${tg} --set grid.fine_L=1.0625)
+winglbm_cli_test(cli_run_two_level EXPECT_RC 0 EXPECT_REGEX "finished after 160 steps.*output in"
+                 PROCESSES 2 LABELS unit mpi
+                 ARGS run ${tg} --set grid.fine_L=2 --set time.periods=0.1 --out tg_two_level)

@@ -28,6 +28,9 @@ struct BenchOptions {
   std::string precision = "double";
   int warmup = 5;
   int repeats = 3;  // timed repeats; the best is reported
+  // > 0: time the two-level grid instead, a fine block of this fraction of the cube's side
+  // (the paper's D / W = 0.25) centred in it, and beside it one level of the same updates.
+  double fine_fraction = 0;
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);

@@ -4,23 +4,41 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "winglbm/grid/box.hpp"
 #include "winglbm/io/config.hpp"
 #include "winglbm/io/derived.hpp"
 #include "winglbm/lbm/level.hpp"
+#include "winglbm/refinement/two_level_grid.hpp"
 
 namespace winglbm {
+
+// One level as `check` reports it.
+struct LevelPlan {
+  std::string name;  // "fine" (uniform), "coarse", "fine"
+  LevelSpec spec;
+  int spacing = 1;         // in fine cells
+  Index3 origin{0, 0, 0};  // domain fine position of node 0
+  std::int64_t cells = 0;  // nodes of the level
+  std::int64_t min_cells_per_rank = 0, max_cells_per_rank = 0;
+};
 
 struct RunPlan {
   Config config;
   Derived derived;
-  LevelSpec level;  // the single uniform level (the two-level grid comes with issue #3)
+  LevelSpec level;                        // grid.fine_L = 0: the one uniform fine level
+  std::optional<TwoLevelSpec> two_level;  // grid.fine_L > 0: coarse level and fine block
+  Index3 domain_nodes{0, 0, 0};  // nodes of the domain at the fine spacing (W; W + 1 walled)
+  std::vector<LevelPlan> levels;
   int ranks = 1;
-  std::int64_t cells = 0;               // nodes of the level
-  std::int64_t max_cells_per_rank = 0;  // the largest box
-  std::size_t bytes_per_rank = 0;       // populations (two copies) of the largest box
+  std::int64_t cells = 0;               // nodes of all levels
+  double updates_per_fine_step = 0;     // lattice updates per fine step, all levels
+  std::int64_t max_cells_per_rank = 0;  // nodes of all levels on the most loaded rank
+  std::size_t bytes_per_rank = 0;       // populations (two copies per level) and interface
+                                        // buffers on the most loaded rank
 };
 
 // Throws ConfigError for any input the solver cannot run.

@@ -8,8 +8,11 @@
 // the ghost layer), which keeps the node's mass. Bounce-back leaves a slip velocity u*,
 // eq. (A.6), on the wall node; the body force g = -u* (Sh/dt = 1 with dx = 1) added by
 // eq. (A.9) cancels it, which the paper reports keeps the run stable for tau < 0.53.
+// Only the faces marked as walls are treated: a fine block's interface face (whose outermost
+// nodes the grid interface rebuilds entirely) is left alone.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -18,10 +21,23 @@
 
 namespace winglbm {
 
+// [axis][0 low, 1 high]: true where the level's face is a no-slip wall.
+using WallFaces = std::array<std::array<bool, 2>, 3>;
+
+// Every face of every non-periodic axis a wall: a level without a fine-block interface.
+inline WallFaces walls_on_non_periodic_faces(const Decomposition& d) {
+  WallFaces w{};
+  for (int a = 0; a < 3; ++a) w[a] = {!d.periodic[a], !d.periodic[a]};
+  return w;
+}
+
 template <class T>
 class Walls {
  public:
-  Walls(const Decomposition& decomposition, const Field<T>& layout);
+  Walls(const Decomposition& decomposition, const Field<T>& layout)
+      : Walls(decomposition, layout, walls_on_non_periodic_faces(decomposition)) {}
+  // `wall_faces` may mark only faces of non-periodic axes.
+  Walls(const Decomposition& decomposition, const Field<T>& layout, const WallFaces& wall_faces);
   // Bounce-back and slip-cancelling force on every wall node this rank owns.
   void apply(Field<T>& f) const;
   std::size_t owned_wall_nodes() const { return nodes_.size(); }

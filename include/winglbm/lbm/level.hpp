@@ -16,12 +16,30 @@
 
 namespace winglbm {
 
+// What lies beyond one face of a level: the level itself again (periodic), a no-slip wall on
+// the outermost nodes (Appendix A.4), or a coarser level whose solution fills the outermost
+// nodes (the fine block's interface, refinement/coarse_to_fine.hpp).
+enum class FaceKind { periodic, wall, interface };
+
 struct LevelSpec {
   Index3 nodes{0, 0, 0};  // global node counts
   std::array<bool, 3> periodic{true, true, true};
+  // [axis][0 low, 1 high]: a face of a non-periodic axis is a wall unless marked here.
+  std::array<std::array<bool, 2>, 3> interface_face{};
   double tau = 0.6;                           // relaxation time on this level's lattice
   Index3 rank_grid{1, 1, 1};                  // from choose_rank_grid
   std::array<double, 3> body_force{0, 0, 0};  // uniform g on the non-wall nodes
+
+  FaceKind face(int axis, int side) const {
+    if (periodic[axis]) return FaceKind::periodic;
+    return interface_face[axis][side] ? FaceKind::interface : FaceKind::wall;
+  }
+  WallFaces wall_faces() const {
+    WallFaces w{};
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < 2; ++s) w[a][s] = face(a, s) == FaceKind::wall;
+    return w;
+  }
 };
 
 // The state held between steps is the post-streaming, post-forcing f(x, t) of eq. (A.9),

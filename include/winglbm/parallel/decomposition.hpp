@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "winglbm/grid/box.hpp"
 
@@ -25,6 +26,14 @@ Index3 choose_rank_grid(int nranks, const Index3& global, const Index3& requeste
 
 // Nodes [lo, hi) of part `k` of `p` equal parts of `n` nodes (sizes differ by at most one).
 inline int split_lo(int n, int p, int k) { return int(std::int64_t(n) * k / p); }
+
+// The part of `p` equal parts of `n` nodes that holds node `g` (the inverse of split_lo).
+inline int split_part(int n, int p, int g) {
+  int k = int(std::int64_t(g) * p / n);
+  while (k + 1 < p && split_lo(n, p, k + 1) <= g) ++k;
+  while (k > 0 && split_lo(n, p, k) > g) --k;
+  return k;
+}
 
 struct Decomposition {
   MPI_Comm comm = MPI_COMM_NULL;  // Cartesian communicator (owned)
@@ -48,6 +57,13 @@ struct Decomposition {
 
   // The box owned by the rank at Cartesian coordinates `c`.
   Box box_of(const Index3& c) const;
+  // The rank that owns global node `node`. The Cartesian communicator is made without
+  // reordering, so this is also the node owner's rank in the parent communicator: the
+  // grid interface (refinement/) uses it to address ranks of another level.
+  int owner_of(const Index3& node) const;
+
+ private:
+  std::vector<int> rank_of_coords_;  // x-fastest table of MPI_Cart_rank
 };
 
 }  // namespace winglbm

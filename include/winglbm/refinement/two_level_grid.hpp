@@ -1,0 +1,95 @@
+// The multi-block grid of the paper (section 4; Inamuro 2012): a coarse level of spacing 2 on
+// the whole domain and a fine level of spacing 1 on the block around the body, both split
+// over all ranks (each level has its own Cartesian communicator and rank grid, for load
+// balance), coupled by the interface of coarse_to_fine.hpp and fine_to_coarse.hpp.
+//
+// Units: fine lattice units everywhere (dx = dt = 1 on the fine level); the coarse level has
+// dx = dt = 2, and with c = 1 on both, p and u are the same numbers on both levels.
+// The common viscosity gives tau_c = 1/2 + (tau_f - 1/2)/2 (eq. A.7 with dx = 2), and a body
+// force g (acceleration per fine step) is 2 g per coarse step.
+#pragma once
+
+#include <mpi.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+
+#include "winglbm/lbm/level.hpp"
+#include "winglbm/refinement/block_geometry.hpp"
+#include "winglbm/refinement/coarse_to_fine.hpp"
+#include "winglbm/refinement/fine_to_coarse.hpp"
+
+namespace winglbm {
+
+struct TwoLevelSpec {
+  BlockGeometry block;
+  double tau_fine = 0.6, tau_coarse = 0.55;
+  // Linear: quadratic feeds the fine level the period-2 oscillations that BGK barely damps
+  // near tau = 1/2, and is unstable at tau_f <= 0.52 (coarse_to_fine.hpp).
+  TimeInterpolation time_interpolation = TimeInterpolation::linear;
+  RestrictionFilter restriction_filter = RestrictionFilter::full_weighting;
+  LevelSpec coarse, fine;  // resolved shapes, taus, rank grids and body forces
+};
+
+// Resolves both levels for `ranks` ranks. `body_force` is in fine lattice units; `requested`
+// is parallel.ranks (0 = automatic), applied to each level's own shape. Throws ConfigError
+// (from choose_rank_grid) when a level cannot be split so.
+TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
+                                 const std::array<double, 3>& body_force, int ranks,
+                                 const Index3& requested = {0, 0, 0});
+
+template <class T>
+class TwoLevelGrid {
+ public:
+  TwoLevelGrid(MPI_Comm comm, const TwoLevelSpec& spec);
+  ~TwoLevelGrid();
+  TwoLevelGrid(const TwoLevelGrid&) = delete;
+  TwoLevelGrid& operator=(const TwoLevelGrid&) = delete;
+
+  // One coarse step = two fine steps (collective). `after_fine_substep(s)`, if given, runs
+  // after fine sub-step s = 1, 2 has its interface layer: the place of the immersed boundary,
+  // which forces the fine level at fine time t + s.
+  void step(const std::function<void(int)>& after_fine_substep = {});
+
+  // f = f^eq(p, u) on both levels, with (p, u) given at domain fine positions (coarse node j
+  // at 2j); then the interface history starts from this state.
+  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
+  // Replaces the coarse nodes under the block below its border layer from the fine level.
+  // step() restricts only the border layer, the only one that reaches the coarse solution
+  // outside (fine_to_coarse.hpp); call this before the coarse level under the block is read
+  // (field output). It changes nothing else. Collective.
+  void restrict_interior();
+  // Rebuilds the interface plans (after the block moved; the levels' data are the caller's)
+  // and restarts the interface history from the current coarse state. Collective.
+  void rebuild_interface();
+
+  // Sums over both levels, each point of the domain counted once (BlockGeometry weights, in
+  // fine cell volumes). Collective.
+  double mass() const;            // sum of p
+  double kinetic_energy() const;  // sum of |u|^2 / 2
+
+  const TwoLevelSpec& spec() const { return spec_; }
+  const BlockGeometry& block() const { return spec_.block; }
+  Level<T>& coarse() { return coarse_; }
+  Level<T>& fine() { return fine_; }
+  const Level<T>& coarse() const { return coarse_; }
+  const Level<T>& fine() const { return fine_; }
+  const CoarseToFine<T>& coarse_to_fine() const { return *c2f_; }
+  const FineToCoarse<T>& fine_to_coarse() const { return *f2c_; }
+  // Lattice updates per coarse step: coarse nodes + 2 x fine nodes (all ranks).
+  double updates_per_step() const;
+  std::size_t bytes() const;  // this rank: both levels and the interface
+
+ private:
+  template <class Fn>
+  double weighted_sum(Fn&& per_node) const;
+
+  TwoLevelSpec spec_;
+  MPI_Comm comm_ = MPI_COMM_NULL;  // for the interface messages (owned)
+  Level<T> coarse_, fine_;
+  std::unique_ptr<CoarseToFine<T>> c2f_;
+  std::unique_ptr<FineToCoarse<T>> f2c_;
+};
+
+}  // namespace winglbm

@@ -1,0 +1,188 @@
+#include "winglbm/refinement/coarse_to_fine.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/parallel/index_exchange.hpp"
+#include "winglbm/refinement/lagrange.hpp"
+
+namespace winglbm {
+
+namespace {
+
+std::int64_t linear(const Index3& p, const Index3& n) {
+  return (std::int64_t(p[2]) * n[1] + p[1]) * n[0] + p[0];
+}
+
+Index3 unlinear(std::int64_t g, const Index3& n) {
+  return {int(g % n[0]), int((g / n[0]) % n[1]), int(g / (std::int64_t(n[0]) * n[1]))};
+}
+
+}  // namespace
+
+template <class T>
+CoarseToFine<T>::CoarseToFine(MPI_Comm comm, const BlockGeometry& block,
+                              const Decomposition& coarse, const Decomposition& fine,
+                              const Field<T>& coarse_layout, const Field<T>& fine_layout,
+                              double tau_fine, double tau_coarse, TimeInterpolation time)
+    : rescale_(NonEquilibriumRescale::to_fine(tau_fine, tau_coarse)), time_(time) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const Index3 nc = block.coarse_nodes();
+
+  // 1. The owned fine interface nodes and their stencils, as (global coarse index, weight).
+  struct Wanted {
+    std::int64_t coarse;
+    double weight;
+  };
+  std::vector<Wanted> stencil;
+  first_entry_.push_back(0);
+  for_each_node(Box{{0, 0, 0}, fine_layout.interior()}, [&](int x, int y, int z) {
+    const Index3 q{fine.box.lo[0] + x, fine.box.lo[1] + y, fine.box.lo[2] + z};
+    if (!block.is_interface_node(q)) return;
+    std::array<AxisStencil, 3> s;
+    for (int a = 0; a < 3; ++a)
+      s[a] = axis_stencil(block.fine_position(a, q[a]), nc[a], block.periodic[a]);
+    // Tensor product, in an order fixed by the geometry alone so that the sums, and with
+    // them the results, do not depend on the decomposition.
+    for (int k = 0; k < s[2].count; ++k)
+      for (int j = 0; j < s[1].count; ++j)
+        for (int i = 0; i < s[0].count; ++i)
+          stencil.push_back({linear({s[0].node[i], s[1].node[j], s[2].node[k]}, nc),
+                             s[0].weight[i] * s[1].weight[j] * s[2].weight[k]});
+    fine_offset_.push_back(fine_layout.index(x, y, z));
+    fine_node_.push_back(q);
+    first_entry_.push_back(std::int64_t(stencil.size()));
+  });
+
+  // 2. Each needed coarse node once per owner, sorted; the owners learn what to send.
+  std::vector<std::vector<std::int64_t>> wanted(size);
+  for (const Wanted& w : stencil)
+    wanted[coarse.owner_of(unlinear(w.coarse, nc))].push_back(w.coarse);
+  for (auto& list : wanted) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  const std::vector<std::vector<std::int64_t>> asked = exchange_wanted(comm, wanted);
+  std::vector<std::vector<std::int64_t>> send_offsets(size);
+  for (int r = 0; r < size; ++r)
+    for (std::int64_t g : asked[r]) {
+      const Index3 c = unlinear(g, nc);
+      if (!coarse.box.contains(c))
+        throw std::logic_error("CoarseToFine: asked for a coarse node this rank does not own");
+      send_offsets[r].push_back(coarse_layout.index(
+          c[0] - coarse.box.lo[0], c[1] - coarse.box.lo[1], c[2] - coarse.box.lo[2]));
+    }
+  std::vector<std::int64_t> recv_nodes(size);
+  for (int r = 0; r < size; ++r) recv_nodes[r] = std::int64_t(wanted[r].size());
+  transfer_ = PopulationTransfer<T>(comm, /*tag=*/301, std::move(send_offsets), recv_nodes);
+
+  // 3. Stencil entries point into the receive buffer: sender segments in rank order, each in
+  //    the sorted order it was asked in.
+  for (int r = 0; r < size; ++r)
+    received_node_.insert(received_node_.end(), wanted[r].begin(), wanted[r].end());
+  entries_.reserve(stencil.size());
+  for (const Wanted& w : stencil) {
+    const int r = coarse.owner_of(unlinear(w.coarse, nc));
+    const auto it = std::lower_bound(wanted[r].begin(), wanted[r].end(), w.coarse);
+    entries_.push_back({transfer_.first_node_from(r) + (it - wanted[r].begin()), w.weight});
+  }
+  for (auto& h : history_) h.assign(fine_offset_.size() * d3q15::Q, 0.0);
+}
+
+template <class T>
+void CoarseToFine<T>::post(const Field<T>& coarse) {
+  transfer_.post(coarse);
+}
+
+template <class T>
+void CoarseToFine<T>::complete() {
+  constexpr int Q = d3q15::Q;
+  transfer_.wait();
+  const T* in = transfer_.received().data();
+  double* out = history_[newest_].data();
+  for (std::size_t n = 0; n < fine_offset_.size(); ++n) {
+    double acc[Q] = {};
+    for (std::int64_t e = first_entry_[n]; e < first_entry_[n + 1]; ++e) {
+      const T* f = in + entries_[e].node * Q;
+      const double w = entries_[e].weight;
+      for (int i = 0; i < Q; ++i) acc[i] += w * double(f[i]);
+    }
+    for (int i = 0; i < Q; ++i) out[n * Q + i] = acc[i];
+  }
+}
+
+template <class T>
+void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
+  constexpr int Q = d3q15::Q;
+  // Weights of I(t-2), I(t), I(t+2) at the end of the sub-step.
+  double w_old = 0, w_cur = 0, w_new = 1;
+  if (substep == 1) {
+    if (time_ == TimeInterpolation::quadratic && levels_ >= 2) {
+      w_old = -1.0 / 8;
+      w_cur = 3.0 / 4;
+      w_new = 3.0 / 8;
+    } else {
+      w_cur = 0.5;
+      w_new = 0.5;
+    }
+  }
+  const double* old = history_[oldest_].data();
+  const double* cur = history_[current_].data();
+  const double* nxt = history_[newest_].data();
+  const std::int64_t stride = fine.stride();
+  T* base = fine.component(0);
+  for (std::size_t n = 0; n < fine_offset_.size(); ++n) {
+    double f[Q];
+    for (int i = 0; i < Q; ++i) {
+      const std::size_t k = n * Q + i;
+      f[i] = w_new * nxt[k];
+      if (w_cur != 0) f[i] += w_cur * cur[k];
+      if (w_old != 0) f[i] += w_old * old[k];
+    }
+    rescale_.apply(f);
+    T* p = base + fine_offset_[n];
+    for (int i = 0; i < Q; ++i) p[i * stride] = T(f[i]);
+  }
+}
+
+template <class T>
+void CoarseToFine<T>::advance() {
+  const int recycled = oldest_;
+  oldest_ = current_;
+  current_ = newest_;
+  newest_ = recycled;
+  levels_ = std::min(levels_ + 1, 2);
+}
+
+template <class T>
+void CoarseToFine<T>::prime(const Field<T>& coarse) {
+  post(coarse);
+  complete();
+  std::swap(current_, newest_);
+  levels_ = 1;
+}
+
+template <class T>
+std::vector<std::pair<std::int64_t, double>> CoarseToFine<T>::stencil_of(std::int64_t n) const {
+  std::vector<std::pair<std::int64_t, double>> s;
+  for (std::int64_t e = first_entry_[n]; e < first_entry_[n + 1]; ++e)
+    s.emplace_back(entries_[e].node, entries_[e].weight);
+  return s;
+}
+
+template <class T>
+std::size_t CoarseToFine<T>::bytes() const {
+  std::size_t n = transfer_.bytes() + entries_.size() * sizeof(Entry) +
+                  fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3)) +
+                  received_node_.size() * sizeof(std::int64_t);
+  for (const auto& h : history_) n += h.size() * sizeof(double);
+  return n;
+}
+
+template class CoarseToFine<double>;
+template class CoarseToFine<float>;
+
+}  // namespace winglbm

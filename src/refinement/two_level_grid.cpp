@@ -1,0 +1,145 @@
+#include "winglbm/refinement/two_level_grid.hpp"
+
+namespace winglbm {
+
+namespace {
+
+MPI_Comm duplicate(MPI_Comm comm) {
+  MPI_Comm c = MPI_COMM_NULL;
+  MPI_Comm_dup(comm, &c);
+  return c;
+}
+
+}  // namespace
+
+TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
+                                 const std::array<double, 3>& body_force, int ranks,
+                                 const Index3& requested) {
+  TwoLevelSpec s;
+  s.block = block;
+  s.tau_fine = tau_fine;
+  s.tau_coarse = 0.5 + (tau_fine - 0.5) / 2;  // eq. (A.7): same nu at twice the spacing
+  s.coarse = coarse_level_shape(block);
+  s.fine = fine_level_shape(block);
+  s.coarse.tau = s.tau_coarse;
+  s.fine.tau = tau_fine;
+  for (int a = 0; a < 3; ++a) {
+    s.fine.body_force[a] = body_force[a];
+    s.coarse.body_force[a] = 2 * body_force[a];  // the velocity gained in two fine steps
+  }
+  s.coarse.rank_grid = choose_rank_grid(ranks, s.coarse.nodes, requested);
+  s.fine.rank_grid = choose_rank_grid(ranks, s.fine.nodes, requested);
+  return s;
+}
+
+template <class T>
+TwoLevelGrid<T>::TwoLevelGrid(MPI_Comm comm, const TwoLevelSpec& spec)
+    : spec_(spec), comm_(duplicate(comm)), coarse_(comm, spec.coarse), fine_(comm, spec.fine) {
+  rebuild_interface();
+}
+
+template <class T>
+TwoLevelGrid<T>::~TwoLevelGrid() {
+  c2f_.reset();
+  f2c_.reset();
+  if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
+}
+
+template <class T>
+void TwoLevelGrid<T>::rebuild_interface() {
+  const BlockGeometry& b = spec_.block;
+  c2f_ = std::make_unique<CoarseToFine<T>>(
+      comm_, b, coarse_.decomposition(), fine_.decomposition(), coarse_.populations(),
+      fine_.populations(), spec_.tau_fine, spec_.tau_coarse, spec_.time_interpolation);
+  f2c_ = std::make_unique<FineToCoarse<T>>(
+      comm_, b, coarse_.decomposition(), fine_.decomposition(), coarse_.populations(),
+      fine_.populations(), spec_.tau_fine, spec_.tau_coarse, spec_.restriction_filter);
+  c2f_->prime(coarse_.populations());
+}
+
+// The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.
+template <class T>
+void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
+  // 1. Coarse interface data at t (and t - 2): kept by the coarse-to-fine history since the
+  //    last step (or priming).
+  // 2. Coarse level: collide-stream, equal-level (halo) communication, walls, body force.
+  coarse_.step();
+  // 3. Coarse-to-fine communication of the interface stencil populations at t + 2; posted
+  //    now, it travels while fine step 1 sweeps.
+  c2f_->post(coarse_.populations());
+  // 4. Fine step 1 (to t + 1): collide-stream, halo, walls, body force; then the interface
+  //    layer from the coarse level, interpolated in space and in time to t + 1.
+  fine_.step();
+  c2f_->complete();
+  c2f_->fill(fine_.populations(), 1);
+  //    The immersed boundary of fine step 1 (it forces the fine level only).
+  if (after_fine_substep) after_fine_substep(1);
+  // 5. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
+  fine_.step();
+  c2f_->fill(fine_.populations(), 2);
+  if (after_fine_substep) after_fine_substep(2);
+  // 6. Fine-to-coarse restriction at t + 2 of the coarse nodes under the block that stream
+  //    out of it next (its border layer; the rest on demand, restrict_interior).
+  f2c_->restrict_to(fine_.populations(), coarse_.populations());
+  c2f_->advance();
+}
+
+template <class T>
+void TwoLevelGrid<T>::restrict_interior() {
+  f2c_->restrict_interior(fine_.populations(), coarse_.populations());
+}
+
+template <class T>
+void TwoLevelGrid<T>::set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
+  const BlockGeometry& b = spec_.block;
+  coarse_.set_equilibrium([&](int x, int y, int z) { return state(2 * x, 2 * y, 2 * z); });
+  fine_.set_equilibrium([&](int x, int y, int z) {
+    return state(b.fine_position(0, x), b.fine_position(1, y), b.fine_position(2, z));
+  });
+  c2f_->prime(coarse_.populations());
+}
+
+template <class T>
+template <class Fn>
+double TwoLevelGrid<T>::weighted_sum(Fn&& per_node) const {
+  const BlockGeometry& b = spec_.block;
+  double local = 0;
+  for (const Level<T>* level : {&coarse_, &fine_}) {
+    const bool is_coarse = level == &coarse_;
+    const Box& box = level->decomposition().box;
+    for_each_node(Box{{0, 0, 0}, level->populations().interior()}, [&](int x, int y, int z) {
+      const Index3 g{box.lo[0] + x, box.lo[1] + y, box.lo[2] + z};
+      const double w = is_coarse ? b.coarse_weight(g) : b.fine_weight(g);
+      if (w != 0) local += w * per_node(level->moments_at(x, y, z));
+    });
+  }
+  double total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return total;
+}
+
+template <class T>
+double TwoLevelGrid<T>::mass() const {
+  return weighted_sum([](const d3q15::Moments& m) { return m.p; });
+}
+
+template <class T>
+double TwoLevelGrid<T>::kinetic_energy() const {
+  return weighted_sum(
+      [](const d3q15::Moments& m) { return 0.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz); });
+}
+
+template <class T>
+double TwoLevelGrid<T>::updates_per_step() const {
+  return double(spec_.block.coarse_cells()) + 2.0 * double(spec_.block.fine_cells());
+}
+
+template <class T>
+std::size_t TwoLevelGrid<T>::bytes() const {
+  return coarse_.bytes() + fine_.bytes() + c2f_->bytes() + f2c_->bytes();
+}
+
+template class TwoLevelGrid<double>;
+template class TwoLevelGrid<float>;
+
+}  // namespace winglbm

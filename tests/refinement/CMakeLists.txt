@@ -1,0 +1,12 @@
+# The fine/coarse multi-block grid (include/winglbm/refinement/).
+winglbm_test(test_refinement_lagrange SOURCES test_lagrange.cpp PROCESSES 1 LABELS unit)
+winglbm_test(test_refinement_plan SOURCES test_interface_plan.cpp PROCESSES 1 2 4
+             LABELS unit mpi)
+winglbm_test(test_refinement_poiseuille SOURCES test_two_level_poiseuille.cpp PROCESSES 1 2
+             LABELS verification mpi)
+winglbm_test(test_refinement_taylor_green SOURCES test_two_level_taylor_green.cpp PROCESSES 1 2
+             LABELS verification mpi)
+winglbm_test(test_refinement_mass SOURCES test_two_level_mass.cpp PROCESSES 2
+             LABELS verification mpi)
+winglbm_test(test_refinement_rank_invariance SOURCES test_two_level_rank_invariance.cpp
+             PROCESSES 1 2 4 LABELS verification mpi)

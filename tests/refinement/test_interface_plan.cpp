@@ -1,0 +1,194 @@
+// The interface plans of the two-level grid on 1, 2 and 4 ranks, for a block inside the
+// domain, one clipped by two walls and one that wraps around a periodic axis and covers
+// another: the volume weights partition the domain; every coarse node an interface stencil
+// needs arrives exactly once and from its owner; cubic coarse data are interpolated exactly
+// at every fine interface node; and every covered coarse node is restricted exactly once
+// (border layer or interior) from its coincident fine node. References: the geometry (volumes,
+// counts) and the cubic polynomials themselves, never the code under test.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "winglbm/lbm/level.hpp"
+#include "winglbm/refinement/coarse_to_fine.hpp"
+#include "winglbm/refinement/fine_to_coarse.hpp"
+#include "winglbm/refinement/lagrange.hpp"
+#include "winglbm/refinement/two_level_grid.hpp"
+
+using namespace winglbm;
+
+namespace {
+
+struct Case {
+  const char* name;
+  Index3 domain;
+  std::array<bool, 3> periodic;
+  Index3 lo, extent;
+  bool wraps;  // a stencil crosses a periodic seam (cubic data are then not smooth there)
+};
+
+const Case cases[] = {
+    {"interior", {16, 12, 20}, {true, true, false}, {4, 2, 6}, {8, 6, 8}, false},
+    {"clipped by walls", {16, 16, 16}, {true, false, false}, {4, -2, 8}, {8, 8, 12}, false},
+    {"wrapped and covering", {16, 16, 16}, {true, true, true}, {12, 0, 4}, {8, 16, 6}, true},
+};
+
+int world_size() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+std::int64_t sum_over_ranks(std::int64_t v) {
+  std::int64_t t = 0;
+  MPI_Allreduce(&v, &t, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  return t;
+}
+
+// Cubic in each coordinate, different per population.
+double cubic_data(int i, double x, double y, double z) {
+  return 1 + 0.01 * i + 1e-4 * (x * x * x - 2 * y * y * z + x * y * z + (i + 1) * y * y * y) -
+         1e-4 * z * z * z * (1 + 0.1 * i) + 1e-3 * x * y;
+}
+
+std::int64_t count_interface_nodes(const BlockGeometry& b) {
+  std::int64_t n = 0;
+  for_each_node(Box{{0, 0, 0}, b.fine_nodes()}, [&](int x, int y, int z) {
+    n += b.is_interface_node({x, y, z});
+  });
+  return n;
+}
+
+}  // namespace
+
+TEST(InterfacePlan, VolumeWeightsPartitionTheDomain) {
+  for (const Case& c : cases) {
+    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
+    double fine = 0, coarse = 0, inside = 0;
+    for_each_node(Box{{0, 0, 0}, b.fine_nodes()}, [&](int x, int y, int z) {
+      fine += b.fine_weight({x, y, z});
+    });
+    for_each_node(Box{{0, 0, 0}, b.coarse_nodes()}, [&](int x, int y, int z) {
+      coarse += b.coarse_weight({x, y, z});
+    });
+    inside = double(b.extent[0]) * b.extent[1] * b.extent[2];
+    const double volume = double(c.domain[0]) * c.domain[1] * c.domain[2];
+    EXPECT_DOUBLE_EQ(fine, inside) << c.name;
+    EXPECT_DOUBLE_EQ(fine + coarse, volume) << c.name;
+  }
+  const BlockGeometry clipped =
+      place_block(cases[1].domain, cases[1].periodic, cases[1].lo, cases[1].extent);
+  EXPECT_EQ(clipped.faces[1][0], FaceKind::wall);
+  EXPECT_EQ(clipped.faces[1][1], FaceKind::interface);
+  EXPECT_EQ(clipped.faces[2][1], FaceKind::wall);
+  EXPECT_EQ(clipped.extent[2], 8);
+  const BlockGeometry wrapped =
+      place_block(cases[2].domain, cases[2].periodic, cases[2].lo, cases[2].extent);
+  EXPECT_EQ(wrapped.faces[1][0], FaceKind::periodic);
+  EXPECT_EQ(wrapped.fine_position(0, 6), 2);  // 12 + 6 wraps to 2
+}
+
+TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
+  for (const Case& c : cases) {
+    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
+    const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
+    Level<double> coarse(MPI_COMM_WORLD, spec.coarse), fine(MPI_COMM_WORLD, spec.fine);
+    CoarseToFine<double> c2f(MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
+                             coarse.populations(), fine.populations(), spec.tau_fine,
+                             spec.tau_coarse, TimeInterpolation::quadratic);
+    EXPECT_EQ(sum_over_ranks(c2f.interface_nodes()), count_interface_nodes(b)) << c.name;
+
+    // Coarse data: cubic in the domain position (unwrapped: the cases that do not wrap).
+    const Decomposition& cd = coarse.decomposition();
+    for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
+      for (int i = 0; i < d3q15::Q; ++i)
+        coarse.populations()(i, x, y, z) = cubic_data(
+            i, 2.0 * (cd.box.lo[0] + x), 2.0 * (cd.box.lo[1] + y), 2.0 * (cd.box.lo[2] + z));
+    });
+    c2f.post(coarse.populations());
+    c2f.complete();
+
+    // Exactly once: no coarse node twice in the receive buffer, and each node's stencil,
+    // recomputed here from the 1-D rule, is what the plan's buffer positions hold.
+    const auto& received = c2f.received_coarse_nodes();
+    EXPECT_EQ(std::set<std::int64_t>(received.begin(), received.end()).size(), received.size());
+    const Index3 nc = b.coarse_nodes();
+    double max_err = 0;
+    for (std::int64_t n = 0; n < c2f.interface_nodes(); ++n) {
+      const Index3 q = c2f.interface_node_positions()[n];
+      std::array<AxisStencil, 3> s;
+      for (int a = 0; a < 3; ++a)
+        s[a] = axis_stencil(b.fine_position(a, q[a]), nc[a], b.periodic[a]);
+      std::map<std::int64_t, double> expected;
+      for (int k = 0; k < s[2].count; ++k)
+        for (int j = 0; j < s[1].count; ++j)
+          for (int i = 0; i < s[0].count; ++i)
+            expected[(std::int64_t(s[2].node[k]) * nc[1] + s[1].node[j]) * nc[0] + s[0].node[i]] =
+                s[0].weight[i] * s[1].weight[j] * s[2].weight[k];
+      std::map<std::int64_t, double> got;
+      for (const auto& [pos, w] : c2f.stencil_of(n)) got[received[pos]] += w;
+      ASSERT_EQ(got.size(), expected.size()) << c.name;
+      for (const auto& [g, w] : expected) {
+        ASSERT_EQ(got.count(g), 1u) << c.name;
+        EXPECT_DOUBLE_EQ(got[g], w);
+      }
+      if (c.wraps) continue;
+      for (int i = 0; i < d3q15::Q; ++i) {
+        const double exact = cubic_data(i, b.fine_position(0, q[0]), b.fine_position(1, q[1]),
+                                        b.fine_position(2, q[2]));
+        max_err = std::max(max_err, std::abs(c2f.latest()[n * d3q15::Q + i] - exact));
+      }
+    }
+    EXPECT_LT(max_err, 1e-12) << c.name;
+  }
+}
+
+TEST(InterfacePlan, EveryCoveredCoarseNodeIsRestrictedOnceFromItsTwin) {
+  for (const Case& c : cases) {
+    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
+    const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
+    Level<double> coarse(MPI_COMM_WORLD, spec.coarse), fine(MPI_COMM_WORLD, spec.fine);
+    FineToCoarse<double> f2c(MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
+                             coarse.populations(), fine.populations(), spec.tau_fine,
+                             spec.tau_coarse);
+    // Expected count: per axis, the coarse nodes the block covers less those on an interface
+    // face, from the extents alone.
+    std::int64_t expected = 1;
+    for (int a = 0; a < 3; ++a) {
+      int n = b.faces[a][0] == FaceKind::periodic ? b.domain_cells[a] / 2 : b.extent[a] / 2 + 1;
+      for (int side = 0; side < 2; ++side) n -= b.faces[a][side] == FaceKind::interface;
+      expected *= n;
+    }
+    EXPECT_EQ(sum_over_ranks(f2c.restricted_nodes()), expected) << c.name;
+    EXPECT_GT(sum_over_ranks(f2c.border_nodes()), 0) << c.name;
+
+    // Fine: at equilibrium with moments that encode the domain position; coarse: marked.
+    auto state = [](int x, int y, int z) {
+      return d3q15::Moments{1.0 / 3 + 1e-3 * x, 1e-3 * y, 1e-3 * z, 1e-4 * (x + y + z)};
+    };
+    fine.set_equilibrium([&](int x, int y, int z) {
+      return state(b.fine_position(0, x), b.fine_position(1, y), b.fine_position(2, z));
+    });
+    coarse.populations().fill(-1.0);
+    f2c.restrict_to(fine.populations(), coarse.populations());  // the border layer
+    f2c.restrict_interior(fine.populations(), coarse.populations());
+    const Decomposition& cd = coarse.decomposition();
+    int wrong = 0;
+    for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
+      const Index3 g{cd.box.lo[0] + x, cd.box.lo[1] + y, cd.box.lo[2] + z};
+      const d3q15::Moments m = coarse.moments_at(x, y, z);
+      if (b.is_restricted(g)) {
+        const d3q15::Moments e = state(2 * g[0], 2 * g[1], 2 * g[2]);
+        wrong += std::abs(m.p - e.p) > 1e-14 || std::abs(m.ux - e.ux) > 1e-14 ||
+                 std::abs(m.uy - e.uy) > 1e-14 || std::abs(m.uz - e.uz) > 1e-14;
+      } else {
+        wrong += coarse.populations()(0, x, y, z) != -1.0;
+      }
+    });
+    EXPECT_EQ(sum_over_ranks(wrong), 0) << c.name;
+  }
+}

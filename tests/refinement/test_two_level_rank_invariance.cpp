@@ -1,0 +1,79 @@
+// The two-level grid on any rank grid gives the fields it gives on one rank: the paper's
+// domain boundaries (x periodic, walls on the y and z faces) with the fine block clipped by
+// the bottom wall (a ground-effect block: wall face below, interface faces elsewhere, edges
+// where they meet), a body force and a flow that crosses every interface face. The reference
+// is the same code on MPI_COMM_SELF; what is tested is that the interface plans, halos and
+// walls of both levels are independent of where the boxes of either level fall. Every sum of
+// the interface runs in an order fixed by the geometry, so the results agree to the last bit.
+// Runs on 1, 2 and 4 ranks.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "support/gather.hpp"
+#include "winglbm/refinement/two_level_grid.hpp"
+
+using namespace winglbm;
+
+namespace {
+
+struct Fields {
+  test::GlobalState coarse, fine;
+};
+
+Fields run(MPI_Comm comm, const Index3& requested, int steps) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const BlockGeometry block =
+      place_block({24, 20, 20}, {true, false, false}, {6, -4, 6}, {12, 14, 10});
+  TwoLevelSpec spec = make_two_level_spec(block, 0.56, {2e-6, 1e-6, -1e-6}, size, requested);
+  TwoLevelGrid<double> grid(comm, spec);
+  grid.set_equilibrium([](int x, int y, int z) {
+    const double k = 2 * M_PI / 24;
+    return d3q15::Moments{1.0 / 3 + 1e-4 * std::cos(k * x),
+                          0.03 * std::sin(k * x) * std::sin(0.15 * y),
+                          0.02 * std::cos(k * x) * std::sin(0.16 * z), 0.02 * std::sin(0.2 * y)};
+  });
+  for (int s = 0; s < steps; ++s) grid.step();
+  grid.restrict_interior();  // the coarse level under the block is read below
+  return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
+}
+
+double max_difference(const test::GlobalState& a, const test::GlobalState& b) {
+  double d = 0;
+  for (std::size_t g = 0; g < a.ux.size(); ++g)
+    d = std::max({d, std::abs(a.p[g] - b.p[g]), std::abs(a.ux[g] - b.ux[g]),
+                  std::abs(a.uy[g] - b.uy[g]), std::abs(a.uz[g] - b.uz[g])});
+  return d;
+}
+
+}  // namespace
+
+TEST(TwoLevelRankInvariance, SameFieldsOnEveryRankGrid) {
+  int size = 1, rank = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int steps = 60;
+  Fields reference;
+  if (rank == 0) reference = run(MPI_COMM_SELF, {1, 1, 1}, steps);
+  // Every split of the ranks over the three axes (both levels split the same way).
+  for (int px = 1; px <= size; ++px)
+    for (int py = 1; py <= size / px; ++py) {
+      if (size % (px * py)) continue;
+      const Index3 grid{px, py, size / (px * py)};
+      const Fields f = run(MPI_COMM_WORLD, grid, steps);
+      if (rank != 0) continue;
+      const double dc = max_difference(f.coarse, reference.coarse);
+      const double df = max_difference(f.fine, reference.fine);
+      double max_u = 0;
+      for (double u : reference.fine.ux) max_u = std::max(max_u, std::abs(u));
+      std::printf("rank grid %d x %d x %d: max difference to 1 rank: coarse %.3e, fine %.3e\n",
+                  grid[0], grid[1], grid[2], dc, df);
+      EXPECT_GT(max_u, 1e-3);
+      EXPECT_LE(dc, 1e-12);
+      EXPECT_LE(df, 1e-12);
+    }
+}
