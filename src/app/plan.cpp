@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "winglbm/app/wing_body.hpp"
+
 namespace winglbm {
 
 namespace {
@@ -70,6 +72,31 @@ std::int64_t restricted_nodes_in(const BlockGeometry& g, const Box& coarse) {
 
 const char* face_name(FaceKind k) {
   return k == FaceKind::periodic ? "periodic" : k == FaceKind::wall ? "wall" : "interface";
+}
+
+// The wings' delta supports over one period must stay inside the finest level, one node clear
+// of an interface face (its layer is rebuilt from the coarse level) or a wall.
+void check_wings_fit(const Config& config, const RunPlan& plan) {
+  WingBody body(config);
+  const auto bounds = body.support_bounds();
+  Index3 lo{0, 0, 0}, hi = plan.domain_nodes;
+  if (plan.two_level) {
+    lo = plan.two_level->block.origin;
+    const Index3 n = plan.two_level->block.fine_nodes();
+    for (int a = 0; a < 3; ++a) hi[a] = lo[a] + n[a];
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (bounds[0][a] >= lo[a] + 1 && bounds[1][a] <= hi[a] - 2) continue;
+    const char* axis = "xyz" + a;
+    std::ostringstream msg;
+    msg << (plan.two_level ? "grid.fine_L = " + num(config.grid.fine_L)
+                           : "grid.domain_L = " + num(config.grid.domain_L))
+        << ": the wings' delta support spans " << axis[0] << " = [" << bounds[0][a] << ", "
+        << bounds[1][a] << "] fine cells over a period, which leaves the "
+        << (plan.two_level ? "fine block" : "domain") << " (nodes " << lo[a] + 1 << " .. "
+        << hi[a] - 2 << " usable); enlarge it or move the body (grid.height_L)";
+    throw ConfigError(msg.str());
+  }
 }
 
 TwoLevelSpec plan_two_level(const Config& config, const Derived& derived, long long w_cells,
@@ -138,10 +165,13 @@ RunPlan plan_run(const Config& config, int ranks) {
   plan.config = config;
   plan.ranks = ranks;
   plan.derived = derive(config);
-  if (config.case_.model != Model::none)
-    throw ConfigError(std::string("case.model = \"") + to_string(config.case_.model) +
-                      "\": this version of winglbm runs only model \"none\" (a flow without "
-                      "wings); the wing models are not available yet");
+  if (config.case_.model == Model::translating)
+    throw ConfigError(
+        "case.model = \"translating\": the translating sphere is a verification "
+        "test (ctest -L validation, jobs/validate_sphere.sh), not a run of its own "
+        "yet; use revolving, flapping or none");
+  if (config.body.free && config.case_.model == Model::flapping)
+    throw ConfigError("body.free = true: free flight is not available yet; set body.free = false");
   const double w = config.grid.domain_L * config.grid.L_cells;
   const long long w_cells = std::llround(w);
   if (std::abs(w - double(w_cells)) > 1e-9)
@@ -196,6 +226,8 @@ RunPlan plan_run(const Config& config, int ranks) {
     plan.bytes_per_rank = 2 * field_bytes(largest, real);
   }
   for (const LevelPlan& l : plan.levels) plan.cells += l.cells;
+  if (config.case_.model == Model::revolving || config.case_.model == Model::flapping)
+    check_wings_fit(config, plan);
   return plan;
 }
 
@@ -237,6 +269,14 @@ std::string describe(const RunPlan& p) {
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
     << to_string(c.lattice.precision) << "\n";
+  // Time: the whole run's lattice updates at a per-rank rate measured for a two-level run
+  // with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the kernel alone).
+  const double updates = p.updates_per_fine_step * double(d.total_steps);
+  const double rate = 15e6;  // lattice updates per second per rank
+  s << "work        " << updates / 1e9 << " G lattice updates: about " << updates / rate / 3600.0
+    << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks
+    << " ranks at 15 MLUPS per rank\n"
+    << "output dir  " << c.output.dir << "\n";
   for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
   return s.str();
 }

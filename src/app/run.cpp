@@ -1,29 +1,38 @@
-// `winglbm run`: reads top to bottom like the run itself. 1. what the run is (the input,
-// resolved and checked on every rank before anything is allocated); 2. how it is resolved
-// (the levels, their decomposition, the initial flow); 3. the time loop with its progress line;
-// 4. what it writes (history.h5 as it goes, summary.json and config.toml).
+// `winglbm run`: reads top to bottom like the run itself.
+//   1. What the run is: the input (or the checkpoint it continues), resolved and checked on
+//      every rank before anything is allocated.
+//   2. How it is resolved: the grid, the wings and their immersed boundary, the initial flow.
+//   3. The time loop: a progress line every few seconds, the force history as it goes, field
+//      files and checkpoints at their cadence, and a clean stop on SIGTERM or SIGUSR1.
+//   4. What it writes at the end: a last checkpoint, summary.json with the per-period means.
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <memory>
 #include <sstream>
 
+#include "winglbm/analysis/coefficients.hpp"
 #include "winglbm/app/commands.hpp"
 #include "winglbm/app/plan.hpp"
+#include "winglbm/app/simulation.hpp"
+#include "winglbm/io/checkpoint.hpp"
+#include "winglbm/io/field_file.hpp"
 #include "winglbm/io/progress.hpp"
+#include "winglbm/io/restart_check.hpp"
 #include "winglbm/io/time_series.hpp"
 
 namespace winglbm {
+
+namespace fs = std::filesystem;
 
 namespace {
 
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void request_stop(int) { stop_requested = 1; }
 
-// Taylor-Green vortex of wavelength equal to the box, amplitude U_ref (DESIGN: model "none").
+// Taylor-Green vortex of wavelength equal to the box, amplitude U_ref (model "none").
 d3q15::Moments taylor_green(const RunPlan& plan, int x, int y, int z) {
   const double u0 = plan.derived.U_ref;
   const double kx = 2 * M_PI / plan.domain_nodes[0], ky = 2 * M_PI / plan.domain_nodes[1],
@@ -42,135 +51,223 @@ std::string json_number(double v) {
   return s.str();
 }
 
-struct RunResult {
-  std::int64_t steps_done = 0;
+struct RunState {
+  long long start_step = 0;
   double seconds = 0, mlups = 0;
   double energy_start = 0, energy_end = 0;
   bool interrupted = false;
+  bool diverged = false;
 };
 
-void write_summary(const std::filesystem::path& dir, const RunPlan& plan, const RunResult& r) {
+void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
+                   const std::vector<PeriodMean>& periods, const RunState& r) {
   const Config& c = plan.config;
+  const Dimensional air;
   std::ofstream out(dir / "summary.json.tmp");
   out << "{\n  \"case\": \"" << c.case_.name << "\",\n  \"model\": \"" << to_string(c.case_.model)
       << "\",\n  \"Re\": " << json_number(c.flow.Re)
       << ",\n  \"U_ref\": " << json_number(plan.derived.U_ref)
+      << ",\n  \"L_cells\": " << c.grid.L_cells << ",\n  \"period_steps\": " << c.time.period_steps
       << ",\n  \"tau_fine\": " << json_number(plan.derived.tau_fine)
-      << ",\n  \"steps\": " << r.steps_done
-      << ",\n  \"t_over_T\": " << json_number(double(r.steps_done) / c.time.period_steps)
+      << ",\n  \"tau_coarse\": " << json_number(plan.derived.tau_coarse)
+      << ",\n  \"steps\": " << step
+      << ",\n  \"t_over_T\": " << json_number(double(step) / c.time.period_steps)
       << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false")
+      << ",\n  \"diverged\": " << (r.diverged ? "true" : "false")
       << ",\n  \"ranks\": " << plan.ranks << ",\n  \"wall_seconds\": " << json_number(r.seconds)
-      << ",\n  \"mlups\": " << json_number(r.mlups)
-      << ",\n  \"kinetic_energy_start\": " << json_number(r.energy_start)
-      << ",\n  \"kinetic_energy_end\": " << json_number(r.energy_end);
-  if (c.flow.initial == InitialFlow::taylor_green && r.steps_done > 0 && r.energy_end > 0) {
-    // Low-Re reference: energy decays as exp(-2 nu |k|^2 t), |k|^2 = kx^2 + ky^2 + kz^2.
-    double k2 = 0;
-    for (int a = 0; a < 3; ++a) k2 += std::pow(2 * M_PI / plan.domain_nodes[a], 2);
-    const double measured = std::log(r.energy_start / r.energy_end) / double(r.steps_done);
-    out << ",\n  \"energy_decay_rate\": " << json_number(measured)
-        << ",\n  \"energy_decay_rate_viscous\": " << json_number(2 * plan.derived.nu * k2);
+      << ",\n  \"mlups\": " << json_number(r.mlups);
+  if (c.case_.model == Model::none) {
+    out << ",\n  \"kinetic_energy_start\": " << json_number(r.energy_start)
+        << ",\n  \"kinetic_energy_end\": " << json_number(r.energy_end);
+    if (c.flow.initial == InitialFlow::taylor_green && step > r.start_step && r.energy_end > 0) {
+      // Low-Re reference: energy decays as exp(-2 nu |k|^2 t), |k|^2 = kx^2 + ky^2 + kz^2.
+      double k2 = 0;
+      for (int a = 0; a < 3; ++a) k2 += std::pow(2 * M_PI / plan.domain_nodes[a], 2);
+      const double measured = std::log(r.energy_start / r.energy_end) / double(step - r.start_step);
+      out << ",\n  \"energy_decay_rate\": " << json_number(measured)
+          << ",\n  \"energy_decay_rate_viscous\": " << json_number(2 * plan.derived.nu * k2);
+    }
   }
-  out << ",\n  \"periods\": []\n}\n";
+  out << ",\n  \"periods\": [";
+  for (std::size_t k = 0; k < periods.size(); ++k) {
+    const PeriodMean& p = periods[k];
+    const double lift = air.lift_N(p.CL, c.flow.Re), power = air.power_W(p.CP, c.flow.Re);
+    out << (k ? "," : "") << "\n    {\"period\": " << p.period << ", \"CL\": " << json_number(p.CL)
+        << ", \"CP\": " << json_number(p.CP) << ", \"CT\": " << json_number(p.CT)
+        << ", \"CPL\": " << json_number(p.CPL()) << ", \"F_L_mN\": " << json_number(lift * 1e3)
+        << ", \"P_mW\": " << json_number(power * 1e3)
+        << ", \"PL_N_per_W\": " << json_number(power != 0 ? lift / power : 0.0) << "}";
+  }
+  out << (periods.empty() ? "" : "\n  ") << "]\n}\n";
   out.close();
-  std::filesystem::rename(dir / "summary.json.tmp", dir / "summary.json");
+  fs::rename(dir / "summary.json.tmp", dir / "summary.json");
 }
 
-// The grid the loop advances: one uniform level (grid.fine_L = 0) or the two-level grid.
-template <class T>
-struct Grid {
-  std::unique_ptr<Level<T>> single;
-  std::unique_ptr<TwoLevelGrid<T>> two;
+void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods) {
+  if (periods.empty()) return;
+  const Dimensional air;
+  const double re = plan.config.flow.Re;
+  std::printf("period      CL         CP         CT        CPL     F_L[mN]     P[mW]  PL[N/W]\n");
+  for (const PeriodMean& p : periods) {
+    const double lift = air.lift_N(p.CL, re), power = air.power_W(p.CP, re);
+    std::printf("%6d %10.4f %10.4f %10.4f %10.4f %10.4g %10.4g %8.3f\n", p.period, p.CL, p.CP, p.CT,
+                p.CPL(), lift * 1e3, power * 1e3, power != 0 ? lift / power : 0.0);
+  }
+}
 
-  Grid(MPI_Comm world, const RunPlan& plan) {
-    if (plan.two_level)
-      two = std::make_unique<TwoLevelGrid<T>>(world, *plan.two_level);
-    else
-      single = std::make_unique<Level<T>>(world, plan.level);
-  }
-  // Fine steps done: a coarse step (two fine steps), or one step of the single level.
-  int advance() {
-    if (two) return two->step(), 2;
-    return single->step(), 1;
-  }
-  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
-    two ? two->set_equilibrium(state) : single->set_equilibrium(state);
-  }
-  // Kinetic energy per unit volume (per fine cell), each point of the domain counted once.
-  double kinetic_energy_density() const {
-    if (two) {
-      const Index3& w = two->block().domain_cells;
-      return two->kinetic_energy() / (double(w[0]) * w[1] * w[2]);
-    }
-    const Index3& n = single->decomposition().global;
-    return single->kinetic_energy() / (double(n[0]) * n[1] * n[2]);
-  }
-};
+std::vector<std::string> force_columns() {
+  return {"step", "t_over_T", "Fx", "Fy", "Fz", "P", "CL", "CT", "CP", "rms_slip"};
+}
 
 template <class T>
-RunResult run_level(const RunPlan& plan, const std::filesystem::path& dir, MPI_Comm world,
-                    int rank) {
+int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI_Comm world,
+             int rank) {
   const Config& c = plan.config;
+  const fs::path dir = c.output.dir;
+
   // 2. How it is resolved.
-  Grid<T> grid(world, plan);
-  if (c.flow.initial == InitialFlow::taylor_green)
-    grid.set_equilibrium([&](int x, int y, int z) { return taylor_green(plan, x, y, z); });
-  else
-    grid.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
+  Simulation<T> sim(world, plan);
+  PeriodAverager averager(c.time.period_steps);
+  RunState state;
+  if (restart) {
+    const CheckpointState cp = read_checkpoint_state(*restart, world);
+    read_checkpoint_levels<T>(*restart, world, sim.checkpoint_levels());
+    sim.restore_interface();
+    sim.set_step(cp.step);
+    averager.restore(cp.periods);
+    state.start_step = cp.step;
+    if (rank == 0) std::printf("restarted from %s at step %lld\n", restart->c_str(), cp.step);
+  } else if (c.flow.initial == InitialFlow::taylor_green) {
+    sim.set_equilibrium([&](int x, int y, int z) { return taylor_green(plan, x, y, z); });
+  } else {
+    sim.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
+  }
 
-  // Kinetic energy per node, made dimensionless by U_ref^2.
+  const CoefficientScales scales{plan.derived.U_ref, double(c.grid.L_cells)};
   const double energy_scale = 1.0 / (plan.derived.U_ref * plan.derived.U_ref);
-  std::unique_ptr<TimeSeriesWriter> history;
-  if (rank == 0)
-    history = std::make_unique<TimeSeriesWriter>(
-        (dir / "history.h5").string(),
-        std::vector<std::string>{"step", "t_over_T", "kinetic_energy"},
-        std::map<std::string, double>{{"Re", c.flow.Re},
-                                      {"U_ref", plan.derived.U_ref},
-                                      {"L_cells", double(c.grid.L_cells)},
-                                      {"period_steps", double(c.time.period_steps)},
-                                      {"tau_fine", plan.derived.tau_fine}});
+  const std::map<std::string, double> attributes{{"Re", c.flow.Re},
+                                                 {"U_ref", plan.derived.U_ref},
+                                                 {"L_cells", double(c.grid.L_cells)},
+                                                 {"period_steps", double(c.time.period_steps)},
+                                                 {"tau_fine", plan.derived.tau_fine},
+                                                 {"tau_coarse", plan.derived.tau_coarse}};
+  // The per-step series: forces.h5 for the wings, history.h5 (kinetic energy) without them.
+  const std::string series_path = (dir / (sim.has_wings() ? "forces.h5" : "history.h5")).string();
+  const std::vector<std::string> columns =
+      sim.has_wings() ? force_columns()
+                      : std::vector<std::string>{"step", "t_over_T", "kinetic_energy"};
+  std::unique_ptr<TimeSeriesWriter> series;
+  if (rank == 0) {
+    if (restart && fs::exists(series_path))
+      series = std::make_unique<TimeSeriesWriter>(
+          TimeSeriesWriter::reopen(series_path, columns, double(state.start_step)));
+    else
+      series = std::make_unique<TimeSeriesWriter>(series_path, columns, attributes);
+  }
+  state.energy_start = sim.kinetic_energy_density() * energy_scale;
+  if (series && !restart && !sim.has_wings()) series->append({0.0, 0.0, state.energy_start});
 
-  RunResult r;
-  r.energy_start = grid.kinetic_energy_density() * energy_scale;
-  double energy = r.energy_start;
-  if (history) history->append({0.0, 0.0, energy});
+  auto write_fields = [&](long long step) {
+    fs::create_directories(dir / "fields");
+    FieldFileInfo info;
+    info.step = step;
+    info.t_over_T = double(step) / c.time.period_steps;
+    info.U_ref = plan.derived.U_ref;
+    info.L_cells = c.grid.L_cells;
+    if (sim.has_wings()) {
+      info.points = sim.body()->at(double(step)).X;
+      info.points_part = sim.body()->parts();
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "fields_%08lld.h5", step);
+    write_field_file<T>((dir / "fields" / name).string(), world, sim.levels(), info);
+  };
+  auto checkpoint = [&](long long step) {
+    CheckpointState cp;
+    cp.step = step;
+    cp.config_toml = to_toml(c);
+    cp.periods = averager.periods();
+    const auto o = sim.block_origin();
+    cp.block_origin = {o[0], o[1], o[2]};
+    if (series) series->flush();
+    const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
+                                                 c.output.keep_checkpoints);
+    if (rank == 0) write_summary(dir, plan, step, averager.periods(), state);
+    return path;
+  };
 
   // 3. The time loop.
-  Progress progress(plan.derived.total_steps, c.time.period_steps, plan.updates_per_fine_step,
-                    c.output.progress_seconds, rank == 0);
+  Progress progress(plan.derived.total_steps - state.start_step, c.time.period_steps,
+                    plan.updates_per_fine_step, c.output.progress_seconds, rank == 0);
   std::signal(SIGTERM, request_stop);
   std::signal(SIGUSR1, request_stop);
-  std::int64_t step = 0;
-  while (step < plan.derived.total_steps) {
-    const int done = grid.advance();
-    step += done;
-    if (step / c.output.forces_every_steps != (step - done) / c.output.forces_every_steps) {
-      energy = grid.kinetic_energy_density() * energy_scale;
-      if (history) history->append({double(step), double(step) / c.time.period_steps, energy});
+  const long long fields_every =
+      c.output.fields_every_periods > 0
+          ? std::max<long long>(1,
+                                std::llround(c.output.fields_every_periods * c.time.period_steps))
+          : 0;
+  Coefficients last{};
+  double energy = state.energy_start;
+  while (sim.step() < plan.derived.total_steps) {
+    const long long before = sim.step();
+    sim.advance();
+    const long long step = sim.step();
+    for (const StepSample& s : sim.samples()) {
+      last = coefficients({s.force.x(), s.force.y(), s.force.z()}, s.power, scales);
+      averager.add(s.step, last);
+      if (series && s.step % c.output.forces_every_steps == 0)
+        series->append({double(s.step), double(s.step) / c.time.period_steps, s.force.x(),
+                        s.force.y(), s.force.z(), s.power, last.CL, last.CT, last.CP, s.rms_slip});
     }
-    // Every rank must leave the loop at the same step: agree on a signal every 16 steps.
-    if (step % 16 == 0) {
-      int local = stop_requested, any = 0;
-      MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, world);
-      if (any) {
-        r.interrupted = true;
-        break;
-      }
+    if (!sim.has_wings() &&
+        step / c.output.forces_every_steps != before / c.output.forces_every_steps) {
+      energy = sim.kinetic_energy_density() * energy_scale;
+      if (series) series->append({double(step), double(step) / c.time.period_steps, energy});
+    }
+    if (fields_every > 0 && step / fields_every != before / fields_every) write_fields(step);
+    const int every = c.output.checkpoint_every_steps;
+    if (every > 0 && step / every != before / every) checkpoint(step);
+    // Every rank leaves the loop at the same step: agree on signals (and on a blow-up).
+    int local[2] = {stop_requested, std::isfinite(last.CL) && std::isfinite(energy) ? 0 : 1};
+    int any[2] = {0, 0};
+    MPI_Allreduce(local, any, 2, MPI_INT, MPI_MAX, world);
+    if (any[0] || any[1]) {
+      state.interrupted = any[0] != 0;
+      state.diverged = any[1] != 0;
+      break;
     }
     if (progress.due()) {
-      char extra[64];
-      std::snprintf(extra, sizeof extra, "E/U^2 %.4e", energy);
-      progress.report(step, extra);
-      if (history) history->flush();
+      char extra[96];
+      if (sim.has_wings())
+        std::snprintf(extra, sizeof extra, "CL %.4f  CP %.4f", last.CL, last.CP);
+      else
+        std::snprintf(extra, sizeof extra, "E/U^2 %.4e", energy);
+      progress.report(step - state.start_step, extra);
+      if (series) series->flush();
     }
   }
-  r.steps_done = step;
-  r.energy_end = grid.kinetic_energy_density() * energy_scale;
-  r.seconds = progress.elapsed_seconds();
-  r.mlups = progress.mean_mlups(step);
-  if (history) history->flush();
-  return r;
+  const long long step = sim.step();
+  state.energy_end = sim.kinetic_energy_density() * energy_scale;
+  state.seconds = progress.elapsed_seconds();
+  state.mlups = progress.mean_mlups(step - state.start_step);
+
+  // 4. What it writes at the end.
+  if (series) series->flush();
+  const std::string last_checkpoint = state.diverged ? std::string() : checkpoint(step);
+  if (rank == 0) {
+    if (state.diverged) write_summary(dir, plan, step, averager.periods(), state);
+    print_periods(plan, averager.periods());
+    std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
+                state.diverged      ? "DIVERGED (non-finite values)"
+                : state.interrupted ? "interrupted by a signal, checkpoint written,"
+                                    : "finished",
+                step, double(step) / c.time.period_steps, format_duration(state.seconds).c_str(),
+                state.mlups);
+    std::printf("output in %s: config.toml, %s, summary.json%s%s\n", fs::absolute(dir).c_str(),
+                fs::path(series_path).filename().c_str(), fields_every > 0 ? ", fields/" : "",
+                last_checkpoint.empty() ? "" : ", checkpoints/");
+  }
+  return state.diverged ? 1 : 0;
 }
 
 }  // namespace
@@ -182,42 +279,45 @@ int run_command(const RunOptions& options, MPI_Comm world) {
 
   // 1. What the run is.
   RunPlan plan;
+  std::optional<std::string> restart;
   try {
-    if (!options.restart.empty())
-      throw ConfigError("--restart " + options.restart +
-                        ": checkpoints are not available yet in this version");
     std::vector<std::string> overrides = options.overrides;
     if (!options.out_dir.empty()) overrides.push_back("output.dir=\"" + options.out_dir + "\"");
-    plan = plan_run(load_config(options.config_path, overrides), size);
+    const Config config = load_config(options.config_path, overrides);
+    if (!options.restart.empty()) {
+      if (options.restart == "latest") {
+        restart = latest_checkpoint(config.output.dir);
+        if (!restart)
+          throw ConfigError("--restart latest: no complete checkpoint in " + config.output.dir +
+                            "/checkpoints");
+      } else {
+        restart = options.restart;
+      }
+      CheckpointState cp;
+      try {
+        cp = read_checkpoint_state(*restart, world);
+      } catch (const std::exception& e) {
+        throw ConfigError("--restart " + *restart + ": not a readable winglbm checkpoint (" +
+                          e.what() + ")");
+      }
+      check_restart_compatible(parse_config(cp.config_toml, *restart), config);
+    }
+    plan = plan_run(config, size);
   } catch (const ConfigError& e) {
     if (rank == 0) std::fprintf(stderr, "winglbm: error: %s\n", e.what());
     return 2;
   }
-  const std::filesystem::path dir = plan.config.output.dir;
+  const fs::path dir = plan.config.output.dir;
   if (rank == 0) {
-    std::filesystem::create_directories(dir);
+    fs::create_directories(dir);
     std::ofstream(dir / "config.toml") << to_toml(plan.config);
     std::printf("%s", describe(plan).c_str());
     std::fflush(stdout);
   }
   MPI_Barrier(world);
-
-  const RunResult r = plan.config.lattice.precision == Precision::double_
-                          ? run_level<double>(plan, dir, world, rank)
-                          : run_level<float>(plan, dir, world, rank);
-
-  // 4. What it writes.
-  if (rank == 0) {
-    write_summary(dir, plan, r);
-    std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
-                r.interrupted ? "interrupted by a signal" : "finished",
-                static_cast<long long>(r.steps_done),
-                double(r.steps_done) / plan.config.time.period_steps,
-                format_duration(r.seconds).c_str(), r.mlups);
-    std::printf("output in %s: config.toml, history.h5, summary.json\n",
-                std::filesystem::absolute(dir).c_str());
-  }
-  return 0;
+  return plan.config.lattice.precision == Precision::double_
+             ? run_with<double>(plan, restart, world, rank)
+             : run_with<float>(plan, restart, world, rank);
 }
 
 }  // namespace winglbm

@@ -18,8 +18,8 @@ winglbm_cli_test(cli_error_rank_product EXPECT_RC 2 EXPECT_REGEX "parallel\\.ran
                  PROCESSES 2 LABELS unit mpi ARGS run ${tg} --set parallel.ranks=[3,1,1])
 winglbm_cli_test(cli_error_rank_fit EXPECT_RC 2 EXPECT_REGEX "parallel\\.ranks.*fits"
                  LABELS unit ARGS check ${tg} --ranks 64 --set parallel.ranks=[64,1,1])
-winglbm_cli_test(cli_error_model EXPECT_RC 2 EXPECT_REGEX "case\\.model"
-                 LABELS unit ARGS check ${tg} --set case.model=flapping)
+winglbm_cli_test(cli_error_model EXPECT_RC 2 EXPECT_REGEX "case\\.model = \"translating\""
+                 LABELS unit ARGS check ${tg} --set case.model=translating)
 winglbm_cli_test(cli_run_default EXPECT_RC 0 EXPECT_REGEX "finished after 320 steps.*output in"
                  PROCESSES 2 LABELS unit mpi
                  ARGS run ${tg} --set time.periods=0.2 --out tg_short)

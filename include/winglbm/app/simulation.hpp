@@ -1,0 +1,68 @@
+// A run's state and its time step, independent of files and terminals: the grid (one uniform
+// level, or the fine/coarse pair of the multi-block method), the wings and their immersed
+// boundary on the finest level, and the force and power of every fine step.
+#pragma once
+
+#include <mpi.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "winglbm/app/wing_body.hpp"
+#include "winglbm/ib/multi_direct_forcing.hpp"
+#include "winglbm/io/checkpoint.hpp"
+#include "winglbm/io/field_file.hpp"
+#include "winglbm/lbm/level.hpp"
+#include "winglbm/refinement/two_level_grid.hpp"
+
+namespace winglbm {
+
+struct RunPlan;
+
+struct StepSample {
+  long long step = 0;  // fine step the sample belongs to (time t = step)
+  Eigen::Vector3d force{0, 0, 0};
+  double power = 0;
+  double rms_slip = 0;
+};
+
+template <class T>
+class Simulation {
+ public:
+  Simulation(MPI_Comm comm, const RunPlan& plan);
+
+  // One coarse step (two fine steps) on two levels, one fine step on one level.
+  void advance();
+  int fine_steps_per_advance() const { return grid_ ? 2 : 1; }
+  long long step() const { return step_; }
+  void set_step(long long s) { step_ = s; }
+  // Force, power and slip of the fine steps of the last advance (empty without wings).
+  const std::vector<StepSample>& samples() const { return samples_; }
+
+  bool has_wings() const { return body_ != nullptr; }
+  WingBody* body() { return body_.get(); }
+  // Mean of |u|^2/2 per fine cell of the domain, each point counted once.
+  double kinetic_energy_density() const;
+  // After populations were read from a checkpoint: the interface history restarts from the
+  // current coarse state (exact for the linear time interpolation, the default).
+  void restore_interface();
+  double updates_per_advance() const;
+  std::vector<LevelView<T>> levels() const;
+  std::vector<CheckpointLevel<T>> checkpoint_levels();
+  std::array<int, 3> block_origin() const;
+  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
+
+ private:
+  void immersed_boundary(Level<T>& level, long long step, const std::array<int, 3>& origin);
+
+  std::unique_ptr<Level<T>> single_;
+  std::unique_ptr<TwoLevelGrid<T>> grid_;
+  std::unique_ptr<WingBody> body_;
+  std::unique_ptr<ib::MultiDirectForcing<T>> ib_;
+  long long step_ = 0;
+  std::vector<StepSample> samples_;
+};
+
+}  // namespace winglbm

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# One winglbm run on a Slurm cluster that outlives the batch time limit: Slurm sends SIGUSR1
+# to every task 5 minutes before the limit, winglbm writes a checkpoint and exits 0, and the
+# job resubmits itself to continue from the newest checkpoint until the run is complete.
+#
+#   sbatch --ntasks=64 --time=24:00:00 jobs/slurm_run.sh inputs/revolving_re1000_a45.toml
+#
+# Size --ntasks, --mem-per-cpu and --time from `winglbm check CONFIG --ranks N`, which
+# prints the memory per rank and the lattice updates per step (time per step ~ updates /
+# (ranks x per-rank MLUPS of `winglbm bench`)).
+#SBATCH --job-name=winglbm
+#SBATCH --signal=USR1@300
+#SBATCH --requeue
+#SBATCH --output=winglbm-%j.out
+set -euo pipefail
+config=${1:?usage: sbatch jobs/slurm_run.sh CONFIG.toml [--set key=value ...]}
+shift
+root=${WINGLBM_ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
+bin=$root/build/winglbm
+dir=$("$bin" check "$config" "$@" | sed -n 's/^output dir *//p')
+restart=()
+if ls "$dir"/checkpoints/checkpoint_*.h5 >/dev/null 2>&1; then restart=(--restart latest); fi
+srun "$bin" run "$config" "$@" "${restart[@]}"
+# Done when summary.json says neither interrupted nor diverged; otherwise continue.
+if grep -q '"interrupted": true' "$dir/summary.json"; then
+  echo "winglbm: interrupted at the time limit; resubmitting to continue from the checkpoint"
+  sbatch --dependency=singleton "$0" "$config" "$@"
+fi

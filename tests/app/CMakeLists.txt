@@ -1,0 +1,8 @@
+# `winglbm run` end to end: restart equivalence, SIGTERM, interrupted checkpoint writes.
+foreach(t equivalence sigterm abort)
+  add_test(NAME app_restart_${t}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:winglbm>
+                   ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/${t} ${t})
+  set_tests_properties(app_restart_${t} PROPERTIES PROCESSORS 2 LABELS "mpi;unit" TIMEOUT 600)
+endforeach()

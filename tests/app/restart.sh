@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Restart tests of `winglbm run` (issue 5), on a small revolving-wing case:
+#   equivalence  run 2N steps straight; run N, stop (checkpoint), restart, run N more: forces.h5
+#                and the final populations must be bitwise equal on the same rank count, and
+#                equal to 1e-12 when the restart uses another rank count (2 -> 1).
+#   sigterm      SIGTERM to one rank mid-run: exit status 0, a checkpoint, and a restart that
+#                continues the force series without a gap or a duplicate.
+#   abort        a checkpoint write interrupted (test hook) leaves the previous checkpoint,
+#                which still restarts.
+# Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
+set -euo pipefail
+bin=$1
+input=$2
+work=$3
+test=$4
+run() {  # run NP ARGS...
+  local np=$1
+  shift
+  mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$np" "$bin" run "$input" \
+    --set grid.L_cells=8 --set time.period_steps=600 --set output.fields_every_periods=0 \
+    --set output.checkpoint_every_steps=0 --set output.progress_seconds=1000 "$@"
+}
+compare=$(dirname "$0")/compare_runs.py
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+case $test in
+equivalence)
+  # 200 and 100 fine steps: periods 1/3 and 1/6 of T = 600.
+  run 2 --out straight --set time.periods=0.33333333
+  run 2 --out split --set time.periods=0.16666667
+  run 2 --out split --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" straight split 0
+  run 2 --out split_ranks --set time.periods=0.16666667
+  run 1 --out split_ranks --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" straight split_ranks 1e-12
+  ;;
+sigterm)
+  run 2 --out straight --set time.periods=0.5 >/dev/null
+  run 2 --out killed --set time.periods=0.5 --set output.progress_seconds=0.2 >log 2>&1 &
+  launcher=$!
+  # Wait until the run is stepping, then signal one rank only.
+  for _ in $(seq 100); do grep -q "^step" log 2>/dev/null && break; sleep 0.2; done
+  pid=$(pgrep -f "^$bin run $input" | head -n 1)  # a rank, not mpirun
+  kill -TERM "$pid"
+  status=0
+  wait "$launcher" || status=$?
+  cat log
+  [ "$status" -eq 0 ] || { echo "exit status $status after SIGTERM, expected 0"; exit 1; }
+  grep -q "interrupted by a signal" log || { echo "the run did not stop on the signal"; exit 1; }
+  ls killed/checkpoints/checkpoint_*.h5
+  run 2 --out killed --set time.periods=0.5 --restart latest >/dev/null
+  /usr/bin/python3 "$compare" straight killed 0
+  ;;
+abort)
+  run 2 --out aborted --set time.periods=0.1
+  first=$(ls aborted/checkpoints/)
+  status=0
+  WINGLBM_TEST_ABORT_CHECKPOINT=1 run 2 --out aborted \
+    --set time.periods=0.2 --restart latest >log 2>&1 || status=$?
+  [ "$status" -ne 0 ] || { echo "the interrupted write should have failed the run"; exit 1; }
+  ls aborted/checkpoints/
+  [ "$(ls aborted/checkpoints/ | grep -c '\.tmp$')" -eq 1 ] || { echo "no partial file left"; exit 1; }
+  run 2 --out aborted --set time.periods=0.2 --restart latest | grep "restarted from.*$first"
+  ;;
+*)
+  echo "unknown test $test"
+  exit 2
+  ;;
+esac
+echo "$test: ok"
