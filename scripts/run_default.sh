@@ -7,4 +7,4 @@ cd "$root"
 mpirun_flags=(-np 2)
 [ "$(id -u)" -eq 0 ] && mpirun_flags+=(--allow-run-as-root)
 [ "$(nproc)" -lt 2 ] && mpirun_flags+=(--oversubscribe)
-exec mpirun "${mpirun_flags[@]}" build/winglbm run inputs/taylor_green_re100.toml "$@"
+exec mpirun "${mpirun_flags[@]}" build/winglbm run inputs/default_revolving_re100_a45.toml "$@"
