@@ -190,8 +190,12 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     const auto o = sim.block_origin();
     cp.block_origin = {o[0], o[1], o[2]};
     if (series) series->flush();
+    const double t0 = MPI_Wtime();
     const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
                                                  c.output.keep_checkpoints);
+    if (rank == 0)
+      std::printf("checkpoint  %s: %.1f MiB in %.2f s\n", path.c_str(),
+                  double(fs::file_size(path)) / (1 << 20), MPI_Wtime() - t0);
     if (rank == 0) write_summary(dir, plan, step, averager.periods(), state);
     return path;
   };

@@ -7,6 +7,8 @@
 #                continues the force series without a gap or a duplicate.
 #   abort        a checkpoint write interrupted (test hook) leaves the previous checkpoint,
 #                which still restarts.
+#   mismatch     a restart from another configuration, a missing or a corrupt file: exit
+#                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
 set -euo pipefail
 bin=$1
@@ -62,6 +64,25 @@ abort)
   ls aborted/checkpoints/
   [ "$(ls aborted/checkpoints/ | grep -c '\.tmp$')" -eq 1 ] || { echo "no partial file left"; exit 1; }
   run 2 --out aborted --set time.periods=0.2 --restart latest | grep "restarted from.*$first"
+  ;;
+mismatch)
+  # A checkpoint of another configuration is refused, naming the key; so are a missing and a
+  # corrupt file.
+  run 1 --out first --set time.periods=0.05 >/dev/null
+  expect_refusal() {  # expect_refusal PATTERN ARGS...
+    local pattern=$1
+    shift
+    local status=0
+    run 1 "$@" >log 2>&1 || status=$?
+    cat log
+    [ "$status" -eq 2 ] || { echo "exit status $status, expected 2"; exit 1; }
+    grep -q -- "$pattern" log || { echo "the message does not name '$pattern'"; exit 1; }
+  }
+  expect_refusal "flow.Re" --out first --set flow.Re=200 --set time.periods=0.1 --restart latest
+  expect_refusal "--restart nowhere.h5" --out first --restart nowhere.h5
+  echo "not hdf5" >corrupt.h5
+  expect_refusal "not a readable winglbm checkpoint" --out first --restart corrupt.h5
+  expect_refusal "no complete checkpoint" --out empty --restart latest
   ;;
 *)
   echo "unknown test $test"
