@@ -228,7 +228,12 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
       energy = sim.kinetic_energy_density() * energy_scale;
       if (series) series->append({double(step), double(step) / c.time.period_steps, energy});
     }
-    if (fields_every > 0 && step / fields_every != before / fields_every) write_fields(step);
+    bool fields_due = fields_every > 0 && step / fields_every != before / fields_every;
+    for (double t : c.output.fields_at) {  // explicit times, at the first step reaching them
+      const long long at = std::llround(t * c.time.period_steps);
+      fields_due = fields_due || (before < at && at <= step);
+    }
+    if (fields_due) write_fields(step);
     const int every = c.output.checkpoint_every_steps;
     if (every > 0 && step / every != before / every) checkpoint(step);
     // Every rank leaves the loop at the same step: agree on signals (and on a blow-up).

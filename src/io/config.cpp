@@ -280,6 +280,18 @@ class Checker {
     out = x;
   }
 
+  void number_list(double lo, std::vector<double>& out) {
+    const std::string expected = "an array of numbers >= " + format_double(lo, false);
+    if (!value_->is_array()) return fail("wrong type, expected " + expected);
+    std::vector<double> x;
+    for (const auto& v : value_->as_array()) {
+      if (!v.is_floating() && !v.is_integer()) return fail("wrong type, expected " + expected);
+      x.push_back(v.is_floating() ? v.as_floating() : static_cast<double>(v.as_integer()));
+      if (!std::isfinite(x.back()) || x.back() < lo) return fail("must be " + expected);
+    }
+    out = x;
+  }
+
   void integers3(long long lo, const char* note, std::array<int, 3>& out) {
     const std::string expected = "an array of 3 integers " + integer_range(lo, INT_MAX) + note;
     if (!value_->is_array()) return fail("wrong type, expected " + expected);
@@ -311,6 +323,11 @@ std::string toml_integer(int x) { return std::to_string(x); }
 std::string toml_bool(bool x) { return x ? "true" : "false"; }
 std::string toml_numbers3(const std::array<double, 3>& x) {
   return "[" + toml_number(x[0]) + ", " + toml_number(x[1]) + ", " + toml_number(x[2]) + "]";
+}
+std::string toml_number_list(const std::vector<double>& x) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + toml_number(x[i]);
+  return s + "]";
 }
 std::string toml_integers3(const std::array<int, 3>& x) {
   return "[" + toml_integer(x[0]) + ", " + toml_integer(x[1]) + ", " + toml_integer(x[2]) + "]";
@@ -398,6 +415,8 @@ const std::vector<SectionSpec>& schema() {
         {"fields_every_periods", false,
          [](Checker& k, Config& c) { k.number(at_least(0), c.output.fields_every_periods); },
          [](C c) { return toml_number(c.output.fields_every_periods); }},
+        {"fields_at", false, [](Checker& k, Config& c) { k.number_list(0, c.output.fields_at); },
+         [](C c) { return toml_number_list(c.output.fields_at); }},
         {"checkpoint_every_steps", false,
          [](Checker& k, Config& c) { k.integer(0, INT_MAX, c.output.checkpoint_every_steps); },
          [](C c) { return toml_integer(c.output.checkpoint_every_steps); }},

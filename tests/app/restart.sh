@@ -2,7 +2,7 @@
 # Restart tests of `winglbm run` (issue 5), on a small revolving-wing case:
 #   equivalence  run 2N steps straight; run N, stop (checkpoint), restart, run N more: forces.h5
 #                and the final populations must be bitwise equal on the same rank count, and
-#                equal to 1e-12 when the restart uses another rank count (2 -> 1).
+#                equal to 1e-12 when the restart uses another rank count (2 -> 1, 1 -> 2).
 #   sigterm      SIGTERM to one rank mid-run: exit status 0, a checkpoint, and a restart that
 #                continues the force series without a gap or a duplicate.
 #   abort        a checkpoint write interrupted (test hook) leaves the previous checkpoint,
@@ -22,7 +22,8 @@ run() {  # run NP ARGS...
     --set grid.L_cells=8 --set time.period_steps=600 --set output.fields_every_periods=0 \
     --set output.checkpoint_every_steps=0 --set output.progress_seconds=1000 "$@"
 }
-compare=$(dirname "$0")/compare_runs.py
+here=$(cd "$(dirname "$0")" && pwd)
+compare=$here/compare_runs.py
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -36,6 +37,10 @@ equivalence)
   run 2 --out split_ranks --set time.periods=0.16666667
   run 1 --out split_ranks --set time.periods=0.33333333 --restart latest
   /usr/bin/python3 "$compare" straight split_ranks 1e-12
+  run 1 --out straight_one --set time.periods=0.33333333
+  run 1 --out one_to_two --set time.periods=0.16666667
+  run 2 --out one_to_two --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" straight_one one_to_two 1e-12
   ;;
 sigterm)
   run 2 --out straight --set time.periods=0.5 >/dev/null
@@ -64,6 +69,13 @@ abort)
   ls aborted/checkpoints/
   [ "$(ls aborted/checkpoints/ | grep -c '\.tmp$')" -eq 1 ] || { echo "no partial file left"; exit 1; }
   run 2 --out aborted --set time.periods=0.2 --restart latest | grep "restarted from.*$first"
+  ;;
+fields)
+  # output.fields_at writes field files at the first steps reaching the given t/T, and each
+  # XDMF names datasets of its file.
+  run 2 --out fields --set time.periods=0.1 --set 'output.fields_at=[0.05, 0.0833]' >/dev/null
+  ls fields/fields/fields_00000030.h5 fields/fields/fields_00000050.h5
+  /usr/bin/python3 "$here/../io/check_xmf.py" fields/fields/*.xmf
   ;;
 mismatch)
   # A checkpoint of another configuration is refused, naming the key; so are a missing and a

@@ -67,6 +67,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.output.dir, b.output.dir);
   EXPECT_EQ(a.output.forces_every_steps, b.output.forces_every_steps);
   EXPECT_EQ(a.output.fields_every_periods, b.output.fields_every_periods);
+  EXPECT_EQ(a.output.fields_at, b.output.fields_at);
   EXPECT_EQ(a.output.checkpoint_every_steps, b.output.checkpoint_every_steps);
   EXPECT_EQ(a.output.keep_checkpoints, b.output.keep_checkpoints);
   EXPECT_EQ(a.output.progress_seconds, b.output.progress_seconds);
@@ -101,6 +102,7 @@ Config unusual_config() {
   c.output.dir = "runs/ü/out";
   c.output.forces_every_steps = 7;
   c.output.fields_every_periods = 0.0;
+  c.output.fields_at = {0.25, 9.5};
   c.output.checkpoint_every_steps = 2000000000;
   c.output.keep_checkpoints = 1;
   c.output.progress_seconds = 0.5;
@@ -185,6 +187,7 @@ body_points = true
 dir = "output"
 forces_every_steps = 1
 fields_every_periods = 1.0
+fields_at = []
 checkpoint_every_steps = 0
 keep_checkpoints = 2
 progress_seconds = 5.0
