@@ -50,6 +50,20 @@ void for_each_value(const NodeLayout& l, Fn&& fn) {
   }
 }
 
+// This rank's hyperslab of the file space, and a memory space of its box; a rank with an
+// empty box still takes part in the collective call, with nothing selected.
+Handle select_box(hid_t file_space, const NodeLayout& layout, const std::vector<hsize_t>& start,
+                  const std::vector<hsize_t>& count) {
+  Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
+  if (layout.box.empty()) {
+    H5Sselect_none(file_space);
+    H5Sselect_none(mem_space);
+  } else {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  }
+  return mem_space;
+}
+
 Handle transfer_collective() {
   Handle p(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
   H5Pset_dxpl_mpio(p, H5FD_MPIO_COLLECTIVE);
@@ -172,13 +186,7 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
   std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
   for_each_value(layout,
                  [&](int c, int x, int y, int z, std::size_t k) { buffer[k] = value(c, x, y, z); });
-  Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
-  if (layout.box.empty()) {
-    H5Sselect_none(file_space);
-    H5Sselect_none(mem_space);
-  } else {
-    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-  }
+  Handle mem_space = select_box(file_space, layout, start, count);
   Handle xfer = transfer_collective();
   check_status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data()),
                "writing dataset " + name);
@@ -194,13 +202,7 @@ void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
   std::vector<hsize_t> file_dims(std::size_t(H5Sget_simple_extent_ndims(file_space)));
   H5Sget_simple_extent_dims(file_space, file_dims.data(), nullptr);
   if (file_dims != dims) throw std::runtime_error("HDF5: dataset " + name + " has another shape");
-  Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
-  if (layout.box.empty()) {
-    H5Sselect_none(file_space);
-    H5Sselect_none(mem_space);
-  } else {
-    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-  }
+  Handle mem_space = select_box(file_space, layout, start, count);
   std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
   Handle xfer = transfer_collective();
   check_status(H5Dread(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data()),
