@@ -72,7 +72,7 @@ struct OutputSection {
   std::string dir = "output";
   int forces_every_steps = 1;
   double fields_every_periods = 1.0;
-  std::vector<double> fields_at;  // extra field files at these t/T
+  std::vector<double> fields_at;   // extra field files at these t/T
   int checkpoint_every_steps = 0;  // 0: only at the end of the run
   int keep_checkpoints = 2;
   double progress_seconds = 5.0;
