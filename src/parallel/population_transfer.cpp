@@ -15,22 +15,14 @@ MPI_Datatype mpi_type() {
   return std::is_same_v<T, double> ? MPI_DOUBLE : MPI_FLOAT;
 }
 
-template <class T>
-void pack(const Field<T>& f, const std::vector<std::int64_t>& offsets, T* out) {
-  constexpr int Q = d3q15::Q;
-  const std::int64_t stride = f.stride();
-  const T* base = f.component(0);
-  for (std::size_t k = 0; k < offsets.size(); ++k)
-    for (int i = 0; i < Q; ++i) out[k * Q + i] = base[i * stride + offsets[k]];
-}
-
 }  // namespace
 
 template <class T>
 PopulationTransfer<T>::PopulationTransfer(MPI_Comm comm, int tag,
                                           std::vector<std::vector<std::int64_t>> send_offsets,
-                                          const std::vector<std::int64_t>& recv_nodes)
-    : comm_(comm), tag_(tag), send_offsets_(std::move(send_offsets)) {
+                                          const std::vector<std::int64_t>& recv_nodes,
+                                          int values_per_node)
+    : comm_(comm), tag_(tag), per_node_(values_per_node), send_offsets_(std::move(send_offsets)) {
   int size = 1;
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size);
@@ -45,33 +37,37 @@ PopulationTransfer<T>::PopulationTransfer(MPI_Comm comm, int tag,
     recv_first_[r] = total;
     total += recv_nodes[r];
   }
-  recv_.assign(std::size_t(total) * d3q15::Q, T(0));
+  recv_.assign(std::size_t(total) * per_node_, T(0));
   send_buf_.resize(size);
   for (int r = 0; r < size; ++r)
-    if (r != rank_) send_buf_[r].resize(send_offsets_[r].size() * d3q15::Q);
+    if (r != rank_) send_buf_[r].resize(send_offsets_[r].size() * per_node_);
   requests_.resize(2 * size);
 }
 
 template <class T>
-void PopulationTransfer<T>::post(const Field<T>& f) {
-  constexpr int Q = d3q15::Q;
-  const int size = int(recv_count_.size());
-  const MPI_Datatype type = mpi_type<T>();
+void PopulationTransfer<T>::begin() {
   pending_ = 0;
-  for (int r = 0; r < size; ++r)
-    if (r != rank_ && recv_count_[r] > 0)
-      MPI_Irecv(recv_.data() + recv_first_[r] * Q, int(recv_count_[r] * Q), type, r, tag_, comm_,
-                &requests_[pending_++]);
-  for (int r = 0; r < size; ++r) {
-    if (send_offsets_[r].empty()) continue;
-    if (r == rank_) {
-      pack(f, send_offsets_[r], recv_.data() + recv_first_[r] * Q);
-      continue;
-    }
-    pack(f, send_offsets_[r], send_buf_[r].data());
-    MPI_Isend(send_buf_[r].data(), int(send_buf_[r].size()), type, r, tag_, comm_,
-              &requests_[pending_++]);
-  }
+  for (std::size_t r = 0; r < recv_count_.size(); ++r)
+    if (int(r) != rank_ && recv_count_[r] > 0)
+      MPI_Irecv(recv_.data() + recv_first_[r] * per_node_, int(recv_count_[r] * per_node_),
+                mpi_type<T>(), int(r), tag_, comm_, &requests_[pending_++]);
+}
+
+template <class T>
+void PopulationTransfer<T>::send(int r) {
+  MPI_Isend(send_buf_[r].data(), int(send_buf_[r].size()), mpi_type<T>(), r, tag_, comm_,
+            &requests_[pending_++]);
+}
+
+template <class T>
+void PopulationTransfer<T>::post(const Field<T>& f) {
+  if (per_node_ != d3q15::Q)
+    throw std::logic_error("PopulationTransfer: populations need 15 values per node");
+  post(f, [](const Field<T>& field, std::int64_t offset, T* out) {
+    const T* base = field.component(0) + offset;
+    const std::int64_t stride = field.stride();
+    for (int i = 0; i < d3q15::Q; ++i) out[i] = base[i * stride];
+  });
 }
 
 template <class T>

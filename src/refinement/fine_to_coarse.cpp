@@ -39,38 +39,16 @@ bool on_border(const BlockGeometry& b, const Index3& c) {
   return false;
 }
 
-// The ten quantities whose filtered values give the filtered equilibrium exactly (it is
-// linear in p and u and quadratic in u): p, u and the products u_a u_b.
-constexpr int kSecond = 10;
-
+// What the filter stencils' owners send: f - f^eq(p, u) of each node, computed where the node
+// lives, so that the filter itself is a plain weighted sum.
 template <class T>
-void second_moments(const T* f, double* q) {
-  double g[d3q15::Q];
-  for (int i = 0; i < d3q15::Q; ++i) g[i] = f[i];
-  const d3q15::Moments m = d3q15::moments(g);
-  q[0] = m.p;
-  q[1] = m.ux;
-  q[2] = m.uy;
-  q[3] = m.uz;
-  q[4] = m.ux * m.ux;
-  q[5] = m.uy * m.uy;
-  q[6] = m.uz * m.uz;
-  q[7] = m.ux * m.uy;
-  q[8] = m.ux * m.uz;
-  q[9] = m.uy * m.uz;
-}
-
-// F[f^eq(p, u)] from the filtered quantities Fq, eq. (A.4) term by term.
-void filtered_equilibria(const double* q, double (&eq)[d3q15::Q]) {
-  using namespace d3q15;
-  const double uu15 = 1.5 * (q[4] + q[5] + q[6]);
-#pragma GCC unroll 15
-  for (int i = 0; i < Q; ++i) {
-    const double cu = cx[i] * q[1] + cy[i] * q[2] + cz[i] * q[3];
-    const double cucu = cx[i] * cx[i] * q[4] + cy[i] * cy[i] * q[5] + cz[i] * cz[i] * q[6] +
-                        2 * (cx[i] * cy[i] * q[7] + cx[i] * cz[i] * q[8] + cy[i] * cz[i] * q[9]);
-    eq[i] = E[i] * (3 * q[0] + 3 * cu + 4.5 * cucu - uu15);
-  }
+void pack_non_equilibrium(const Field<T>& field, std::int64_t offset, T* out) {
+  const T* base = field.component(0) + offset;
+  const std::int64_t stride = field.stride();
+  double f[d3q15::Q], eq[d3q15::Q];
+  for (int i = 0; i < d3q15::Q; ++i) f[i] = base[i * stride];
+  equilibria(d3q15::moments(f), eq);
+  for (int i = 0; i < d3q15::Q; ++i) out[i] = T(f[i] - eq[i]);
 }
 
 }  // namespace
@@ -135,42 +113,45 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
   for (int which = 0; which < 2; ++which) {
     Set& set = *sets[which];
     const Pending& pend = pending[which];
-    // 2. Every fine node needed, once per owner, sorted; the owners learn what to send.
-    std::vector<std::vector<std::int64_t>> wanted(size);
-    for (std::int64_t g : pend.twin) wanted[owner(g)].push_back(g);
-    for (const Wanted& w : pend.stencil) wanted[owner(w.fine)].push_back(w.fine);
-    for (auto& list : wanted) {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
-    const std::vector<std::vector<std::int64_t>> asked = exchange_wanted(comm, wanted);
-    std::vector<std::vector<std::int64_t>> send_offsets(size);
-    for (int r = 0; r < size; ++r)
-      for (std::int64_t g : asked[r]) {
-        const Index3 q = unlinear(g, nf);
-        if (!fine.box.contains(q))
-          throw std::logic_error("FineToCoarse: asked for a fine node this rank does not own");
-        send_offsets[r].push_back(
-            fine_layout.index(q[0] - fine.box.lo[0], q[1] - fine.box.lo[1], q[2] - fine.box.lo[2]));
+    // 2. Every fine node needed, once per owner and kind (populations of the twins, f - f^eq
+    //    of the filter stencils' nodes), sorted; the owners learn what to send. 3. Buffer
+    //    positions: sender segments in rank order, each sorted as asked.
+    auto plan = [&](const std::vector<std::int64_t>& nodes, int tag, int values,
+                    PopulationTransfer<T>& transfer) {
+      std::vector<std::vector<std::int64_t>> wanted(size);
+      for (std::int64_t g : nodes) wanted[owner(g)].push_back(g);
+      for (auto& list : wanted) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
       }
-    std::vector<std::int64_t> recv_nodes(size);
-    for (int r = 0; r < size; ++r) recv_nodes[r] = std::int64_t(wanted[r].size());
-    set.transfer =
-        PopulationTransfer<T>(comm, /*tag=*/302 + which, std::move(send_offsets), recv_nodes);
-    // 3. Buffer positions: sender segments in rank order, each sorted as asked.
-    auto position = [&](std::int64_t g) {
-      const int r = owner(g);
-      const auto it = std::lower_bound(wanted[r].begin(), wanted[r].end(), g);
-      return set.transfer.first_node_from(r) + (it - wanted[r].begin());
+      const std::vector<std::vector<std::int64_t>> asked = exchange_wanted(comm, wanted);
+      std::vector<std::vector<std::int64_t>> send_offsets(size);
+      for (int r = 0; r < size; ++r)
+        for (std::int64_t g : asked[r]) {
+          const Index3 q = unlinear(g, nf);
+          if (!fine.box.contains(q))
+            throw std::logic_error("FineToCoarse: asked for a fine node this rank does not own");
+          send_offsets[r].push_back(fine_layout.index(q[0] - fine.box.lo[0], q[1] - fine.box.lo[1],
+                                                      q[2] - fine.box.lo[2]));
+        }
+      std::vector<std::int64_t> recv_nodes(size);
+      for (int r = 0; r < size; ++r) recv_nodes[r] = std::int64_t(wanted[r].size());
+      transfer = PopulationTransfer<T>(comm, tag, std::move(send_offsets), recv_nodes, values);
+      std::vector<std::int64_t> position;
+      for (std::int64_t g : nodes) {
+        const int r = owner(g);
+        const auto it = std::lower_bound(wanted[r].begin(), wanted[r].end(), g);
+        position.push_back(transfer.first_node_from(r) + (it - wanted[r].begin()));
+      }
+      return position;
     };
-    for (std::int64_t g : pend.twin) set.twin.push_back(position(g));
-    for (const Wanted& w : pend.stencil) set.entries.push_back({position(w.fine), w.weight});
-    for (const Entry& e : set.entries) set.filter_node.push_back(e.node);
-    std::sort(set.filter_node.begin(), set.filter_node.end());
-    set.filter_node.erase(std::unique(set.filter_node.begin(), set.filter_node.end()),
-                          set.filter_node.end());
-    if (!set.entries.empty())
-      set.second.assign(std::size_t(set.transfer.received_nodes()) * kSecond, 0.0);
+    set.twin = plan(pend.twin, 302 + 2 * which, d3q15::Q, set.transfer);
+    std::vector<std::int64_t> stencil_nodes;
+    for (const Wanted& w : pend.stencil) stencil_nodes.push_back(w.fine);
+    const std::vector<std::int64_t> at =
+        plan(stencil_nodes, 303 + 2 * which, d3q15::Q, set.neq_transfer);
+    for (std::size_t e = 0; e < at.size(); ++e)
+      set.entries.push_back({at[e], pend.stencil[e].weight});
   }
 }
 
@@ -178,13 +159,17 @@ template <class T>
 void FineToCoarse<T>::Set::apply(const Field<T>& fine, Field<T>& coarse, double factor) {
   constexpr int Q = d3q15::Q;
   transfer.post(fine);
+  // Posted on every rank: one without border nodes of its own may still own fine nodes
+  // that others' filters need.
+  neq_transfer.post(fine, pack_non_equilibrium<T>);
   transfer.wait();
+  neq_transfer.wait();
   const T* in = transfer.received().data();
-  for (std::int64_t k : filter_node) second_moments(in + k * Q, second.data() + k * kSecond);
+  const T* nq = neq_transfer.received().data();
   const std::int64_t stride = coarse.stride();
   T* base = coarse.component(0);
   for (std::size_t k = 0; k < coarse_offset.size(); ++k) {
-    double f[Q], eq[Q], feq[Q];
+    double f[Q], eq[Q];
     for (int i = 0; i < Q; ++i) f[i] = in[twin[k] * Q + i];
     equilibria(d3q15::moments(f), eq);
     T* p = base + coarse_offset[k];
@@ -192,26 +177,21 @@ void FineToCoarse<T>::Set::apply(const Field<T>& fine, Field<T>& coarse, double 
       for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i] + factor * (f[i] - eq[i]));  // rescale
       continue;
     }
-    // The filtered non-equilibrium part F[f] - F[f^eq(p, u)], both filtered linearly.
-    double fq[kSecond] = {};
-    for (int i = 0; i < Q; ++i) f[i] = 0;
+    // The filtered non-equilibrium part F[f - f^eq] (see the header).
+    double neq[Q] = {};
     for (std::int64_t e = first_entry[k]; e < first_entry[k + 1]; ++e) {
       const double w = entries[e].weight;
-      const T* g = in + entries[e].node * Q;
-      const double* q = second.data() + entries[e].node * kSecond;
-      for (int i = 0; i < Q; ++i) f[i] += w * double(g[i]);
-      for (int j = 0; j < kSecond; ++j) fq[j] += w * q[j];
+      const T* g = nq + entries[e].node * Q;
+      for (int i = 0; i < Q; ++i) neq[i] += w * double(g[i]);
     }
-    filtered_equilibria(fq, feq);
-    for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i] + factor * (f[i] - feq[i]));
+    for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i] + factor * neq[i]);
   }
 }
 
 template <class T>
 std::size_t FineToCoarse<T>::Set::bytes() const {
-  return transfer.bytes() + coarse_offset.size() * 3 * sizeof(std::int64_t) +
-         entries.size() * sizeof(Entry) + filter_node.size() * sizeof(std::int64_t) +
-         second.size() * sizeof(double);
+  return transfer.bytes() + neq_transfer.bytes() + coarse_offset.size() * 3 * sizeof(std::int64_t) +
+         entries.size() * sizeof(Entry);
 }
 
 template <class T>

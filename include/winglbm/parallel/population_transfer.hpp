@@ -1,8 +1,10 @@
-// Moves all 15 populations of listed nodes of one field to other ranks, with non-blocking
-// messages: the per-step half of a plan built with exchange_wanted (index_exchange.hpp). The
-// grid interface uses one for coarse -> fine and one for fine -> coarse. A rank's message to
-// itself is a direct copy. Received nodes are stored node-major (15 values per node), in
-// rank order of the senders and, within one sender, in the order the receiver asked for them.
+// Moves values of listed nodes of one field to other ranks, with non-blocking messages: the
+// per-step half of a plan built with exchange_wanted (index_exchange.hpp). By default the
+// values are a node's 15 populations; a packer may send any fixed number of values computed
+// from them (the restriction sends the non-equilibrium stress). The grid interface uses such
+// transfers for coarse -> fine and fine -> coarse. A rank's message to itself is a direct
+// copy. Received nodes are stored node-major (values_per_node each), in rank order of the
+// senders and, within one sender, in the order the receiver asked for them.
 #pragma once
 
 #include <mpi.h>
@@ -22,22 +24,42 @@ class PopulationTransfer {
   // recv_nodes[r]: how many nodes rank r sends here. `tag` keeps plans on one communicator
   // apart.
   PopulationTransfer(MPI_Comm comm, int tag, std::vector<std::vector<std::int64_t>> send_offsets,
-                     const std::vector<std::int64_t>& recv_nodes);
+                     const std::vector<std::int64_t>& recv_nodes, int values_per_node = 15);
 
-  // Posts the receives, packs and sends (a self message is copied at once).
+  // Posts the receives, packs the 15 populations of each node and sends (a self message is
+  // copied at once).
   void post(const Field<T>& f);
+  // The same with pack(f, offset, out) writing values_per_node values for the node at
+  // `offset`.
+  template <class Pack>
+  void post(const Field<T>& f, Pack&& pack) {
+    begin();
+    for (std::size_t r = 0; r < send_offsets_.size(); ++r) {
+      if (send_offsets_[r].empty()) continue;
+      T* out = int(r) == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
+      for (std::int64_t off : send_offsets_[r]) {
+        pack(f, off, out);
+        out += per_node_;
+      }
+      if (int(r) != rank_) send(int(r));
+    }
+  }
   // Waits for everything posted; then received() holds the values.
   void wait();
 
   const std::vector<T>& received() const { return recv_; }
   std::int64_t first_node_from(int rank) const { return recv_first_[rank]; }
-  std::int64_t received_nodes() const { return std::int64_t(recv_.size()) / 15; }
+  std::int64_t received_nodes() const { return std::int64_t(recv_.size()) / per_node_; }
+  int values_per_node() const { return per_node_; }
   std::size_t bytes_sent_per_transfer() const;  // to other ranks
   std::size_t bytes() const;                    // buffers held
 
  private:
+  void begin();         // posts the receives
+  void send(int rank);  // sends the packed buffer to `rank`
+
   MPI_Comm comm_ = MPI_COMM_NULL;
-  int tag_ = 0, rank_ = 0;
+  int tag_ = 0, rank_ = 0, per_node_ = 15;
   std::vector<std::vector<std::int64_t>> send_offsets_;
   std::vector<std::int64_t> recv_first_, recv_count_;
   std::vector<std::vector<T>> send_buf_;

@@ -5,31 +5,37 @@
 // comes from the coincident fine node's moments, the non-equilibrium part is rescaled for the
 // coarse lattice (rescale.hpp):
 //   f_c = f^eq(p, u) + 2 tau_c / tau_f F[f_f - f^eq]   (Dupuis & Chopard 2003, Inamuro 2012)
+//
 // Which nodes, when: every coarse step the "border" layer, the restricted nodes next to an
 // unrestricted one. Those are the only ones whose populations leave the restricted region in
 // the next coarse step; a deeper node streams only into nodes that are restricted again before
 // anything leaves, so restricting it changes nothing outside the block or on the fine level
-// (the results are the same to the last bit) and would cost, for the paper's block, as much as
-// a fine step. The deeper nodes are restricted on demand (restrict_interior), before the
+// (the results are the same to the last bit), and for the paper's block it would cost as much
+// as a fine step. The deeper nodes are restricted on demand (restrict_interior), before the
 // coarse level under the block is read for output; between times they follow the coarse
 // dynamics.
-// The filter F: on the border layer, full weighting, the tensor product of (1/4, 1/2, 1/4)
-// over the 27 fine neighbours of the twin (the multigrid restriction: it removes the fine
-// Nyquist mode along every axis and is exact for linear f_neq, Poiseuille's). It is applied
-// as F[f] - F[f^eq], where F[f^eq] follows exactly from the filtered p, u and u_a u_b (f^eq
-// is quadratic in u), ten numbers per fine node instead of fifteen. (F[f] - f^eq(F[p], F[u])
-// would be cheaper still but misses the variance of u over the stencil, which tripled the
-// interface's disturbance of Poiseuille flow.) Where a wall face cuts the stencil, the
-// missing weights are dropped and the rest renormalised. Why: a coarse node samples every second
-// fine node, so fine-scale content of f_neq aliases onto the coarse lattice, multiplied by ~2 and
-// barely damped there when tau_c is near 1/2; without the filter the coupling went unstable at
-// tau_f = 0.507 in the vortex tests (with it, stable there; uniform levels stand 0.505), close to
-// the paper's lowest tau_f = 0.5113 (Lagrava, Malaspinas, Latt & Chopard 2012 filter likewise).
 //
-// Parallel plan: each rank lists the fine nodes its restricted coarse nodes need (twins and
-// filter neighbours) with their owners in the fine decomposition, once per node and owner,
-// and tells the owners (exchange_wanted); every coarse step the fine owners send exactly
-// those nodes' populations with non-blocking messages.
+// The filter F, on the border layer: full weighting, the tensor product of (1/4, 1/2, 1/4)
+// over the 27 fine neighbours of the twin (the multigrid restriction: it removes the fine
+// Nyquist mode along every axis and is exact for linear f_neq, Poiseuille's), applied to the
+// exact f - f^eq(p, u) of each neighbour, which the neighbour's owner computes and sends; in
+// the interior F is the identity. Two cheaper forms were tried and dropped: F[f] -
+// f^eq(F[p], F[u]) misses the variance of u over the stencil and tripled the interface's
+// disturbance of Poiseuille flow; the regularised 9/2 E_i (c_i c_i - I/3) : F[Pi_neq] (six
+// numbers per node) misses the third-order part of f_neq, tau d(u u), as large as the stress
+// there, and made it 20x worse. Where a wall face cuts the stencil, the missing weights are
+// dropped and the rest renormalised. Why filter: a coarse node samples every second fine
+// node, so fine-scale content of f_neq aliases onto the coarse lattice, multiplied by ~2 and
+// barely damped there when tau_c is near 1/2. Without the filter the coupling went unstable
+// at tau_f = 0.507 in the vortex tests (with it, stable there; uniform levels stand 0.505),
+// close to the paper's lowest tau_f = 0.5113 (Lagrava, Malaspinas, Latt & Chopard 2012 filter
+// likewise).
+//
+// Parallel plan: each rank lists the fine nodes its restricted coarse nodes need (twins, and
+// filter neighbours) with their owners in the fine decomposition, once per node, owner and
+// kind, and tells the owners (exchange_wanted); every coarse step the fine owners send exactly
+// those nodes' populations (twins) or non-equilibrium parts (neighbours) with non-blocking
+// messages.
 #pragma once
 
 #include <mpi.h>
@@ -78,13 +84,12 @@ class FineToCoarse {
   };
   // One set of restricted coarse nodes with its own plan and messages.
   struct Set {
-    PopulationTransfer<T> transfer;
+    PopulationTransfer<T> transfer;            // populations of the twins
+    PopulationTransfer<T> neq_transfer;        // f - f^eq of the filter stencils' nodes
     std::vector<std::int64_t> coarse_offset;   // Field offset of each restricted coarse node
     std::vector<std::int64_t> twin;            // buffer position of its coincident fine node
     std::vector<std::int64_t> first_entry{0};  // its filter: [first_entry[k], [k + 1])
-    std::vector<Entry> entries;
-    std::vector<std::int64_t> filter_node;  // buffer positions the filters read
-    std::vector<double> second;             // p, u, u_a u_b there (10 per received node)
+    std::vector<Entry> entries;                // positions in neq_transfer's buffer
     void apply(const Field<T>& fine, Field<T>& coarse, double factor);
     std::int64_t nodes() const { return std::int64_t(coarse_offset.size()); }
     std::size_t bytes() const;
