@@ -2,8 +2,9 @@
 // periodic cube split over all ranks, in million lattice updates per second. With
 // --fine-fraction, the speed of one two-level step (coarse step, two fine steps, interface
 // and restriction) on the same cube, counted as (coarse nodes + 2 x fine nodes) updates per
-// coarse step, and beside it one uniform level of as many updates per step: their ratio is
-// the multi-block overhead.
+// coarse step; beside it the same two levels stepped without their coupling (the interface's
+// own cost) and one uniform level of as many updates per step (the multi-block overhead as
+// the issue defines it, which also holds the kernel's dependence on box shapes).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,6 +90,18 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
         f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str());
     std::printf("bench: two-level: best %.3f s\n", seconds);
   }
+  // The same two levels stepped without their coupling (coarse step + two fine steps): the
+  // cost of the interface alone, free of the kernel's dependence on box shapes.
+  const double sweeps = best_seconds(o, world, rank, updates, "uncoupled levels", [&] {
+    grid.coarse().step();
+    grid.fine().step();
+    grid.fine().step();
+  });
+  if (rank == 0)
+    std::printf(
+        "bench: two-level step %.3f s vs its levels' sweeps alone %.3f s: interface "
+        "(coupling) overhead %.1f %%\n",
+        seconds, sweeps, 100.0 * (seconds / sweeps - 1));
   // One level with the same updates per step (a box of about as many nodes).
   const int m = int(std::lround(std::cbrt(updates)));
   const Index3 n{m, m, std::max(4, int(std::lround(updates / (double(m) * m))))};

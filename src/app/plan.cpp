@@ -58,15 +58,23 @@ std::int64_t interface_nodes_in(const BlockGeometry& g, const Box& fine) {
   return fine.cells() - inner;
 }
 
-std::int64_t restricted_nodes_in(const BlockGeometry& g, const Box& coarse) {
-  const Index3 n = g.fine_nodes();
+// Restricted coarse nodes in the box, and (deep = true) those of them whose neighbours are all
+// restricted too (or beyond a wall): both sets are tensor products of per-axis sets.
+std::int64_t restricted_nodes_in(const BlockGeometry& g, const Box& coarse, bool deep = false) {
+  const Index3 n = g.fine_nodes(), nc = g.coarse_nodes();
   std::int64_t r = 1;
-  for (int a = 0; a < 3; ++a)
-    r *= count_axis(coarse.lo[a], coarse.hi[a], [&](int c) {
+  for (int a = 0; a < 3; ++a) {
+    auto restricted = [&](int c) {
+      if (g.periodic[a]) c = (c + nc[a]) % nc[a];
+      if (c < 0 || c >= nc[a]) return deep;  // beyond a wall: no neighbour to stream to
       const int q = g.fine_index(a, 2 * c);
       return q >= 0 && !(g.faces[a][0] == FaceKind::interface && q == 0) &&
              !(g.faces[a][1] == FaceKind::interface && q == n[a] - 1);
+    };
+    r *= count_axis(coarse.lo[a], coarse.hi[a], [&](int c) {
+      return restricted(c) && (!deep || (restricted(c - 1) && restricted(c + 1)));
     });
+  }
   return r;
 }
 
@@ -197,14 +205,18 @@ RunPlan plan_run(const Config& config, int ranks) {
     // The most loaded rank: both levels' boxes of that rank (they cover different regions),
     // two copies of the populations each, and the interface buffers: per fine interface node
     // three time levels of 15 doubles, up to 16 stencil entries and as many received coarse
-    // nodes; per restricted coarse node one received fine node.
+    // nodes; per restricted coarse node one received fine node; per border node the 27
+    // filter entries and about 12 fine nodes' f - f^eq (the stencils overlap).
     for (int r = 0; r < ranks; ++r) {
       const Box bc = box_of(t.coarse, cart_coords(t.coarse.rank_grid, r));
       const Box bf = box_of(t.fine, cart_coords(t.fine.rank_grid, r));
       const Index3 nc{bc.size(0), bc.size(1), bc.size(2)}, nf{bf.size(0), bf.size(1), bf.size(2)};
+      const std::int64_t restricted = restricted_nodes_in(t.block, bc);
+      const std::int64_t border = restricted - restricted_nodes_in(t.block, bc, true);
       const std::size_t interface =
           std::size_t(interface_nodes_in(t.block, bf)) * (3 * 15 * 8 + 16 * 16 + 16 * 15 * real) +
-          std::size_t(restricted_nodes_in(t.block, bc)) * (15 * real + 8) * 2;
+          std::size_t(restricted) * (15 * real + 8) * 2 +
+          std::size_t(border) * (27 * 16 + 12 * 15 * real * 2);
       plan.bytes_per_rank = std::max(
           plan.bytes_per_rank, 2 * field_bytes(nc, real) + 2 * field_bytes(nf, real) + interface);
       plan.max_cells_per_rank = std::max(plan.max_cells_per_rank, bc.cells() + bf.cells());
