@@ -168,6 +168,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
   if (series && !restart && !sim.has_wings()) series->append({0.0, 0.0, state.energy_start});
 
   auto write_fields = [&](long long step) {
+    sim.prepare_output();
     fs::create_directories(dir / "fields");
     FieldFileInfo info;
     info.step = step;
@@ -190,6 +191,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     const auto o = sim.block_origin();
     cp.block_origin = {o[0], o[1], o[2]};
     if (series) series->flush();
+    sim.prepare_output();
     const double t0 = MPI_Wtime();
     const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
                                                  c.output.keep_checkpoints);

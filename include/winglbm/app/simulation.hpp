@@ -48,6 +48,10 @@ class Simulation {
   // After populations were read from a checkpoint: the interface history restarts from the
   // current coarse state (exact for the linear time interpolation, the default).
   void restore_interface();
+  // Before output: the coarse nodes deep under the fine block are restricted only on demand.
+  void prepare_output() {
+    if (grid_) grid_->restrict_interior();
+  }
   double updates_per_advance() const;
   std::vector<LevelView<T>> levels() const;
   std::vector<CheckpointLevel<T>> checkpoint_levels();
