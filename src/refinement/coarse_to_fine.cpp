@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "winglbm/grid/prefetch.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
 #include "winglbm/refinement/lagrange.hpp"
@@ -108,7 +109,9 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
   const double* nxt = history_[newest_].data();
   const std::int64_t stride = fine.stride();
   T* base = fine.component(0);
-  for (std::size_t n = 0; n < fine_offset_.size(); ++n) {
+  const std::size_t nodes = fine_offset_.size();
+  for (std::size_t n = 0; n < nodes; ++n) {
+    if (n + prefetch_ahead < nodes) prefetch_node_write(fine, fine_offset_[n + prefetch_ahead]);
     double f[Q];
     for (int i = 0; i < Q; ++i) {
       const std::size_t k = n * Q + i;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "winglbm/grid/prefetch.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
 
@@ -144,7 +145,9 @@ void FineToCoarse<T>::Set::apply(const Field<T>& fine, Field<T>& coarse, double 
   const T* nq = neq_transfer.received().data();
   const std::int64_t stride = coarse.stride();
   T* base = coarse.component(0);
-  for (std::size_t k = 0; k < coarse_offset.size(); ++k) {
+  const std::size_t nodes = coarse_offset.size();
+  for (std::size_t k = 0; k < nodes; ++k) {
+    if (k + prefetch_ahead < nodes) prefetch_node_write(coarse, coarse_offset[k + prefetch_ahead]);
     double f[Q], eq[Q];
     for (int i = 0; i < Q; ++i) f[i] = in[twin[k] * Q + i];
     equilibria(d3q15::moments(f), eq);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/grid/prefetch.hpp"
 
 namespace winglbm {
 
@@ -37,8 +38,11 @@ class PopulationTransfer {
     for (std::size_t r = 0; r < send_offsets_.size(); ++r) {
       if (send_offsets_[r].empty()) continue;
       T* out = int(r) == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
-      for (std::int64_t off : send_offsets_[r]) {
-        pack(f, off, out);
+      const std::vector<std::int64_t>& offsets = send_offsets_[r];
+      for (std::size_t k = 0; k < offsets.size(); ++k) {
+        if (k + prefetch_ahead < offsets.size())
+          prefetch_node_read(f, offsets[k + prefetch_ahead]);
+        pack(f, offsets[k], out);
         out += per_node_;
       }
       if (int(r) != rank_) send(int(r));
