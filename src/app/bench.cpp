@@ -4,12 +4,14 @@
 // and restriction) on the same cube, counted as (coarse nodes + 2 x fine nodes) updates per
 // coarse step; beside it the same two levels stepped without their coupling (the interface's
 // own cost) and one uniform level of as many updates per step (the multi-block overhead as
-// the issue defines it, which also holds the kernel's dependence on box shapes).
+// the issue defines it, which also holds the kernel's dependence on box shapes), timed in
+// turn within each repeat, and where the two-level step spends its time, phase by phase.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
+#include <vector>
 
 #include "winglbm/app/commands.hpp"
 #include "winglbm/lbm/level.hpp"
@@ -68,6 +70,27 @@ double bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, co
   return updates * o.steps / seconds / 1e6;
 }
 
+// Seconds of `steps` calls of `step` on all ranks (rank 0's clock, between barriers).
+double timed(MPI_Comm world, int steps, const std::function<void()>& step) {
+  MPI_Barrier(world);
+  const double t0 = MPI_Wtime();
+  for (int s = 0; s < steps; ++s) step();
+  MPI_Barrier(world);
+  double t = MPI_Wtime() - t0;
+  MPI_Bcast(&t, 1, MPI_DOUBLE, 0, world);
+  return t;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The two-level step against (a) its own levels stepped without the coupling and (b) one
+// uniform level of as many updates per step. The three are timed in turn within each repeat,
+// so that a change of the machine's load hits all three alike: on a shared machine the
+// ratios of one repeat are steadier than ratios of best times taken minutes apart.
 template <class T>
 double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   const int w = o.cells - o.cells % 2;
@@ -78,39 +101,92 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
   TwoLevelGrid<T> grid(world, make_two_level_spec(block, 0.6, {0, 0, 0}, size));
   grid.set_equilibrium(bench_flow);
   const double updates = grid.updates_per_step();
-  const double seconds = best_seconds(o, world, rank, updates, "two-level", [&] { grid.step(); });
-  const double mlups = updates * o.steps / seconds / 1e6;
+
+  // One level with the same updates per step (a box of about as many nodes).
+  const int m = int(std::lround(std::cbrt(updates)));
+  LevelSpec one;
+  one.nodes = {m, m, std::max(4, int(std::lround(updates / (double(m) * m))))};
+  one.periodic = {true, true, true};
+  one.tau = 0.6;
+  one.rank_grid = choose_rank_grid(size, one.nodes, {0, 0, 0});
+  Level<T> level(world, one);
+  level.set_equilibrium(bench_flow);
+  const double one_updates = double(one.nodes[0]) * one.nodes[1] * one.nodes[2];
+
   if (rank == 0) {
     const auto& c = grid.spec().coarse;
     const auto& f = grid.spec().fine;
     std::printf(
         "bench: two-level: coarse %d^3 nodes (%d x %d x %d ranks), fine block %d^3 nodes "
-        "(%d x %d x %d ranks), %.0f updates per coarse step, %d coarse steps, %s\n",
+        "(%d x %d x %d ranks), %.0f updates per coarse step, %d coarse steps per repeat, %s\n",
         c.nodes[0], c.rank_grid[0], c.rank_grid[1], c.rank_grid[2], f.nodes[0], f.rank_grid[0],
         f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str());
-    std::printf("bench: two-level: best %.3f s\n", seconds);
+    std::printf("bench: one level: %d x %d x %d periodic nodes (%d x %d x %d ranks)\n",
+                one.nodes[0], one.nodes[1], one.nodes[2], one.rank_grid[0], one.rank_grid[1],
+                one.rank_grid[2]);
   }
+  auto two_level = [&] { grid.step(); };
   // The same two levels stepped without their coupling (coarse step + two fine steps): the
   // cost of the interface alone, free of the kernel's dependence on box shapes.
-  const double sweeps = best_seconds(o, world, rank, updates, "uncoupled levels", [&] {
+  auto uncoupled = [&] {
     grid.coarse().step();
     grid.fine().step();
     grid.fine().step();
-  });
-  if (rank == 0)
+  };
+  auto uniform = [&] { level.step(); };
+  for (int s = 0; s < o.warmup; ++s) {
+    two_level();
+    uncoupled();
+    uniform();
+  }
+  std::vector<double> coupling, multi_block;
+  double best_two = 1e300, best_uncoupled = 1e300, best_one = 1e300;
+  TwoLevelProfile best_profile;
+  for (int r = 0; r < o.repeats; ++r) {
+    TwoLevelProfile profile;
+    grid.set_profile(&profile);
+    const double t2 = timed(world, o.steps, two_level);
+    grid.set_profile(nullptr);
+    const double tu = timed(world, o.steps, uncoupled);
+    const double t1 = timed(world, o.steps, uniform);
+    const double mlups2 = updates * o.steps / t2 / 1e6, mlups1 = one_updates * o.steps / t1 / 1e6;
+    coupling.push_back(100.0 * (t2 / tu - 1));
+    multi_block.push_back(100.0 * (mlups1 / mlups2 - 1));
+    if (t2 < best_two) best_profile = profile;
+    best_two = std::min(best_two, t2);
+    best_uncoupled = std::min(best_uncoupled, tu);
+    best_one = std::min(best_one, t1);
+    if (rank == 0)
+      std::printf(
+          "bench: repeat %d: two-level %.2f MLUPS, uncoupled levels %.2f, one level %.2f: "
+          "coupling overhead %.1f %%, multi-block overhead %.1f %%\n",
+          r + 1, mlups2, updates * o.steps / tu / 1e6, mlups1, coupling.back(),
+          multi_block.back());
+  }
+  const double mlups = updates * o.steps / best_two / 1e6;
+  const double reference = one_updates * o.steps / best_one / 1e6;
+  if (rank == 0) {
+    // Where the fastest two-level repeat spent its time (rank 0), against its three sweeps.
+    using P = TwoLevelProfile;
+    const double* t = best_profile.seconds;
+    const double sweeps = t[P::coarse_step] + t[P::fine_step_1] + t[P::fine_step_2];
+    std::printf("bench: two-level phases (rank 0, fastest repeat, ms per coarse step, %% of the "
+                "three sweeps):\n");
+    for (int k = 0; k < P::count; ++k)
+      std::printf("bench:   %-26s %9.3f ms %6.1f %%\n", P::names[k], 1e3 * t[k] / o.steps,
+                  100.0 * t[k] / sweeps);
+    std::printf("bench: two-level best %.3f s, uncoupled levels best %.3f s, one level best "
+                "%.3f s (%d steps)\n",
+                best_two, best_uncoupled, best_one, o.steps);
     std::printf(
-        "bench: two-level step %.3f s vs its levels' sweeps alone %.3f s: interface "
-        "(coupling) overhead %.1f %%\n",
-        seconds, sweeps, 100.0 * (seconds / sweeps - 1));
-  // One level with the same updates per step (a box of about as many nodes).
-  const int m = int(std::lround(std::cbrt(updates)));
-  const Index3 n{m, m, std::max(4, int(std::lround(updates / (double(m) * m))))};
-  const double reference = bench_level<T>(o, world, rank, size, n, "one-level");
-  if (rank == 0)
+        "bench: coupling (interface) overhead: %.1f %% of the best times, median of the "
+        "repeats %.1f %%\n",
+        100.0 * (best_two / best_uncoupled - 1), median(coupling));
     std::printf(
         "bench: two-level %.2f MLUPS vs one level of the same updates %.2f MLUPS: "
-        "multi-block overhead %.1f %%\n",
-        mlups, reference, 100.0 * (reference / mlups - 1));
+        "multi-block overhead %.1f %% of the best times, median of the repeats %.1f %%\n",
+        mlups, reference, 100.0 * (reference / mlups - 1), median(multi_block));
+  }
   return mlups;
 }
 

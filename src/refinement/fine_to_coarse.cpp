@@ -7,6 +7,7 @@
 #include "winglbm/grid/prefetch.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
+#include "winglbm/refinement/node_simd.hpp"
 
 namespace winglbm {
 
@@ -33,15 +34,31 @@ bool on_border(const BlockGeometry& b, const Index3& c) {
 }
 
 // What the filter stencils' owners send: f - f^eq(p, u) of each node, computed where the node
-// lives, so that the filter itself is a plain weighted sum.
+// lives, so that the filter itself is a plain weighted sum; `neq_values` per node, the last
+// one zero (padding: whole SIMD vectors in the filter).
+constexpr int neq_values = 16;
+
 template <class T>
-void pack_non_equilibrium(const Field<T>& field, std::int64_t offset, T* out) {
-  const T* base = field.component(0) + offset;
+void pack_non_equilibrium(const Field<T>& field, const std::int64_t* offsets, std::size_t count,
+                          T* out) {
+  using namespace node_simd;
+  const T* base = field.component(0);
   const std::int64_t stride = field.stride();
-  double f[d3q15::Q], eq[d3q15::Q];
-  for (int i = 0; i < d3q15::Q; ++i) f[i] = base[i * stride];
-  equilibria(d3q15::moments(f), eq);
-  for (int i = 0; i < d3q15::Q; ++i) out[i] = T(f[i] - eq[i]);
+  for (std::size_t k = 0; k < count; k += lanes) {
+    const int n = int(std::min<std::size_t>(lanes, count - k));
+    for (std::size_t a = k + 2 * lanes; a < std::min(count, k + 3 * lanes); ++a)
+      prefetch_node_read(field, offsets[a]);
+    std::int64_t off[lanes];
+    lane_offsets(offsets + k, n, off);
+    Vec f[d3q15::Q], eq[d3q15::Q];
+    gather(base, stride, off, f);
+    equilibria(moments(f), eq);
+    for (int l = 0; l < n; ++l) {
+      T* o = out + (k + l) * neq_values;
+      for (int i = 0; i < d3q15::Q; ++i) o[i] = T(f[i][l] - eq[i][l]);
+      o[d3q15::Q] = T(0);
+    }
+  }
 }
 
 }  // namespace
@@ -126,7 +143,7 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
     std::vector<std::int64_t> stencil_nodes;
     for (const Wanted& w : pend.stencil) stencil_nodes.push_back(w.fine);
     const std::vector<std::int64_t> at =
-        plan(stencil_nodes, 303 + 2 * which, d3q15::Q, set.neq_transfer);
+        plan(stencil_nodes, 303 + 2 * which, neq_values, set.neq_transfer);
     for (std::size_t e = 0; e < at.size(); ++e)
       set.entries.push_back({at[e], pend.stencil[e].weight});
   }
@@ -134,11 +151,12 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
 
 template <class T>
 void FineToCoarse<T>::Set::apply(const Field<T>& fine, Field<T>& coarse, double factor) {
+  using namespace node_simd;
   constexpr int Q = d3q15::Q;
   transfer.post(fine);
   // Posted on every rank: one without border nodes of its own may still own fine nodes
   // that others' filters need.
-  neq_transfer.post(fine, pack_non_equilibrium<T>);
+  neq_transfer.post_batches(fine, pack_non_equilibrium<T>);
   transfer.wait();
   neq_transfer.wait();
   const T* in = transfer.received().data();
@@ -146,24 +164,32 @@ void FineToCoarse<T>::Set::apply(const Field<T>& fine, Field<T>& coarse, double 
   const std::int64_t stride = coarse.stride();
   T* base = coarse.component(0);
   const std::size_t nodes = coarse_offset.size();
-  for (std::size_t k = 0; k < nodes; ++k) {
-    if (k + prefetch_ahead < nodes) prefetch_node_write(coarse, coarse_offset[k + prefetch_ahead]);
-    double f[Q], eq[Q];
-    for (int i = 0; i < Q; ++i) f[i] = in[twin[k] * Q + i];
-    equilibria(d3q15::moments(f), eq);
-    T* p = base + coarse_offset[k];
-    if (first_entry[k + 1] == first_entry[k]) {
-      for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i] + factor * (f[i] - eq[i]));  // rescale
-      continue;
+  // `lanes` restricted nodes at a time: their twins' moments and equilibria as vectors.
+  for (std::size_t k = 0; k < nodes; k += lanes) {
+    const int n = int(std::min<std::size_t>(lanes, nodes - k));
+    for (std::size_t a = k + lanes; a < std::min(nodes, k + 2 * lanes); ++a)
+      prefetch_node_write(coarse, coarse_offset[a]);
+    Vec f[Q], eq[Q];
+    for (int i = 0; i < Q; ++i)
+      for (int l = 0; l < lanes; ++l) f[i][l] = double(in[twin[k + std::min(l, n - 1)] * Q + i]);
+    equilibria(moments(f), eq);
+    for (int l = 0; l < n; ++l) {
+      const std::size_t c = k + l;
+      T* p = base + coarse_offset[c];
+      if (first_entry[c + 1] == first_entry[c]) {  // rescale the twin's own f - f^eq
+        for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * (f[i][l] - eq[i][l]));
+        continue;
+      }
+      // The filtered non-equilibrium part F[f - f^eq] (see the header).
+      alignas(64) double neq[neq_values] = {};
+      for (std::int64_t e = first_entry[c]; e < first_entry[c + 1]; ++e) {
+        const double w = entries[e].weight;
+        const T* g = nq + entries[e].node * neq_values;
+#pragma omp simd aligned(neq : 64)
+        for (int i = 0; i < neq_values; ++i) neq[i] += w * double(g[i]);
+      }
+      for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * neq[i]);
     }
-    // The filtered non-equilibrium part F[f - f^eq] (see the header).
-    double neq[Q] = {};
-    for (std::int64_t e = first_entry[k]; e < first_entry[k + 1]; ++e) {
-      const double w = entries[e].weight;
-      const T* g = nq + entries[e].node * Q;
-      for (int i = 0; i < Q; ++i) neq[i] += w * double(g[i]);
-    }
-    for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i] + factor * neq[i]);
   }
 }
 

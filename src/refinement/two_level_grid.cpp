@@ -60,28 +60,47 @@ void TwoLevelGrid<T>::rebuild_interface() {
 // The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.
 template <class T>
 void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
+  double t0 = profile_ ? MPI_Wtime() : 0;
+  auto lap = [&](TwoLevelProfile::Phase phase) {
+    if (!profile_) return;
+    const double t1 = MPI_Wtime();
+    profile_->seconds[phase] += t1 - t0;
+    t0 = t1;
+  };
+  using P = TwoLevelProfile;
   // 1. Coarse interface data at t (and t - 2): kept by the coarse-to-fine history since the
   //    last step (or priming).
   // 2. Coarse level: collide-stream, equal-level (halo) communication, walls, body force.
   coarse_.step();
+  lap(P::coarse_step);
   // 3. Coarse-to-fine communication of the interface stencil populations at t + 2; posted
   //    now, it travels while fine step 1 sweeps.
   c2f_->post(coarse_.populations());
+  lap(P::post);
   // 4. Fine step 1 (to t + 1): collide-stream, halo, walls, body force; then the interface
   //    layer from the coarse level, interpolated in space and in time to t + 1.
   fine_.step();
+  lap(P::fine_step_1);
   c2f_->complete();
+  lap(P::complete);
   c2f_->fill(fine_.populations(), 1);
+  lap(P::fill_1);
   //    The immersed boundary of fine step 1 (it forces the fine level only).
   if (after_fine_substep) after_fine_substep(1);
   // 5. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
+  t0 = profile_ ? MPI_Wtime() : 0;
   fine_.step();
+  lap(P::fine_step_2);
   c2f_->fill(fine_.populations(), 2);
+  lap(P::fill_2);
   if (after_fine_substep) after_fine_substep(2);
   // 6. Fine-to-coarse restriction at t + 2 of the coarse nodes under the block that stream
   //    out of it next (its border layer; the rest on demand, restrict_interior).
+  t0 = profile_ ? MPI_Wtime() : 0;
   f2c_->restrict_to(fine_.populations(), coarse_.populations());
   c2f_->advance();
+  lap(P::restrict_);
+  if (profile_) ++profile_->steps;
 }
 
 template <class T>

@@ -34,17 +34,25 @@ class PopulationTransfer {
   // `offset`.
   template <class Pack>
   void post(const Field<T>& f, Pack&& pack) {
+    post_batches(f, [&](const Field<T>& field, const std::int64_t* offsets, std::size_t count,
+                        T* out) {
+      for (std::size_t k = 0; k < count; ++k) {
+        if (k + prefetch_ahead < count) prefetch_node_read(field, offsets[k + prefetch_ahead]);
+        pack(field, offsets[k], out);
+        out += per_node_;
+      }
+    });
+  }
+  // The same with pack(f, offsets, count, out) writing values_per_node values for each of the
+  // `count` nodes at offsets[0 .. count), node after node: one call per message, so that the
+  // packer can work on several nodes at once (SIMD across nodes).
+  template <class Pack>
+  void post_batches(const Field<T>& f, Pack&& pack) {
     begin();
     for (std::size_t r = 0; r < send_offsets_.size(); ++r) {
       if (send_offsets_[r].empty()) continue;
       T* out = int(r) == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
-      const std::vector<std::int64_t>& offsets = send_offsets_[r];
-      for (std::size_t k = 0; k < offsets.size(); ++k) {
-        if (k + prefetch_ahead < offsets.size())
-          prefetch_node_read(f, offsets[k + prefetch_ahead]);
-        pack(f, offsets[k], out);
-        out += per_node_;
-      }
+      pack(f, send_offsets_[r].data(), send_offsets_[r].size(), out);
       if (int(r) != rank_) send(int(r));
     }
   }

@@ -39,6 +39,18 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
                                  const std::array<double, 3>& body_force, int ranks,
                                  const Index3& requested = {0, 0, 0});
 
+// Wall-clock seconds spent in each phase of step(), summed over the steps since reset (this
+// rank; for `winglbm bench`). The phases are those of the numbered comments in step().
+struct TwoLevelProfile {
+  enum Phase { coarse_step, post, fine_step_1, complete, fill_1, fine_step_2, fill_2, restrict_, count };
+  static constexpr const char* names[count] = {"coarse step",       "coarse->fine post",
+                                               "fine step 1",       "coarse->fine complete",
+                                               "coarse->fine fill 1", "fine step 2",
+                                               "coarse->fine fill 2", "fine->coarse restriction"};
+  double seconds[count] = {};
+  long steps = 0;
+};
+
 template <class T>
 class TwoLevelGrid {
  public:
@@ -51,6 +63,8 @@ class TwoLevelGrid {
   // after fine sub-step s = 1, 2 has its interface layer: the place of the immersed boundary,
   // which forces the fine level at fine time t + s.
   void step(const std::function<void(int)>& after_fine_substep = {});
+  // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
+  void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
 
   // f = f^eq(p, u) on both levels, with (p, u) given at domain fine positions (coarse node j
   // at 2j); then the interface history starts from this state.
@@ -90,6 +104,7 @@ class TwoLevelGrid {
   Level<T> coarse_, fine_;
   std::unique_ptr<CoarseToFine<T>> c2f_;
   std::unique_ptr<FineToCoarse<T>> f2c_;
+  TwoLevelProfile* profile_ = nullptr;
 };
 
 }  // namespace winglbm
