@@ -8,6 +8,7 @@
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
 #include "winglbm/refinement/lagrange.hpp"
+#include "winglbm/refinement/node_simd.hpp"
 
 namespace winglbm {
 
@@ -104,24 +105,47 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
       w_new = 0.5;
     }
   }
+  using namespace node_simd;
   const double* old = history_[oldest_].data();
   const double* cur = history_[current_].data();
   const double* nxt = history_[newest_].data();
   const std::int64_t stride = fine.stride();
   T* base = fine.component(0);
   const std::size_t nodes = fine_offset_.size();
-  for (std::size_t n = 0; n < nodes; ++n) {
-    if (n + prefetch_ahead < nodes) prefetch_node_write(fine, fine_offset_[n + prefetch_ahead]);
-    double f[Q];
-    for (int i = 0; i < Q; ++i) {
-      const std::size_t k = n * Q + i;
-      f[i] = w_new * nxt[k];
-      if (w_cur != 0) f[i] += w_cur * cur[k];
-      if (w_old != 0) f[i] += w_old * old[k];
+  // The history of `lanes` interface nodes from index k on as vectors (lane l: node k + l;
+  // lanes past the end repeat the last node).
+  auto lanes_of = [&](const double* h, std::size_t k, int n, Vec (&v)[Q]) {
+    alignas(64) double tmp[Q][lanes];
+    for (int l = 0; l < lanes; ++l) {
+      const double* node = h + (k + std::size_t(std::min(l, n - 1))) * Q;
+      for (int i = 0; i < Q; ++i) tmp[i][l] = node[i];
     }
-    rescale_.apply(f);
-    T* p = base + fine_offset_[n];
-    for (int i = 0; i < Q; ++i) p[i * stride] = T(f[i]);
+    for (int i = 0; i < Q; ++i) v[i] = *reinterpret_cast<const Vec*>(tmp[i]);
+  };
+  for (std::size_t k = 0; k < nodes; k += lanes) {
+    const int n = int(std::min<std::size_t>(lanes, nodes - k));
+    for (std::size_t a = k + 2 * lanes; a < std::min(nodes, k + 3 * lanes); ++a)
+      prefetch_node_write(fine, fine_offset_[a]);
+    Vec f[Q], h[Q];
+    lanes_of(nxt, k, n, f);
+    for (int i = 0; i < Q; ++i) f[i] = w_new * f[i];
+    if (w_cur != 0) {
+      lanes_of(cur, k, n, h);
+      for (int i = 0; i < Q; ++i) f[i] += w_cur * h[i];
+    }
+    if (w_old != 0) {
+      lanes_of(old, k, n, h);
+      for (int i = 0; i < Q; ++i) f[i] += w_old * h[i];
+    }
+    // The change of lattice (rescale.hpp), lane by lane.
+    Vec eq[Q];
+    equilibria(moments(f), eq);
+    const double factor = rescale_.factor;
+    for (int i = 0; i < Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
+    for (int l = 0; l < n; ++l) {
+      T* p = base + fine_offset_[k + l];
+      for (int i = 0; i < Q; ++i) p[i * stride] = T(f[i][l]);
+    }
   }
 }
 
