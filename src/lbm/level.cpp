@@ -19,8 +19,11 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
       collision_(spec.tau) {}
 
 template <class T>
-void Level<T>::step() {
-  stream_collide(f_, f_next_, collision_);  // eq. (A.8)
+void Level<T>::step(const std::function<void(int)>& after_plane) {
+  if (after_plane)
+    stream_collide(f_, f_next_, collision_, SweepKernel::lines, after_plane);  // eq. (A.8)
+  else
+    stream_collide(f_, f_next_, collision_);
   halo_.exchange(f_next_);
   walls_.apply(f_next_);    // eq. (A.19) and the slip-cancelling force
   add_body_force(f_next_);  // eq. (A.9)

@@ -42,6 +42,9 @@ PopulationTransfer<T>::PopulationTransfer(MPI_Comm comm, int tag,
   for (int r = 0; r < size; ++r)
     if (r != rank_) send_buf_[r].resize(send_offsets_[r].size() * per_node_);
   requests_.resize(2 * size);
+  for (const auto& offsets : send_offsets_)
+    for (std::size_t k = 1; k < offsets.size(); ++k)
+      if (offsets[k] <= offsets[k - 1]) ascending_ = false;
 }
 
 template <class T>
@@ -54,6 +57,14 @@ void PopulationTransfer<T>::begin() {
 }
 
 template <class T>
+void PopulationTransfer<T>::begin_parts() {
+  if (!ascending_)
+    throw std::logic_error("PopulationTransfer: packing in parts needs ascending offsets");
+  begin();
+  packed_.assign(send_offsets_.size(), 0);
+}
+
+template <class T>
 void PopulationTransfer<T>::send(int r) {
   MPI_Isend(send_buf_[r].data(), int(send_buf_[r].size()), mpi_type<T>(), r, tag_, comm_,
             &requests_[pending_++]);
@@ -63,11 +74,7 @@ template <class T>
 void PopulationTransfer<T>::post(const Field<T>& f) {
   if (per_node_ != d3q15::Q)
     throw std::logic_error("PopulationTransfer: populations need 15 values per node");
-  post(f, [](const Field<T>& field, std::int64_t offset, T* out) {
-    const T* base = field.component(0) + offset;
-    const std::int64_t stride = field.stride();
-    for (int i = 0; i < d3q15::Q; ++i) out[i] = base[i * stride];
-  });
+  post_batches(f, pack_populations);
 }
 
 template <class T>

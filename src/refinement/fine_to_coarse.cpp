@@ -46,8 +46,9 @@ void pack_non_equilibrium(const Field<T>& field, const std::int64_t* offsets, st
   const std::int64_t stride = field.stride();
   for (std::size_t k = 0; k < count; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, count - k));
-    for (std::size_t a = k + 2 * lanes; a < std::min(count, k + 3 * lanes); ++a)
-      prefetch_node_read(field, offsets[a]);
+    if (k + 2 * lanes < count)
+      prefetch_lines(base, stride, offsets + k + 2 * lanes,
+                     std::min<std::size_t>(lanes, count - k - 2 * lanes));
     std::int64_t off[lanes];
     lane_offsets(offsets + k, n, off);
     Vec f[d3q15::Q], eq[d3q15::Q];
@@ -150,13 +151,25 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
 }
 
 template <class T>
-void FineToCoarse<T>::Set::apply(const Field<T>& fine, Field<T>& coarse, double factor) {
+void FineToCoarse<T>::Set::start() {
+  transfer.begin_parts();
+  neq_transfer.begin_parts();
+}
+
+template <class T>
+void FineToCoarse<T>::Set::pack_until(const Field<T>& fine, std::int64_t limit) {
+  transfer.pack_until(fine, limit, PopulationTransfer<T>::pack_populations);
+  neq_transfer.pack_until(fine, limit, pack_non_equilibrium<T>);
+}
+
+template <class T>
+void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse, double factor) {
   using namespace node_simd;
   constexpr int Q = d3q15::Q;
-  transfer.post(fine);
-  // Posted on every rank: one without border nodes of its own may still own fine nodes
-  // that others' filters need.
-  neq_transfer.post_batches(fine, pack_non_equilibrium<T>);
+  // Sent from every rank: one without border nodes of its own may still own fine nodes that
+  // others' filters need.
+  transfer.finish_parts(fine, PopulationTransfer<T>::pack_populations);
+  neq_transfer.finish_parts(fine, pack_non_equilibrium<T>);
   transfer.wait();
   neq_transfer.wait();
   const T* in = transfer.received().data();

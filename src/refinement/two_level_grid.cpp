@@ -1,5 +1,7 @@
 #include "winglbm/refinement/two_level_grid.hpp"
 
+#include <stdint.h>
+
 namespace winglbm {
 
 namespace {
@@ -58,6 +60,11 @@ void TwoLevelGrid<T>::rebuild_interface() {
 }
 
 // The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.
+// The restriction of the state at t (DESIGN.md's step 3 of the previous coarse step) is done
+// here, at the start of the next one: the same numbers, since nothing changes the levels in
+// between (output restricts on demand, restrict_all), but the fine nodes it needs are packed
+// while the first fine sweep reads them, so their lines come from the cache, not from memory
+// a second time (on the block's x-faces each node has its own line in every component).
 template <class T>
 void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   double t0 = profile_ ? MPI_Wtime() : 0;
@@ -68,43 +75,47 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
     t0 = t1;
   };
   using P = TwoLevelProfile;
-  // 1. Coarse interface data at t (and t - 2): kept by the coarse-to-fine history since the
-  //    last step (or priming).
-  // 2. Coarse level: collide-stream, equal-level (halo) communication, walls, body force.
+  // 1. Fine step 1 (t -> t + 1): collide-stream, halo, walls, body force. As the sweep
+  //    passes each plane of the state at t, the restriction packs that plane's nodes.
+  f2c_->start_border();
+  const Field<T>& state = fine_.populations();  // the state at t until the sweep ends
+  const int planes = state.interior()[2];
+  fine_.step([&](int z) {
+    f2c_->pack_border_until(state, z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX);
+  });
+  lap(P::fine_step_1);
+  // 2. Fine-to-coarse restriction at t of the coarse nodes under the block that stream out of
+  //    it next (its border layer; the rest on demand, restrict_all): exchange and filter.
+  f2c_->finish_border(fine_.populations(), coarse_.populations());  // all packed already
+  lap(P::restrict_);
+  // 3. Coarse level (t -> t + 2): collide-stream, equal-level (halo) communication, walls,
+  //    body force.
   coarse_.step();
   lap(P::coarse_step);
-  // 3. Coarse-to-fine communication of the interface stencil populations at t + 2; posted
-  //    now, it travels while fine step 1 sweeps.
+  // 4. Coarse-to-fine: the interface stencil populations at t + 2, interpolated in space.
   c2f_->post(coarse_.populations());
-  lap(P::post);
-  // 4. Fine step 1 (to t + 1): collide-stream, halo, walls, body force; then the interface
-  //    layer from the coarse level, interpolated in space and in time to t + 1.
-  fine_.step();
-  lap(P::fine_step_1);
   c2f_->complete();
-  lap(P::complete);
+  lap(P::post_complete);
+  // 5. The interface layer of fine step 1, interpolated in time to t + 1 between the coarse
+  //    data at t (kept since the last step, or priming) and t + 2; then the immersed boundary
+  //    of fine step 1 (it forces the fine level only).
   c2f_->fill(fine_.populations(), 1);
   lap(P::fill_1);
-  //    The immersed boundary of fine step 1 (it forces the fine level only).
   if (after_fine_substep) after_fine_substep(1);
-  // 5. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
+  // 6. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
   t0 = profile_ ? MPI_Wtime() : 0;
   fine_.step();
   lap(P::fine_step_2);
   c2f_->fill(fine_.populations(), 2);
   lap(P::fill_2);
   if (after_fine_substep) after_fine_substep(2);
-  // 6. Fine-to-coarse restriction at t + 2 of the coarse nodes under the block that stream
-  //    out of it next (its border layer; the rest on demand, restrict_interior).
-  t0 = profile_ ? MPI_Wtime() : 0;
-  f2c_->restrict_to(fine_.populations(), coarse_.populations());
   c2f_->advance();
-  lap(P::restrict_);
   if (profile_) ++profile_->steps;
 }
 
 template <class T>
-void TwoLevelGrid<T>::restrict_interior() {
+void TwoLevelGrid<T>::restrict_all() {
+  f2c_->restrict_to(fine_.populations(), coarse_.populations());
   f2c_->restrict_interior(fine_.populations(), coarse_.populations());
 }
 

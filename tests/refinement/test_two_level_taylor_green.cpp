@@ -53,7 +53,7 @@ Result taylor_green(int w, double tau_fine, double u0, TimeInterpolation time) {
   const int coarse_steps = int(std::round(1.0 / (2 * nu * k * k) / 2));
   for (int s = 0; s < coarse_steps; ++s) grid.step();
   const double t = 2.0 * coarse_steps;
-  grid.restrict_interior();  // the coarse level under the block is read below
+  grid.restrict_all();  // the coarse level under the block is read below
   const auto coarse = test::gather_state(grid.coarse());
   const auto fine = test::gather_state(grid.fine());
   Result r;

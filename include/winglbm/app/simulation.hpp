@@ -50,7 +50,7 @@ class Simulation {
   void restore_interface();
   // Before output: the coarse nodes deep under the fine block are restricted only on demand.
   void prepare_output() {
-    if (grid_) grid_->restrict_interior();
+    if (grid_) grid_->restrict_all();
   }
   double updates_per_advance() const;
   std::vector<LevelView<T>> levels() const;

@@ -50,8 +50,9 @@ class Level {
   Level(MPI_Comm comm, const LevelSpec& spec);
 
   // One step: collide and stream (A.8), halo exchange, walls (A.19 + slip force), uniform
-  // body force (A.9).
-  void step();
+  // body force (A.9). `after_plane(z)`, if given, runs during the sweep once plane z of the
+  // state at the start of the step has been read (stream_collide.hpp).
+  void step(const std::function<void(int)>& after_plane = {});
 
   // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);

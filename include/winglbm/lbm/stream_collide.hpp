@@ -137,9 +137,17 @@ inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::i
 
 enum class SweepKernel { lines, nodes };
 
-template <class T, class Collision>
+// No work between planes (the default of stream_collide's after_plane).
+struct NoPlaneHook {
+  void operator()(int) const {}
+};
+
+// `after_plane(z)` runs once the sweep has read every node of plane z of `src` (src is never
+// written): work that reads those nodes finds their lines still in the cache (the
+// restriction packs the fine nodes it needs this way, two_level_grid.cpp).
+template <class T, class Collision, class PlaneHook = NoPlaneHook>
 void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision_params,
-                    SweepKernel kernel = SweepKernel::lines) {
+                    SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {}) {
   using namespace d3q15;
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
@@ -152,7 +160,7 @@ void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collisi
     row_shift[i] = cy[i] * src.sy() + cz[i] * src.sz();
     shift[i] = cx[i] + row_shift[i];
   }
-  for (int z = 0; z < n[2]; ++z)
+  for (int z = 0; z < n[2]; ++z) {
     for (int y = 0; y < n[1]; ++y) {
       if (kernel == SweepKernel::lines && whole_lines) {
         const std::int64_t row = src.index(-1, y, z);
@@ -164,6 +172,8 @@ void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collisi
                                    n[0], collision);
       }
     }
+    after_plane(z);
+  }
   detail::store_fence();
 }
 

@@ -10,6 +10,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <stdint.h>
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
@@ -56,6 +57,40 @@ class PopulationTransfer {
       if (int(r) != rank_) send(int(r));
     }
   }
+  // The same in parts, so that packing can follow a sweep through the field: begin_parts()
+  // posts the receives; pack_until(f, limit, pack) packs, for every destination, the nodes
+  // at offsets below `limit` not packed yet (the offsets of each destination ascend, as
+  // planned); finish_parts(f, pack) packs the rest and sends. `pack` as for post_batches.
+  void begin_parts();
+  template <class Pack>
+  void pack_until(const Field<T>& f, std::int64_t limit, Pack&& pack) {
+    for (std::size_t r = 0; r < send_offsets_.size(); ++r) {
+      const std::vector<std::int64_t>& offsets = send_offsets_[r];
+      std::size_t& from = packed_[r];
+      std::size_t to = from;
+      while (to < offsets.size() && offsets[to] < limit) ++to;
+      if (to == from) continue;
+      T* out = int(r) == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
+      pack(f, offsets.data() + from, to - from, out + from * per_node_);
+      from = to;
+    }
+  }
+  template <class Pack>
+  void finish_parts(const Field<T>& f, Pack&& pack) {
+    pack_until(f, INT64_MAX, pack);
+    for (std::size_t r = 0; r < send_offsets_.size(); ++r)
+      if (!send_offsets_[r].empty() && int(r) != rank_) send(int(r));
+  }
+  // The packer of post(f): the 15 populations of each node.
+  static void pack_populations(const Field<T>& f, const std::int64_t* offsets, std::size_t count,
+                               T* out) {
+    const std::int64_t stride = f.stride();
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k + prefetch_ahead < count) prefetch_node_read(f, offsets[k + prefetch_ahead]);
+      const T* base = f.component(0) + offsets[k];
+      for (int i = 0; i < 15; ++i) out[k * 15 + i] = base[i * stride];
+    }
+  }
   // Waits for everything posted; then received() holds the values.
   void wait();
 
@@ -77,7 +112,9 @@ class PopulationTransfer {
   std::vector<std::vector<T>> send_buf_;
   std::vector<T> recv_;
   std::vector<MPI_Request> requests_;
+  std::vector<std::size_t> packed_;  // per destination: nodes packed so far (begin_parts)
   int pending_ = 0;
+  bool ascending_ = true;  // every destination's offsets ascend (packing in parts)
 };
 
 }  // namespace winglbm

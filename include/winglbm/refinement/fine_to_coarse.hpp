@@ -13,7 +13,9 @@
 // (the results are the same to the last bit), and for the paper's block it would cost as much
 // as a fine step. The deeper nodes are restricted on demand (restrict_interior), before the
 // coarse level under the block is read for output; between times they follow the coarse
-// dynamics.
+// dynamics. The time step (two_level_grid.cpp) restricts the border layer of the state at t
+// at the start of the next coarse step, packing the fine nodes as its first fine sweep reads
+// them (start_border, pack_border_until, finish_border).
 //
 // The filter F, on the border layer: full weighting, the tensor product of (1/4, 1/2, 1/4)
 // over the 27 fine neighbours of the twin (the multigrid restriction: it removes the fine
@@ -66,6 +68,17 @@ class FineToCoarse {
 
   // Collective: this rank's border-layer coarse nodes from the fine level (every step).
   void restrict_to(const Field<T>& fine, Field<T>& coarse) { border_.apply(fine, coarse, factor_); }
+  // The same in three parts, so that the packing of the fine nodes follows a sweep that reads
+  // `fine` (two_level_grid.cpp): start_border(); pack_border_until(fine, limit) for the nodes
+  // at Field offsets below `limit`, as the sweep passes them; finish_border (collective) packs
+  // the rest, exchanges and restricts. `fine` must not change in between.
+  void start_border() { border_.start(); }
+  void pack_border_until(const Field<T>& fine, std::int64_t limit) {
+    border_.pack_until(fine, limit);
+  }
+  void finish_border(const Field<T>& fine, Field<T>& coarse) {
+    border_.finish(fine, coarse, factor_);
+  }
   // Collective: the deeper restricted coarse nodes (for output; no effect on the dynamics).
   void restrict_interior(const Field<T>& fine, Field<T>& coarse) {
     interior_.apply(fine, coarse, factor_);
@@ -90,7 +103,13 @@ class FineToCoarse {
     std::vector<std::int64_t> twin;            // buffer position of its coincident fine node
     std::vector<std::int64_t> first_entry{0};  // its filter: [first_entry[k], [k + 1])
     std::vector<Entry> entries;                // positions in neq_transfer's buffer
-    void apply(const Field<T>& fine, Field<T>& coarse, double factor);
+    void start();
+    void pack_until(const Field<T>& fine, std::int64_t limit);
+    void finish(const Field<T>& fine, Field<T>& coarse, double factor);
+    void apply(const Field<T>& fine, Field<T>& coarse, double factor) {
+      start();
+      finish(fine, coarse, factor);
+    }
     std::int64_t nodes() const { return std::int64_t(coarse_offset.size()); }
     std::size_t bytes() const;
   };

@@ -59,6 +59,13 @@ inline void lane_offsets(const std::int64_t* offsets, int count, std::int64_t (&
 template <class T>
 inline void gather(const T* base, std::int64_t stride, const std::int64_t (&off)[lanes],
                    Vec (&f)[d3q15::Q]) {
+  if constexpr (sizeof(T) == sizeof(double)) {
+    if (off[lanes - 1] == off[0] + lanes - 1) {  // consecutive nodes of a row: whole vectors
+#pragma GCC unroll 15
+      for (int i = 0; i < d3q15::Q; ++i) __builtin_memcpy(&f[i], base + off[0] + i * stride, sizeof(Vec));
+      return;
+    }
+  }
   // Node by node into memory, then whole vectors: cheaper than inserting lane by lane.
   alignas(64) double tmp[d3q15::Q][lanes];
   for (int l = 0; l < lanes; ++l) {
@@ -68,6 +75,22 @@ inline void gather(const T* base, std::int64_t stride, const std::int64_t (&off)
   }
 #pragma GCC unroll 15
   for (int i = 0; i < d3q15::Q; ++i) f[i] = *reinterpret_cast<const Vec*>(tmp[i]);
+}
+
+// Asks for the lines of the nodes offsets[0 .. count) of a field (grid/prefetch.hpp), each
+// line once: nodes next to each other in a row share their lines.
+template <class T>
+inline void prefetch_lines(const T* base, std::int64_t stride, const std::int64_t* offsets,
+                           std::size_t count) {
+  constexpr std::int64_t per_line = 64 / sizeof(T);
+  std::int64_t last = -1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int64_t line = offsets[k] / per_line;
+    if (line == last) continue;
+    last = line;
+#pragma GCC unroll 15
+    for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(base + offsets[k] + i * stride, 0, 3);
+  }
 }
 
 }  // namespace winglbm::node_simd

@@ -42,11 +42,11 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
 // Wall-clock seconds spent in each phase of step(), summed over the steps since reset (this
 // rank; for `winglbm bench`). The phases are those of the numbered comments in step().
 struct TwoLevelProfile {
-  enum Phase { coarse_step, post, fine_step_1, complete, fill_1, fine_step_2, fill_2, restrict_, count };
-  static constexpr const char* names[count] = {"coarse step",       "coarse->fine post",
-                                               "fine step 1",       "coarse->fine complete",
-                                               "coarse->fine fill 1", "fine step 2",
-                                               "coarse->fine fill 2", "fine->coarse restriction"};
+  enum Phase { fine_step_1, restrict_, coarse_step, post_complete, fill_1, fine_step_2, fill_2, count };
+  static constexpr const char* names[count] = {
+      "fine step 1 (+ packing)", "fine->coarse restriction", "coarse step",
+      "coarse->fine exchange",   "coarse->fine fill 1",      "fine step 2",
+      "coarse->fine fill 2"};
   double seconds[count] = {};
   long steps = 0;
 };
@@ -69,11 +69,12 @@ class TwoLevelGrid {
   // f = f^eq(p, u) on both levels, with (p, u) given at domain fine positions (coarse node j
   // at 2j); then the interface history starts from this state.
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
-  // Replaces the coarse nodes under the block below its border layer from the fine level.
-  // step() restricts only the border layer, the only one that reaches the coarse solution
-  // outside (fine_to_coarse.hpp); call this before the coarse level under the block is read
-  // (field output). It changes nothing else. Collective.
-  void restrict_interior();
+  // Replaces the coarse nodes under the block from the fine level. step() restricts only the
+  // border layer, the only one that reaches the coarse solution outside (fine_to_coarse.hpp),
+  // and does so at the start of the next step; call this before the coarse level under the
+  // block is read (field output, checkpoints). It changes nothing else: the next step
+  // restricts the border layer again to the same values. Collective.
+  void restrict_all();
   // Rebuilds the interface plans (after the block moved; the levels' data are the caller's)
   // and restarts the interface history from the current coarse state. Collective.
   void rebuild_interface();
