@@ -10,7 +10,6 @@
 #include <mpi.h>
 
 #include <cstdint>
-#include <stdint.h>
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
