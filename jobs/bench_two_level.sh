@@ -7,6 +7,7 @@
 # Usage: jobs/bench_two_level.sh [CELLS] [FINE_FRACTION] [STEPS] [REPEATS]
 #   defaults 480 0.25 5 5: the paper's grid at L = 40 (coarse 240^3, fine block 121^3 = 3L);
 #   memory ~9 GB (both the two-level grid and the one-level reference are held).
+#   RANKS="1 2" (default) sets the rank counts; on a cluster node see jobs/slurm_bench_two_level.sh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cells=${1:-480}
@@ -17,7 +18,7 @@ roofline=${ROOFLINE:-$root/../shared/tools/roofline}
 bin=${WINGLBM:-$root/build/winglbm}
 flags=(--bind-to core)
 [ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
-for ranks in 1 2; do
+for ranks in ${RANKS:-1 2}; do
   ceiling=$("$roofline" "$ranks" | sed -n "s/.*d3q15_ceiling_MLUPS_double=\([0-9.]*\).*/\1/p")
   out=$(mpirun "${flags[@]}" -np "$ranks" "$bin" bench --cells "$cells" --fine-fraction "$fraction" \
           --steps "$steps" --repeat "$repeats")

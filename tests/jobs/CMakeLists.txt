@@ -6,3 +6,11 @@ foreach(script sweep sweep_inputs)
                    $<TARGET_FILE:winglbm>)
   set_tests_properties(jobs_${script} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
+
+# Every shell script under jobs/ parses (bash -n): most run only on a cluster or for minutes.
+file(GLOB job_scripts ${PROJECT_SOURCE_DIR}/jobs/*.sh)
+foreach(script ${job_scripts})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME jobs_syntax_${name} COMMAND bash -n ${script})
+  set_tests_properties(jobs_syntax_${name} PROPERTIES LABELS unit)
+endforeach()
