@@ -160,8 +160,7 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
       std::printf(
           "bench: repeat %d: two-level %.2f MLUPS, uncoupled levels %.2f, one level %.2f: "
           "coupling overhead %.1f %%, multi-block overhead %.1f %%\n",
-          r + 1, mlups2, updates * o.steps / tu / 1e6, mlups1, coupling.back(),
-          multi_block.back());
+          r + 1, mlups2, updates * o.steps / tu / 1e6, mlups1, coupling.back(), multi_block.back());
   }
   const double mlups = updates * o.steps / best_two / 1e6;
   const double reference = one_updates * o.steps / best_one / 1e6;
@@ -170,14 +169,16 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
     using P = TwoLevelProfile;
     const double* t = best_profile.seconds;
     const double sweeps = t[P::coarse_step] + t[P::fine_step_1] + t[P::fine_step_2];
-    std::printf("bench: two-level phases (rank 0, fastest repeat, ms per coarse step, %% of the "
-                "three sweeps):\n");
+    std::printf(
+        "bench: two-level phases (rank 0, fastest repeat, ms per coarse step, %% of the "
+        "three sweeps):\n");
     for (int k = 0; k < P::count; ++k)
       std::printf("bench:   %-26s %9.3f ms %6.1f %%\n", P::names[k], 1e3 * t[k] / o.steps,
                   100.0 * t[k] / sweeps);
-    std::printf("bench: two-level best %.3f s, uncoupled levels best %.3f s, one level best "
-                "%.3f s (%d steps)\n",
-                best_two, best_uncoupled, best_one, o.steps);
+    std::printf(
+        "bench: two-level best %.3f s, uncoupled levels best %.3f s, one level best "
+        "%.3f s (%d steps)\n",
+        best_two, best_uncoupled, best_one, o.steps);
     std::printf(
         "bench: coupling (interface) overhead: %.1f %% of the best times, median of the "
         "repeats %.1f %%\n",

@@ -114,7 +114,7 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
   const std::size_t nodes = fine_offset_.size();
   // The history of `lanes` interface nodes from index k on as vectors (lane l: node k + l;
   // lanes past the end repeat the last node).
-  auto lanes_of = [&](const double* h, std::size_t k, int n, Vec (&v)[Q]) {
+  auto lanes_of = [&](const double* h, std::size_t k, int n, Vec(&v)[Q]) {
     alignas(64) double tmp[Q][lanes];
     for (int l = 0; l < lanes; ++l) {
       const double* node = h + (k + std::size_t(std::min(l, n - 1))) * Q;

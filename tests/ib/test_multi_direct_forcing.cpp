@@ -8,12 +8,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "support/mpi_world.hpp"
 #include "winglbm/ib/multi_direct_forcing.hpp"
 #include "winglbm/lbm/level.hpp"
 
 using namespace winglbm;
 
 namespace {
+
+using winglbm::test::world_rank;
 
 constexpr int kSide = 12;        // plate side L in cells
 constexpr double kSpeed = 0.02;  // plate speed U_ref along x
@@ -67,12 +70,6 @@ History run(MPI_Comm comm, int iterations, int steps) {
     h.slip.push_back(r.rms_slip);
   }
   return h;
-}
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
 }
 
 }  // namespace

@@ -9,11 +9,14 @@
 #include <filesystem>
 
 #include "support/gather.hpp"
+#include "support/mpi_world.hpp"
 #include "winglbm/io/checkpoint.hpp"
 
 using namespace winglbm;
 
 namespace {
+
+using winglbm::test::world_rank;
 
 LevelSpec small(MPI_Comm comm) {
   LevelSpec spec;
@@ -30,12 +33,6 @@ std::string run_dir() {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   return "checkpoint_test_np" + std::to_string(size);
-}
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
 }
 
 }  // namespace

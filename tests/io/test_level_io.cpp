@@ -11,12 +11,15 @@
 #include <vector>
 
 #include "support/gather.hpp"
+#include "support/mpi_world.hpp"
 #include "winglbm/io/hdf5.hpp"
 #include "winglbm/io/level_io.hpp"
 
 using namespace winglbm;
 
 namespace {
+
+using winglbm::test::world_rank;
 
 LevelSpec walled(MPI_Comm comm) {
   LevelSpec spec;
@@ -43,12 +46,6 @@ std::string temp_name(const std::string& stem) {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   return "level_io_" + stem + "_np" + std::to_string(size) + ".h5";
-}
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
 }
 
 }  // namespace

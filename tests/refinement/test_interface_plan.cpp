@@ -13,6 +13,7 @@
 #include <map>
 #include <set>
 
+#include "support/mpi_world.hpp"
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/coarse_to_fine.hpp"
 #include "winglbm/refinement/fine_to_coarse.hpp"
@@ -22,6 +23,8 @@
 using namespace winglbm;
 
 namespace {
+
+using winglbm::test::world_size;
 
 struct Case {
   const char* name;
@@ -36,12 +39,6 @@ const Case cases[] = {
     {"clipped by walls", {16, 16, 16}, {true, false, false}, {4, -2, 8}, {8, 8, 12}, false},
     {"wrapped and covering", {16, 16, 16}, {true, true, true}, {12, 0, 4}, {8, 16, 6}, true},
 };
-
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 std::int64_t sum_over_ranks(std::int64_t v) {
   std::int64_t t = 0;

@@ -22,11 +22,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "support/mpi_world.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
 
 namespace {
+
+using winglbm::test::world_size;
 
 constexpr int w = 64, steps = 1000;
 constexpr double tau_fine = 0.6, u0 = 0.007;
@@ -39,12 +42,6 @@ d3q15::Moments vortex(double x, double y, double z) {
   const double sx = std::sin(a * x), sy = std::sin(a * y);
   return {1.0 / 3, u0 * sx * sx * 2 * sy * std::cos(a * y) * sz,
           -u0 * 2 * sx * std::cos(a * x) * sy * sy * sz, 0.0};
-}
-
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
 }
 
 double uniform_coarse_drift() {

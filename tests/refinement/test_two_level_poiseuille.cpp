@@ -14,11 +14,14 @@
 #include <cstdio>
 
 #include "support/gather.hpp"
+#include "support/mpi_world.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
 
 namespace {
+
+using winglbm::test::world_size;
 
 constexpr int h = 32;  // channel height in fine cells
 constexpr double u_max = 0.05;
@@ -30,12 +33,6 @@ struct Flow {
   // Steady state: about 1.5 viscous times h^2 / nu takes the slowest mode below 1e-6.
   int coarse_steps() const { return int(1.5 * h * h / nu / 2); }
 };
-
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 struct Errors {
   double l2 = 0, near = 0, far = 0;

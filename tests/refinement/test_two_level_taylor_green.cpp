@@ -18,22 +18,19 @@
 #include <cstdio>
 
 #include "support/gather.hpp"
+#include "support/mpi_world.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
 
 namespace {
 
+using winglbm::test::world_size;
+
 struct Result {
   double coarse = 0, fine = 0;  // relative L2 error of the velocity
   double amplitude = 0;         // fitted amplitude / analytic amplitude, both levels
 };
-
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 Result taylor_green(int w, double tau_fine, double u0, TimeInterpolation time) {
   const double nu = (tau_fine - 0.5) / 3, k = 2 * M_PI / w;

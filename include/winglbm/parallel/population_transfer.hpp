@@ -34,14 +34,14 @@ class PopulationTransfer {
   // `offset`.
   template <class Pack>
   void post(const Field<T>& f, Pack&& pack) {
-    post_batches(f, [&](const Field<T>& field, const std::int64_t* offsets, std::size_t count,
-                        T* out) {
-      for (std::size_t k = 0; k < count; ++k) {
-        if (k + prefetch_ahead < count) prefetch_node_read(field, offsets[k + prefetch_ahead]);
-        pack(field, offsets[k], out);
-        out += per_node_;
-      }
-    });
+    post_batches(
+        f, [&](const Field<T>& field, const std::int64_t* offsets, std::size_t count, T* out) {
+          for (std::size_t k = 0; k < count; ++k) {
+            if (k + prefetch_ahead < count) prefetch_node_read(field, offsets[k + prefetch_ahead]);
+            pack(field, offsets[k], out);
+            out += per_node_;
+          }
+        });
   }
   // The same with pack(f, offsets, count, out) writing values_per_node values for each of the
   // `count` nodes at offsets[0 .. count), node after node: one call per message, so that the

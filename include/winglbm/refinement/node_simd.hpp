@@ -62,7 +62,8 @@ inline void gather(const T* base, std::int64_t stride, const std::int64_t (&off)
   if constexpr (sizeof(T) == sizeof(double)) {
     if (off[lanes - 1] == off[0] + lanes - 1) {  // consecutive nodes of a row: whole vectors
 #pragma GCC unroll 15
-      for (int i = 0; i < d3q15::Q; ++i) __builtin_memcpy(&f[i], base + off[0] + i * stride, sizeof(Vec));
+      for (int i = 0; i < d3q15::Q; ++i)
+        __builtin_memcpy(&f[i], base + off[0] + i * stride, sizeof(Vec));
       return;
     }
   }

@@ -42,7 +42,16 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
 // Wall-clock seconds spent in each phase of step(), summed over the steps since reset (this
 // rank; for `winglbm bench`). The phases are those of the numbered comments in step().
 struct TwoLevelProfile {
-  enum Phase { fine_step_1, restrict_, coarse_step, post_complete, fill_1, fine_step_2, fill_2, count };
+  enum Phase {
+    fine_step_1,
+    restrict_,
+    coarse_step,
+    post_complete,
+    fill_1,
+    fine_step_2,
+    fill_2,
+    count
+  };
   static constexpr const char* names[count] = {
       "fine step 1 (+ packing)", "fine->coarse restriction", "coarse step",
       "coarse->fine exchange",   "coarse->fine fill 1",      "fine step 2",
