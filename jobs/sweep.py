@@ -11,7 +11,8 @@ The sweep folder defaults to output/sweeps/<name>/ and holds manifest.json and o
 per point (input.toml, and the run's outputs: output.dir is set to that folder). A point is
 finished when its summary.json says neither interrupted nor diverged and its steps reach
 time.periods; finished (and diverged) points are skipped, interrupted ones restart from their
-newest checkpoint. `kill -USR1` (or -TERM) to a running `sweep.py run` checkpoints the
+newest checkpoint. A point whose run.lock names a live process (winglbm run writes it while it
+runs) is "running" and skipped; "running?" is another host's lock, which cannot be checked. `kill -USR1` (or -TERM) to a running `sweep.py run` checkpoints the
 current run and stops the sweep; run it again to continue. The sweep file format is described
 in jobs/sweep_spec.py.
 """
@@ -22,6 +23,7 @@ import os
 import pathlib
 import shlex
 import signal
+import socket
 import subprocess
 import sys
 import tomllib
@@ -89,14 +91,40 @@ def run_time(run_dir, sets=()):
     return t
 
 
+def lock_state(run_dir):
+    """From run_dir/run.lock (written by winglbm run while it runs): "running" (a live process
+    of this host), "running?" (another host's, which cannot be checked from here), or None (no
+    lock, or a stale one: its process ended without removing it)."""
+    try:
+        fields = dict(line.split("=", 1) for line in
+                      (pathlib.Path(run_dir) / "run.lock").read_text().splitlines() if "=" in line)
+        host, pid = fields["host"], int(fields["pid"])
+    except (OSError, KeyError, ValueError):
+        return None
+    if host != socket.gethostname():
+        return "running?"
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return None
+    except PermissionError:
+        pass
+    return "running"
+
+
 def point_state(run_dir, sets=()):
-    """"finished", "diverged", "interrupted" (stopped with a checkpoint, or a summary from a
-    mid-run checkpoint), or "pending"; with the summary (or None). `sets`: the run's --set
-    overrides."""
+    """"running" or "running?" (lock_state), "finished", "diverged", "interrupted" (stopped
+    with a checkpoint, or a summary from a mid-run checkpoint), or "pending"; with the summary
+    (or None). `sets`: the run's --set overrides."""
     run_dir = pathlib.Path(run_dir)
     try:
         summary = json.loads((run_dir / "summary.json").read_text())
     except (OSError, json.JSONDecodeError):
+        summary = None
+    running = lock_state(run_dir)
+    if running:
+        return running, summary
+    if summary is None:
         return "pending", None
     if summary.get("diverged"):
         return "diverged", summary
@@ -164,7 +192,8 @@ def cmd_run(a):
     for p in selected(manifest, a.only):
         run_dir = out_dir / p["dir"]
         state, _ = point_state(run_dir, a.set)
-        if state == "finished" or (state == "diverged" and not a.retry_diverged):
+        if state in ("finished", "running", "running?") or (
+                state == "diverged" and not a.retry_diverged):
             print(f"skip  {p['name']}: {state}")
             continue
         cmd = launcher + [str(binary), "run", str(run_dir / "input.toml")]
@@ -229,7 +258,8 @@ def sweep_scripts(out_dir, manifest, points, sizing, binary=None):
 def cmd_slurm(a):
     out_dir, manifest = open_sweep(a.sweep, a.dir)
     todo = [p for p in selected(manifest, a.only)
-            if point_state(out_dir / p["dir"])[0] not in ("finished", "diverged")]
+            if point_state(out_dir / p["dir"])[0] not in ("finished", "diverged", "running",
+                                                          "running?")]
     if not todo:
         print("every point is finished; nothing to submit")
         return 0

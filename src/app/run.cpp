@@ -5,12 +5,14 @@
 //   3. The time loop: a progress line every few seconds, the force history as it goes, field
 //      files and checkpoints at their cadence, and a clean stop on SIGTERM or SIGUSR1.
 //   4. What it writes at the end: a last checkpoint, summary.json with the per-period means.
+// While it runs, output.dir/run.lock names the process (a second run there is refused).
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "winglbm/analysis/coefficients.hpp"
@@ -21,6 +23,7 @@
 #include "winglbm/io/field_file.hpp"
 #include "winglbm/io/progress.hpp"
 #include "winglbm/io/restart_check.hpp"
+#include "winglbm/io/run_lock.hpp"
 #include "winglbm/io/time_series.hpp"
 
 namespace winglbm {
@@ -319,8 +322,24 @@ int run_command(const RunOptions& options, MPI_Comm world) {
     return 2;
   }
   const fs::path dir = plan.config.output.dir;
+  // The output folder's lock (io/run_lock.hpp), held by rank 0 until the run ends; a folder
+  // another live run writes to is refused before anything in it is touched.
+  std::optional<RunLock> lock;
+  int refused = 0;
   if (rank == 0) {
-    fs::create_directories(dir);
+    try {
+      fs::create_directories(dir);
+      std::string note;
+      lock.emplace(dir, note);
+      if (!note.empty()) std::printf("winglbm: note: %s\n", note.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "winglbm: error: %s\n", e.what());
+      refused = 1;
+    }
+  }
+  MPI_Bcast(&refused, 1, MPI_INT, 0, world);
+  if (refused) return 2;
+  if (rank == 0) {
     std::ofstream(dir / "config.toml") << to_toml(plan.config);
     std::printf("%s", describe(plan).c_str());
     std::fflush(stdout);

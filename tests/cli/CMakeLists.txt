@@ -46,3 +46,13 @@ winglbm_cli_test(cli_bench_two_level EXPECT_RC 0
                  ARGS bench --cells 32 --fine-fraction 0.25 --steps 2 --repeat 2)
 winglbm_cli_test(cli_bench_bad_fraction EXPECT_RC 2 EXPECT_REGEX "--fine-fraction in .0, 1. .got 1.5."
                  LABELS unit ARGS bench --cells 32 --fine-fraction 1.5)
+
+# A second run on an output folder a live run holds (run.lock naming process 1 of this host,
+# which always exists) is refused with exit 2, before it writes anything there.
+string(JOIN " " launch ${WINGLBM_MPIEXEC} ${WINGLBM_MPIEXEC_FLAGS} -np 1)
+add_test(NAME cli_run_refuses_locked_dir
+         COMMAND bash -c "rm -rf locked && mkdir locked && printf 'host=%s\\npid=1\\nstarted=x\\n' \"$(cat /proc/sys/kernel/hostname)\" > locked/run.lock && ${launch} $<TARGET_FILE:winglbm> run ${tg} --out locked; rc=$?; ls locked; echo exit=$rc"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_run_refuses_locked_dir PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "is in use by process 1 on host .*run\\.lock.*exit=2"
+  FAIL_REGULAR_EXPRESSION "config\\.toml")

@@ -7,8 +7,10 @@ and the Slurm scripts pass `bash -n` and name the right array size.
 """
 
 import json
+import os
 import pathlib
 import re
+import socket
 import subprocess
 import sys
 import tempfile
@@ -166,6 +168,31 @@ class Sweep(unittest.TestCase):
         sweep("run", self.dir, "--mpirun", f"{sys.executable} {fake}")
         self.assertEqual(len((fake.parent / "calls.txt").read_text().splitlines()), 3)
         self.assertIn("4 finished", sweep("status", self.dir).stdout)
+
+    def test_running_points_are_seen_and_skipped(self):
+        # run.lock as winglbm run writes it: a live process of this host (this test's own) is
+        # "running", an ended one is ignored (stale), another host's is "running?".
+        names = [p["name"] for p in self.expand()["points"]]
+        live, stale, elsewhere = (self.dir / n for n in names[:3])
+        ended = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                               capture_output=True, text=True, check=True)
+        host = socket.gethostname()
+        (live / "run.lock").write_text(f"host={host}\npid={os.getpid()}\nstarted=now\n")
+        summary(live, 1000)  # a mid-run summary
+        (stale / "run.lock").write_text(f"host={host}\npid={ended.stdout.strip()}\nstarted=x\n")
+        (elsewhere / "run.lock").write_text("host=some-other-node\npid=1\nstarted=x\n")
+        status = sweep("status", self.dir).stdout
+        for name, state in zip(names, ("running", "pending", r"running\?", "pending")):
+            self.assertRegex(status, rf"{name}\s+{state}\s")
+        fake = pathlib.Path(self.tmp.name) / "fake_mpirun.py"
+        fake.write_text(FAKE_MPIRUN)
+        out = sweep("run", self.dir, "--mpirun", f"{sys.executable} {fake}").stdout
+        self.assertIn(f"skip  {names[0]}: running", out)
+        self.assertIn(f"skip  {names[2]}: running?", out)
+        calls = [json.loads(line) for line in
+                 (fake.parent / "calls.txt").read_text().splitlines()]
+        self.assertEqual([c[c.index("run") + 1] for c in calls],
+                         [str(d / "input.toml") for d in (stale, self.dir / names[3])])
 
     def test_run_time_overrides_decide_when_a_point_is_finished(self):
         # Points of 2 periods of 1800 steps run with --set time.periods=1: 1800 steps finish them
