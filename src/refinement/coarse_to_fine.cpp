@@ -65,7 +65,9 @@ CoarseToFine<T>::CoarseToFine(MPI_Comm comm, const BlockGeometry& block,
     const int r = owner(w.coarse);
     entries_.push_back({transfer_.first_node_from(r) + plan.index_in(r, w.coarse), w.weight});
   }
-  for (auto& h : history_) h.assign(fine_offset_.size() * d3q15::Q, 0.0);
+  const std::int64_t lanes = node_simd::lanes;
+  padded_nodes_ = (std::int64_t(fine_offset_.size()) + lanes - 1) / lanes * lanes;
+  for (auto& h : history_) h.assign(std::size_t(padded_nodes_) * d3q15::Q, 0.0);
 }
 
 template <class T>
@@ -86,7 +88,7 @@ void CoarseToFine<T>::complete() {
       const double w = entries_[e].weight;
       for (int i = 0; i < Q; ++i) acc[i] += w * double(f[i]);
     }
-    for (int i = 0; i < Q; ++i) out[n * Q + i] = acc[i];
+    for (int i = 0; i < Q; ++i) out[i * padded_nodes_ + std::int64_t(n)] = acc[i];
   }
 }
 
@@ -112,29 +114,24 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
   const std::int64_t stride = fine.stride();
   T* base = fine.component(0);
   const std::size_t nodes = fine_offset_.size();
-  // The history of `lanes` interface nodes from index k on as vectors (lane l: node k + l;
-  // lanes past the end repeat the last node).
-  auto lanes_of = [&](const double* h, std::size_t k, int n, Vec(&v)[Q]) {
-    alignas(64) double tmp[Q][lanes];
-    for (int l = 0; l < lanes; ++l) {
-      const double* node = h + (k + std::size_t(std::min(l, n - 1))) * Q;
-      for (int i = 0; i < Q; ++i) tmp[i][l] = node[i];
-    }
-    for (int i = 0; i < Q; ++i) v[i] = *reinterpret_cast<const Vec*>(tmp[i]);
+  // The history of the `lanes` interface nodes from index k on, one vector per population.
+  const std::int64_t np = padded_nodes_;
+  auto lanes_of = [&](const double* h, std::size_t k, Vec(&v)[Q]) {
+    for (int i = 0; i < Q; ++i) __builtin_memcpy(&v[i], h + i * np + k, sizeof(Vec));
   };
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + 2 * lanes; a < std::min(nodes, k + 3 * lanes); ++a)
       prefetch_node_write(fine, fine_offset_[a]);
     Vec f[Q], h[Q];
-    lanes_of(nxt, k, n, f);
+    lanes_of(nxt, k, f);
     for (int i = 0; i < Q; ++i) f[i] = w_new * f[i];
     if (w_cur != 0) {
-      lanes_of(cur, k, n, h);
+      lanes_of(cur, k, h);
       for (int i = 0; i < Q; ++i) f[i] += w_cur * h[i];
     }
     if (w_old != 0) {
-      lanes_of(old, k, n, h);
+      lanes_of(old, k, h);
       for (int i = 0; i < Q; ++i) f[i] += w_old * h[i];
     }
     // The change of lattice (rescale.hpp), lane by lane.
@@ -142,8 +139,16 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
     equilibria(moments(f), eq);
     const double factor = rescale_.factor;
     for (int i = 0; i < Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
+    const std::int64_t* off = fine_offset_.data() + k;
+    if constexpr (sizeof(T) == sizeof(double)) {
+      if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // 8 nodes of a row: vectors
+        for (int i = 0; i < Q; ++i)
+          __builtin_memcpy(base + off[0] + i * stride, &f[i], sizeof(Vec));
+        continue;
+      }
+    }
     for (int l = 0; l < n; ++l) {
-      T* p = base + fine_offset_[k + l];
+      T* p = base + off[l];
       for (int i = 0; i < Q; ++i) p[i * stride] = T(f[i][l]);
     }
   }

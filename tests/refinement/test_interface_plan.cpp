@@ -137,7 +137,7 @@ TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
       for (int i = 0; i < d3q15::Q; ++i) {
         const double exact = cubic_data(i, b.fine_position(0, q[0]), b.fine_position(1, q[1]),
                                         b.fine_position(2, q[2]));
-        max_err = std::max(max_err, std::abs(c2f.latest()[n * d3q15::Q + i] - exact));
+        max_err = std::max(max_err, std::abs(c2f.latest(std::int64_t(n), i) - exact));
       }
     }
     EXPECT_LT(max_err, 1e-12) << c.name;

@@ -71,8 +71,8 @@ class CoarseToFine {
   // Inspection, for tests and `check`.
   std::int64_t interface_nodes() const { return std::int64_t(fine_offset_.size()); }
   const std::vector<Index3>& interface_node_positions() const { return fine_node_; }  // fine q
-  // Spatially interpolated populations at the newest coarse time, 15 per interface node.
-  const std::vector<double>& latest() const { return history_[newest_]; }
+  // Spatially interpolated population i of interface node n at the newest coarse time.
+  double latest(std::int64_t n, int i) const { return history_[newest_][i * padded_nodes_ + n]; }
   // The global linear coarse index of each node in the receive buffer, and the buffer
   // positions (node index) and weights of each interface node's stencil.
   const std::vector<std::int64_t>& received_coarse_nodes() const { return received_node_; }
@@ -92,7 +92,11 @@ class CoarseToFine {
   std::vector<std::int64_t> first_entry_;  // stencil of node n: [first_entry_[n], [n + 1])
   std::vector<Entry> entries_;
   std::vector<std::int64_t> received_node_;
-  std::array<std::vector<double>, 3> history_;  // I at t - 2, t, t + 2 (ring)
+  // I at t - 2, t, t + 2 (ring), component-major: population i of node n at
+  // [i * padded_nodes_ + n], each component padded (with zeros) to whole SIMD vectors of nodes
+  // so that the fill loads 8 nodes' values as one vector.
+  std::array<std::vector<double>, 3> history_;
+  std::int64_t padded_nodes_ = 0;
   int newest_ = 2, current_ = 1, oldest_ = 0;
   int levels_ = 0;  // coarse times held
 };
