@@ -15,9 +15,9 @@ resubmitted jobs from its checkpoints.
 """
 
 import argparse
+import json
 import math
 import pathlib
-import re
 import shlex
 import subprocess
 import sys
@@ -31,9 +31,10 @@ def winglbm_binary():
 
 
 def check(config, sets=(), ranks=None, binary=None):
-    """Runs `winglbm check` and returns its numbers: mib_per_rank, core_hours, ranks,
-    output_dir, and the full text. Raises RuntimeError with check's message on failure."""
-    cmd = [str(binary or winglbm_binary()), "check", str(config)]
+    """Runs `winglbm check --json` and returns its plan (every key of check's JSON object:
+    mib_per_rank, core_hours, ranks, output_dir, warnings, levels, ...). Raises RuntimeError
+    with check's message on failure."""
+    cmd = [str(binary or winglbm_binary()), "check", str(config), "--json"]
     for s in sets:
         cmd += ["--set", s]
     if ranks:
@@ -41,21 +42,10 @@ def check(config, sets=(), ranks=None, binary=None):
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError((proc.stdout + proc.stderr).strip())
-    text = proc.stdout
-
-    def number(pattern):
-        m = re.search(pattern, text, re.MULTILINE)
-        if not m:
-            raise RuntimeError(f"winglbm check output lacks /{pattern}/:\n{text}")
-        return float(m.group(1))
-
-    out = re.search(r"^output dir\s+(.*)$", text, re.MULTILINE)
-    return {"mib_per_rank": number(r"^memory\s+([0-9.eE+-]+) MiB per rank"),
-            "core_hours": number(r"about ([0-9.eE+-]+) core-hours"),
-            "ranks": int(number(r"^ranks\s+(\d+)")),
-            "output_dir": out.group(1).strip() if out else "",
-            "warnings": re.findall(r"^warning\s+(.*)$", text, re.MULTILINE),
-            "text": text}
+    try:
+        return json.loads(proc.stdout)
+    except json.JSONDecodeError as e:
+        raise RuntimeError(f"winglbm check --json printed no JSON ({e}):\n{proc.stdout}")
 
 
 def hhmmss(hours):

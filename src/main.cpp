@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check.overrides, "override an input key: section.key=value");
   check_cmd->add_option("--ranks", check.ranks,
                         "plan for this many ranks (default: the ranks running the check)");
+  check_cmd->add_flag("--json", check.json, "print the plan as one JSON object (for scripts)");
 
   winglbm::BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "LBM kernel speed in MLUPS");

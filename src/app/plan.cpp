@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -291,6 +292,71 @@ std::string describe(const RunPlan& p) {
     << " ranks at 15 MLUPS per rank\n"
     << "output dir  " << c.output.dir << "\n";
   for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
+  return s.str();
+}
+
+namespace {
+
+std::string json_string(const std::string& v) {
+  std::string out = "\"";
+  for (const char ch : v) {
+    const unsigned char u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\u%04x", u);
+      out += code;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_index(const Index3& v) {
+  return "[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+         "]";
+}
+
+}  // namespace
+
+std::string describe_json(const RunPlan& p) {
+  const Config& c = p.config;
+  const Derived& d = p.derived;
+  const double updates = p.updates_per_fine_step * double(d.total_steps);
+  const double rate = 15e6;  // as describe()
+  std::ostringstream s;
+  s.precision(17);
+  s << "{\n  \"case\": " << json_string(c.case_.name)
+    << ",\n  \"model\": " << json_string(to_string(c.case_.model)) << ",\n  \"Re\": " << c.flow.Re
+    << ",\n  \"U_ref\": " << d.U_ref << ",\n  \"nu\": " << d.nu << ",\n  \"mach\": " << d.mach
+    << ",\n  \"tau_fine\": " << d.tau_fine << ",\n  \"tau_coarse\": " << d.tau_coarse
+    << ",\n  \"period_steps\": " << c.time.period_steps << ",\n  \"periods\": " << c.time.periods
+    << ",\n  \"total_steps\": " << d.total_steps
+    << ",\n  \"two_level\": " << (p.two_level ? "true" : "false") << ",\n  \"levels\": [";
+  for (std::size_t k = 0; k < p.levels.size(); ++k) {
+    const LevelPlan& l = p.levels[k];
+    s << (k ? ",\n" : "\n") << "    {\"name\": " << json_string(l.name)
+      << ", \"nodes\": " << json_index(l.spec.nodes) << ", \"cells\": " << l.cells
+      << ", \"spacing\": " << l.spacing << ", \"origin\": " << json_index(l.origin)
+      << ", \"rank_grid\": " << json_index(l.spec.rank_grid)
+      << ", \"min_nodes_per_rank\": " << l.min_cells_per_rank
+      << ", \"max_nodes_per_rank\": " << l.max_cells_per_rank << "}";
+  }
+  s << "\n  ],\n  \"updates_per_fine_step\": " << p.updates_per_fine_step
+    << ",\n  \"ranks\": " << p.ranks << ",\n  \"max_nodes_per_rank\": " << p.max_cells_per_rank
+    << ",\n  \"bytes_per_rank\": " << p.bytes_per_rank
+    << ",\n  \"mib_per_rank\": " << double(p.bytes_per_rank) / (1 << 20)
+    << ",\n  \"precision\": " << json_string(to_string(c.lattice.precision))
+    << ",\n  \"total_updates\": " << updates << ",\n  \"assumed_mlups_per_rank\": " << rate / 1e6
+    << ",\n  \"core_hours\": " << updates / rate / 3600.0
+    << ",\n  \"hours\": " << updates / rate / p.ranks / 3600.0
+    << ",\n  \"output_dir\": " << json_string(c.output.dir) << ",\n  \"warnings\": [";
+  for (std::size_t k = 0; k < d.warnings.size(); ++k)
+    s << (k ? ", " : "") << json_string(d.warnings[k]);
+  s << "]\n}\n";
   return s.str();
 }
 

@@ -56,3 +56,8 @@ add_test(NAME cli_run_refuses_locked_dir
 set_tests_properties(cli_run_refuses_locked_dir PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "is in use by process 1 on host .*run\\.lock.*exit=2"
   FAIL_REGULAR_EXPRESSION "config\\.toml")
+
+# `check --json` (jobs/slurm_sizing.py reads it), run by Debian's Python.
+add_test(NAME cli_check_json COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_check_json.py
+                                     $<TARGET_FILE:winglbm>)
+set_tests_properties(cli_check_json PROPERTIES LABELS unit)

@@ -19,7 +19,8 @@ struct RunOptions {
 struct CheckOptions {
   std::string config_path;
   std::vector<std::string> overrides;
-  int ranks = 0;  // --ranks N: plan for N ranks instead of the ranks running the check
+  int ranks = 0;      // --ranks N: plan for N ranks instead of the ranks running the check
+  bool json = false;  // --json: the plan as one JSON object instead of the text
 };
 
 struct BenchOptions {

@@ -46,5 +46,8 @@ RunPlan plan_run(const Config& config, int ranks);
 
 // A human-readable account of the plan for `winglbm check` and the start of a run.
 std::string describe(const RunPlan& plan);
+// The same as one JSON object (`winglbm check --json`, for scripts such as
+// jobs/slurm_sizing.py): every number of describe(), unrounded.
+std::string describe_json(const RunPlan& plan);
 
 }  // namespace winglbm
