@@ -70,7 +70,9 @@ class TwoLevelGrid {
 
   // One coarse step = two fine steps (collective). `after_fine_substep(s)`, if given, runs
   // after fine sub-step s = 1, 2 has its interface layer: the place of the immersed boundary,
-  // which forces the fine level at fine time t + s.
+  // which forces the fine level at fine time t + s. The restriction of the state at t into
+  // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
+  // steps that layer is one step behind: restrict_all() before reading the coarse level there.
   void step(const std::function<void(int)>& after_fine_substep = {});
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
   void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
