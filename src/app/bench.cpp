@@ -25,6 +25,17 @@ d3q15::Moments bench_flow(int x, int y, int z) {
   return d3q15::Moments{1.0 / 3, 0.01 * ((x * 7 + y * 3 + z) % 5) / 5.0, 0.0, 0.0};
 }
 
+// Seconds of `steps` calls of `step` on all ranks (rank 0's clock, between barriers).
+double timed(MPI_Comm world, int steps, const std::function<void()>& step) {
+  MPI_Barrier(world);
+  const double t0 = MPI_Wtime();
+  for (int s = 0; s < steps; ++s) step();
+  MPI_Barrier(world);
+  double t = MPI_Wtime() - t0;
+  MPI_Bcast(&t, 1, MPI_DOUBLE, 0, world);
+  return t;
+}
+
 // Best of several timed repeats, as STREAM (and so ../shared/tools/roofline) does: on a
 // shared machine the fastest repeat is the one least disturbed by other work.
 double best_seconds(const BenchOptions& o, MPI_Comm world, int rank, double updates_per_step,
@@ -32,12 +43,7 @@ double best_seconds(const BenchOptions& o, MPI_Comm world, int rank, double upda
   for (int s = 0; s < o.warmup; ++s) step();
   double seconds = 1e300;
   for (int r = 0; r < o.repeats; ++r) {
-    MPI_Barrier(world);
-    const double t0 = MPI_Wtime();
-    for (int s = 0; s < o.steps; ++s) step();
-    MPI_Barrier(world);
-    double t = MPI_Wtime() - t0;
-    MPI_Bcast(&t, 1, MPI_DOUBLE, 0, world);
+    const double t = timed(world, o.steps, step);
     if (rank == 0)
       std::printf("bench: %s repeat %d: %.2f MLUPS\n", what, r + 1,
                   updates_per_step * o.steps / t / 1e6);
@@ -68,17 +74,6 @@ double bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, co
         what, seconds, 2.0 * d3q15::Q * sizeof(T));
   }
   return updates * o.steps / seconds / 1e6;
-}
-
-// Seconds of `steps` calls of `step` on all ranks (rank 0's clock, between barriers).
-double timed(MPI_Comm world, int steps, const std::function<void()>& step) {
-  MPI_Barrier(world);
-  const double t0 = MPI_Wtime();
-  for (int s = 0; s < steps; ++s) step();
-  MPI_Barrier(world);
-  double t = MPI_Wtime() - t0;
-  MPI_Bcast(&t, 1, MPI_DOUBLE, 0, world);
-  return t;
 }
 
 double median(std::vector<double> v) {

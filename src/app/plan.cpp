@@ -245,6 +245,11 @@ RunPlan plan_run(const Config& config, int ranks) {
   return plan;
 }
 
+// The per-rank rate check's time estimates assume: lattice updates per second measured for a
+// two-level run with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the
+// kernel alone).
+constexpr double assumed_updates_per_rank_second = 15e6;
+
 std::string describe(const RunPlan& p) {
   const Config& c = p.config;
   const Derived& d = p.derived;
@@ -283,13 +288,12 @@ std::string describe(const RunPlan& p) {
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
     << to_string(c.lattice.precision) << "\n";
-  // Time: the whole run's lattice updates at a per-rank rate measured for a two-level run
-  // with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the kernel alone).
+  // Time: the whole run's lattice updates at the assumed per-rank rate.
   const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = 15e6;  // lattice updates per second per rank
+  const double rate = assumed_updates_per_rank_second;
   s << "work        " << updates / 1e9 << " G lattice updates: about " << updates / rate / 3600.0
-    << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks
-    << " ranks at 15 MLUPS per rank\n"
+    << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks << " ranks at "
+    << rate / 1e6 << " MLUPS per rank\n"
     << "output dir  " << c.output.dir << "\n";
   for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
   return s.str();
@@ -326,7 +330,7 @@ std::string describe_json(const RunPlan& p) {
   const Config& c = p.config;
   const Derived& d = p.derived;
   const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = 15e6;  // as describe()
+  const double rate = assumed_updates_per_rank_second;
   std::ostringstream s;
   s.precision(17);
   s << "{\n  \"case\": " << json_string(c.case_.name)

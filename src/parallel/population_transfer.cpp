@@ -50,6 +50,7 @@ PopulationTransfer<T>::PopulationTransfer(MPI_Comm comm, int tag,
 template <class T>
 void PopulationTransfer<T>::begin() {
   pending_ = 0;
+  packed_.assign(send_offsets_.size(), 0);
   for (std::size_t r = 0; r < recv_count_.size(); ++r)
     if (int(r) != rank_ && recv_count_[r] > 0)
       MPI_Irecv(recv_.data() + recv_first_[r] * per_node_, int(recv_count_[r] * per_node_),
@@ -61,7 +62,6 @@ void PopulationTransfer<T>::begin_parts() {
   if (!ascending_)
     throw std::logic_error("PopulationTransfer: packing in parts needs ascending offsets");
   begin();
-  packed_.assign(send_offsets_.size(), 0);
 }
 
 template <class T>
@@ -74,7 +74,8 @@ template <class T>
 void PopulationTransfer<T>::post(const Field<T>& f) {
   if (per_node_ != d3q15::Q)
     throw std::logic_error("PopulationTransfer: populations need 15 values per node");
-  post_batches(f, pack_populations);
+  begin();  // all at once: any order of offsets will do
+  finish_parts(f, pack_populations);
 }
 
 template <class T>

@@ -70,8 +70,6 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
                               const Field<T>& coarse_layout, const Field<T>& fine_layout,
                               double tau_fine, double tau_coarse, RestrictionFilter filter)
     : factor_(NonEquilibriumRescale::to_coarse(tau_fine, tau_coarse).factor) {
-  int size = 1;
-  MPI_Comm_size(comm, &size);
   const Index3 nf = block.fine_nodes();
   const double w1[3] = {0.25, 0.5, 0.25};
 

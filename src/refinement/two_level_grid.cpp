@@ -1,6 +1,6 @@
 #include "winglbm/refinement/two_level_grid.hpp"
 
-#include <stdint.h>
+#include <cstdint>
 
 namespace winglbm {
 

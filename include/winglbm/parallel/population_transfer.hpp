@@ -30,36 +30,12 @@ class PopulationTransfer {
   // Posts the receives, packs the 15 populations of each node and sends (a self message is
   // copied at once).
   void post(const Field<T>& f);
-  // The same with pack(f, offset, out) writing values_per_node values for the node at
-  // `offset`.
-  template <class Pack>
-  void post(const Field<T>& f, Pack&& pack) {
-    post_batches(
-        f, [&](const Field<T>& field, const std::int64_t* offsets, std::size_t count, T* out) {
-          for (std::size_t k = 0; k < count; ++k) {
-            if (k + prefetch_ahead < count) prefetch_node_read(field, offsets[k + prefetch_ahead]);
-            pack(field, offsets[k], out);
-            out += per_node_;
-          }
-        });
-  }
-  // The same with pack(f, offsets, count, out) writing values_per_node values for each of the
-  // `count` nodes at offsets[0 .. count), node after node: one call per message, so that the
-  // packer can work on several nodes at once (SIMD across nodes).
-  template <class Pack>
-  void post_batches(const Field<T>& f, Pack&& pack) {
-    begin();
-    for (std::size_t r = 0; r < send_offsets_.size(); ++r) {
-      if (send_offsets_[r].empty()) continue;
-      T* out = int(r) == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
-      pack(f, send_offsets_[r].data(), send_offsets_[r].size(), out);
-      if (int(r) != rank_) send(int(r));
-    }
-  }
   // The same in parts, so that packing can follow a sweep through the field: begin_parts()
   // posts the receives; pack_until(f, limit, pack) packs, for every destination, the nodes
   // at offsets below `limit` not packed yet (the offsets of each destination ascend, as
-  // planned); finish_parts(f, pack) packs the rest and sends. `pack` as for post_batches.
+  // planned); finish_parts(f, pack) packs the rest and sends. pack(f, offsets, count, out)
+  // writes values_per_node values for each of the `count` nodes at offsets[0 .. count), node
+  // after node, so that it can work on several nodes at once (SIMD across nodes).
   void begin_parts();
   template <class Pack>
   void pack_until(const Field<T>& f, std::int64_t limit, Pack&& pack) {
@@ -101,7 +77,7 @@ class PopulationTransfer {
   std::size_t bytes() const;                    // buffers held
 
  private:
-  void begin();         // posts the receives
+  void begin();         // posts the receives; nothing packed yet
   void send(int rank);  // sends the packed buffer to `rank`
 
   MPI_Comm comm_ = MPI_COMM_NULL;
@@ -111,7 +87,7 @@ class PopulationTransfer {
   std::vector<std::vector<T>> send_buf_;
   std::vector<T> recv_;
   std::vector<MPI_Request> requests_;
-  std::vector<std::size_t> packed_;  // per destination: nodes packed so far (begin_parts)
+  std::vector<std::size_t> packed_;  // per destination: nodes packed since begin()
   int pending_ = 0;
   bool ascending_ = true;  // every destination's offsets ascend (packing in parts)
 };
