@@ -207,8 +207,9 @@ RunPlan plan_run(const Config& config, int ranks) {
     // two copies of the populations each, and the interface buffers: per fine interface node
     // three time levels of 15 doubles, up to 16 stencil entries and as many received coarse
     // nodes; per restricted coarse node one received fine node; per border node the 27
-    // filter entries and about 12 fine nodes' f - f^eq, 16 values each (the stencils overlap;
-    // padded for SIMD).
+    // filter shares (partial sum and weight) of its stencil's ~12 fine nodes (offset and
+    // share range each), its partial sum accumulated in double and sent and received, 16
+    // values each (padded for SIMD).
     for (int r = 0; r < ranks; ++r) {
       const Box bc = box_of(t.coarse, cart_coords(t.coarse.rank_grid, r));
       const Box bf = box_of(t.fine, cart_coords(t.fine.rank_grid, r));
@@ -218,7 +219,7 @@ RunPlan plan_run(const Config& config, int ranks) {
       const std::size_t interface =
           std::size_t(interface_nodes_in(t.block, bf)) * (3 * 15 * 8 + 16 * 16 + 16 * 15 * real) +
           std::size_t(restricted) * (15 * real + 8) * 2 +
-          std::size_t(border) * (27 * 16 + 12 * 16 * real * 2);
+          std::size_t(border) * (27 * 16 + 12 * 16 + 16 * 8 + 16 * real * 2);
       plan.bytes_per_rank = std::max(
           plan.bytes_per_rank, 2 * field_bytes(nc, real) + 2 * field_bytes(nf, real) + interface);
       plan.max_cells_per_rank = std::max(plan.max_cells_per_rank, bc.cells() + bf.cells());

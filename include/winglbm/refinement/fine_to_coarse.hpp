@@ -33,11 +33,17 @@
 // close to the paper's lowest tau_f = 0.5113 (Lagrava, Malaspinas, Latt & Chopard 2012 filter
 // likewise).
 //
-// Parallel plan: each rank lists the fine nodes its restricted coarse nodes need (twins, and
-// filter neighbours) with their owners in the fine decomposition, once per node, owner and
-// kind, and tells the owners (exchange_wanted); every coarse step the fine owners send exactly
-// those nodes' populations (twins) or non-equilibrium parts (neighbours) with non-blocking
-// messages.
+// Parallel plan: each rank lists the twins its restricted coarse nodes need with their owners
+// in the fine decomposition, once per node and owner, and tells the owners (exchange_wanted);
+// every coarse step the owners send exactly those nodes' populations with non-blocking
+// messages. The filter is summed where the fine nodes live: for each border node, every fine
+// rank that owns part of its stencil adds up w f_neq over its part as the fine sweep passes
+// those nodes (one 16-value partial sum per border node and rank, on one rank the whole
+// filter) and sends the partial sums; the coarse owner adds them in rank order. Sending each
+// stencil node's f_neq instead (the first form) moved 16 values for each of the ~12 nodes per
+// border node: at the paper's block (121^3 fine, 1 rank) 242,262 records of 31 MB per coarse
+// step against 20,186 partial sums of 2.6 MB, and the restriction's exchange and sum fell
+// from 4.3-5.8 ms to 1.5-2.3 ms (measured; issue 3 note).
 #pragma once
 
 #include <mpi.h>
@@ -91,19 +97,29 @@ class FineToCoarse {
   std::size_t bytes() const { return border_.bytes() + interior_.bytes(); }
 
  private:
-  struct Entry {
-    std::int64_t node;  // position in the receive buffer, in nodes
+  // The filter's share of one fine rank in one border node: the weighted sum of f - f^eq over
+  // the stencil nodes that rank owns, accumulated where they live.
+  struct Share {
+    std::int64_t partial;  // which partial sum of this rank (16 values each)
     double weight;
   };
   // One set of restricted coarse nodes with its own plan and messages.
   struct Set {
-    PopulationTransfer<T> transfer;            // populations of the twins
-    PopulationTransfer<T> neq_transfer;        // f - f^eq of the filter stencils' nodes
+    PopulationTransfer<T> transfer;  // populations of the twins
+    // Coarse side: the restricted nodes this rank owns.
     std::vector<std::int64_t> coarse_offset;   // Field offset of each restricted coarse node
     std::vector<std::int64_t> twin;            // buffer position of its coincident fine node
-    std::vector<std::int64_t> first_entry{0};  // its filter: [first_entry[k], [k + 1])
-    std::vector<Entry> entries;                // positions in neq_transfer's buffer
+    std::vector<std::int64_t> first_entry{0};  // its filter's partial sums: [first_entry[k],
+    std::vector<std::int64_t> partial_at;      // [k + 1]) in partial_transfer's buffer
+    // Fine side: the filter stencils' nodes this rank owns and what each adds to which partial.
+    PopulationTransfer<T> partial_transfer;    // the partial sums, to the coarse owners
+    std::vector<std::int64_t> stencil_offset;  // ascending Field offsets
+    std::vector<std::int64_t> first_share{0};  // node k's shares: [first_share[k], [k + 1])
+    std::vector<Share> shares;
+    std::vector<double> partial;  // 16 values per partial sum, accumulated while packing
+    std::size_t accumulated = 0;  // stencil nodes added since start()
     void start();
+    void accumulate(const Field<T>& fine, std::size_t to);  // stencil nodes up to `to`
     void pack_until(const Field<T>& fine, std::int64_t limit);
     void finish(const Field<T>& fine, Field<T>& coarse, double factor);
     void apply(const Field<T>& fine, Field<T>& coarse, double factor) {
