@@ -3,8 +3,10 @@
 // another: the volume weights partition the domain; every coarse node an interface stencil
 // needs arrives exactly once and from its owner; cubic coarse data are interpolated exactly
 // at every fine interface node; and every covered coarse node is restricted exactly once
-// (border layer or interior) from its coincident fine node. References: the geometry (volumes,
-// counts) and the cubic polynomials themselves, never the code under test.
+// (border layer or interior) from its coincident fine node; the fill writes exactly the
+// populations that stream in from beyond the block (all 15 next to a wall), with the
+// rescaled interpolated values. References: the geometry (volumes, counts, which neighbour
+// lies beyond which face), the cubic polynomials and eq. (A.4), never the code under test.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -14,6 +16,7 @@
 #include <set>
 
 #include "support/mpi_world.hpp"
+#include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/coarse_to_fine.hpp"
 #include "winglbm/refinement/fine_to_coarse.hpp"
@@ -141,6 +144,73 @@ TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
       }
     }
     EXPECT_LT(max_err, 1e-12) << c.name;
+  }
+}
+
+TEST(InterfacePlan, FillWritesExactlyTheUnknownPopulations) {
+  for (const Case& c : cases) {
+    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
+    const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
+    Level<double> coarse(MPI_COMM_WORLD, spec.coarse), fine(MPI_COMM_WORLD, spec.fine);
+    CoarseToFine<double> c2f(MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
+                             coarse.populations(), fine.populations(), spec.tau_fine,
+                             spec.tau_coarse, TimeInterpolation::linear);
+    const Decomposition& cd = coarse.decomposition();
+    for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
+      for (int i = 0; i < d3q15::Q; ++i)
+        coarse.populations()(i, x, y, z) = cubic_data(
+            i, 2.0 * (cd.box.lo[0] + x), 2.0 * (cd.box.lo[1] + y), 2.0 * (cd.box.lo[2] + z));
+    });
+    c2f.post(coarse.populations());
+    c2f.complete();
+    Field<double>& f = fine.populations();
+    f.fill(NAN);  // what the fill leaves alone stays NaN
+    c2f.fill(f, 2);
+
+    const Index3 nf = b.fine_nodes();
+    const Box& box = fine.decomposition().box;
+    const double factor = spec.tau_fine / (2 * spec.tau_coarse);  // to the fine lattice
+    int wrong_set = 0, wrong_value = 0, nodes = 0;
+    for_each_node(Box{{0, 0, 0}, f.interior()}, [&](int x, int y, int z) {
+      const Index3 q{box.lo[0] + x, box.lo[1] + y, box.lo[2] + z};
+      if (!b.is_interface_node(q)) {
+        for (int i = 0; i < d3q15::Q; ++i) wrong_set += !std::isnan(f(i, x, y, z));
+        return;
+      }
+      ++nodes;
+      bool by_wall = false;
+      for (int a = 0; a < 3; ++a)
+        by_wall |= (b.faces[a][0] == FaceKind::wall && q[a] == 0) ||
+                   (b.faces[a][1] == FaceKind::wall && q[a] == nf[a] - 1);
+      // The exact rescaled value: moments of the cubic data at the node, eq. (A.4).
+      double fi[d3q15::Q];
+      for (int i = 0; i < d3q15::Q; ++i)
+        fi[i] = cubic_data(i, b.fine_position(0, q[0]), b.fine_position(1, q[1]),
+                           b.fine_position(2, q[2]));
+      const d3q15::Moments m = d3q15::moments(fi);
+      for (int i = 0; i < d3q15::Q; ++i) {
+        // Unknown: the node it streams from lies beyond an interface face of the block.
+        bool unknown = by_wall;
+        for (int a = 0; a < 3; ++a) {
+          const int from = q[a] - d3q15::c(i, a);
+          unknown |= (b.faces[a][0] == FaceKind::interface && from < 0) ||
+                     (b.faces[a][1] == FaceKind::interface && from >= nf[a]);
+        }
+        const double v = f(i, x, y, z);
+        if (unknown != !std::isnan(v)) {
+          ++wrong_set;
+          continue;
+        }
+        if (!unknown) continue;
+        const double eq = d3q15::equilibrium<double>(i, m.p, m.ux, m.uy, m.uz);
+        wrong_value += std::abs(v - (eq + factor * (fi[i] - eq))) > 1e-12;
+      }
+    });
+    EXPECT_GT(sum_over_ranks(nodes), 0) << c.name;
+    EXPECT_EQ(sum_over_ranks(wrong_set), 0) << c.name;
+    if (!c.wraps) {
+      EXPECT_EQ(sum_over_ranks(wrong_value), 0) << c.name;
+    }
   }
 }
 

@@ -1,13 +1,17 @@
 // Stability of the coupling near tau = 1/2, the guard for the restriction filter
-// (fine_to_coarse.hpp). A Taylor-Green vortex array at tau_f = 0.507 (tau_c = 0.5035) and
-// Re = U / (nu k) ~ 220 (W = 64, U = 0.05) flows through all six faces of the fine block. A uniform
-// BGK level is stable there (the vortex decays; its kinetic energy can only fall, since the flow is
-// unforced), so any growth is the interface's doing. With the full-weighting filter the energy
-// must fall monotonically (sampled every 50 coarse steps) for 2000 coarse steps; without it
+// (fine_to_coarse.hpp). A Taylor-Green vortex array at tau_f = 0.502 (tau_c = 0.501) and
+// Re = U / (nu k) ~ 1800 (W = 96, U = 0.08) flows through all six faces of the fine block. Uniform
+// BGK levels are stable there (measured: a 96 x 96 x 48 level at tau 0.502 and a 48 x 48 x 24 one
+// at tau 0.501, 4000 and 2000 steps, the energy falls every 100 steps), and the flow is unforced,
+// so any growth is the interface's doing. With the full-weighting filter the energy must fall
+// monotonically (sampled every 50 coarse steps) for 2000 coarse steps; without it
 // (RestrictionFilter::none) the same run must blow up — the negative control that shows this
-// case can tell a stable coupling from an unstable one. (Measured: filtered, the energy falls by
-// >= 0.9 % per 50 steps; unfiltered it is not finite within 2000 steps. W = 32 at U = 0.05 is
-// stable even unfiltered, so the case is on the edge; X_W, X_U, X_TAU vary it for exploring.)
+// case can tell a stable coupling from an unstable one. (Measured: filtered, worst E(t+50)/E(t)
+// = 0.99974; unfiltered it is not finite within 2000 steps. Since the fill rebuilds only the
+// populations that come from beyond the block (coarse_to_fine.hpp), both are stable at W = 64,
+// U = 0.05 down to tau_f = 0.503, where the fill that rebuilt all 15 went unstable unfiltered at
+// 0.507; at W = 96, U = 0.08, tau_f 0.503 both are stable, so the case is on the edge; X_W, X_U,
+// X_TAU vary it for exploring.)
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -30,8 +34,8 @@ double env_double(const char* name, double fallback) {
 // The largest ratio E(t + 50) / E(t) over the run (> 1: the energy grew), or infinity once
 // the energy is not finite.
 double worst_energy_ratio(RestrictionFilter filter, int coarse_steps) {
-  const int w = int(env_double("X_W", 64));
-  const double tau_fine = env_double("X_TAU", 0.507), u0 = env_double("X_U", 0.05);
+  const int w = int(env_double("X_W", 96));
+  const double tau_fine = env_double("X_TAU", 0.502), u0 = env_double("X_U", 0.08);
   const double k = 2 * M_PI / w;
   const BlockGeometry block =
       place_block({w, w, w / 2}, {true, true, true}, {w / 4, w / 4, w / 8}, {w / 2, w / 2, w / 4});
@@ -58,7 +62,7 @@ double worst_energy_ratio(RestrictionFilter filter, int coarse_steps) {
 
 }  // namespace
 
-TEST(TwoLevelStability, FilteredCouplingStableAtTauFine0507) {
+TEST(TwoLevelStability, FilteredCouplingStableAtTauFine0502) {
   const double r = worst_energy_ratio(RestrictionFilter::full_weighting, 2000);
   std::printf("full weighting: worst E(t+50)/E(t) = %.6f\n", r);
   EXPECT_LT(r, 1.0);
