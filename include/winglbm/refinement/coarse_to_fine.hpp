@@ -7,14 +7,14 @@
 //    block across a face the node lies on (5 on a face, 8 on an edge, 10 at a corner of
 //    D3Q15's 15). Those are rebuilt from the coarse level, which is computed on the whole
 //    domain; the others arrived by streaming from fine nodes and are kept (issue 3's
-//    "incoming interface populations"). Exception: on a node next to a wall face all 15 are rebuilt, since its
-//    bounce-back and slip-cancelling force (walls.cpp) ran before the fill and read unknowns.
-//    The first form rebuilt all 15 everywhere (the layer a pure Dirichlet condition); keeping
-//    the streamed ones measured more stable (vortex array through every face, W = 64, U =
-//    0.05: stable to tau_f = 0.503 with and without the restriction filter, where the
-//    all-15 fill blew up at 0.507 unfiltered; test_two_level_stability.cpp) and cheaper (the
-//    fill writes a third of the lines: at the paper's 121^3 block 5.1 -> 3.1 ms and 3.9 ->
-//    2.4 ms per sub-step, 1 rank).
+//    "incoming interface populations"). Exception: on a node next to a wall face all 15 are
+//    rebuilt, since its bounce-back and slip-cancelling force (walls.cpp) ran before the
+//    fill and read unknowns. The first form rebuilt all 15 everywhere (the layer a pure
+//    Dirichlet condition); keeping the streamed ones measured more stable (a vortex array
+//    through every face, W = 64, U = 0.05: stable to tau_f = 0.503 with and without the
+//    restriction filter, where the all-15 fill blew up at 0.507 unfiltered;
+//    test_two_level_stability.cpp) and cheaper (the fill writes a third of the lines: at
+//    the paper's 121^3 block 5.1 -> 3.1 ms and 3.9 -> 2.4 ms per sub-step, 1 rank).
 //  * Space: an interface node lies on a coarse grid plane (origin and extent are even). Along
 //    each of the face's two tangential axes it either coincides with a coarse node or lies
 //    midway between two, where the coarse populations are interpolated with the cubic
