@@ -12,34 +12,6 @@
 
 namespace winglbm {
 
-namespace {
-
-// The populations of interface node q that the fill rebuilds, bit i for population i: those
-// that stream in from beyond an interface face (c_i pointing into the block across a face q
-// lies on). On a node next to a wall face all 15: its bounce-back refills populations from
-// ones that came from beyond the interface (not yet filled when the walls run) and its
-// slip-cancelling force uses all of them (walls.cpp), so none is valid before the fill.
-std::uint16_t incoming_populations(const BlockGeometry& block, const Index3& q) {
-  using namespace d3q15;
-  const Index3 n = block.fine_nodes();
-  for (int a = 0; a < 3; ++a)
-    if ((block.faces[a][0] == FaceKind::wall && q[a] == 0) ||
-        (block.faces[a][1] == FaceKind::wall && q[a] == n[a] - 1))
-      return std::uint16_t((1u << Q) - 1);
-  std::uint16_t mask = 0;
-  for (int i = 0; i < Q; ++i) {
-    const int c[3] = {cx[i], cy[i], cz[i]};
-    for (int a = 0; a < 3; ++a) {
-      if ((block.faces[a][0] == FaceKind::interface && q[a] == 0 && c[a] > 0) ||
-          (block.faces[a][1] == FaceKind::interface && q[a] == n[a] - 1 && c[a] < 0))
-        mask |= std::uint16_t(1u << i);
-    }
-  }
-  return mask;
-}
-
-}  // namespace
-
 template <class T>
 CoarseToFine<T>::CoarseToFine(MPI_Comm comm, const BlockGeometry& block,
                               const Decomposition& coarse, const Decomposition& fine,
@@ -72,7 +44,6 @@ CoarseToFine<T>::CoarseToFine(MPI_Comm comm, const BlockGeometry& block,
                              s[0].weight[i] * s[1].weight[j] * s[2].weight[k]});
     fine_offset_.push_back(fine_layout.index(x, y, z));
     fine_node_.push_back(q);
-    incoming_.push_back(incoming_populations(block, q));
     first_entry_.push_back(std::int64_t(stencil.size()));
   });
 
@@ -151,8 +122,7 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + 2 * lanes; a < std::min(nodes, k + 3 * lanes); ++a)
-      for (int i = 0; i < Q; ++i)  // the lines the node's unknowns go to
-        if (incoming_[a] >> i & 1u) __builtin_prefetch(base + fine_offset_[a] + i * stride, 1, 3);
+      prefetch_node_write(fine, fine_offset_[a]);
     Vec f[Q], h[Q];
     lanes_of(nxt, k, f);
     for (int i = 0; i < Q; ++i) f[i] = w_new * f[i];
@@ -170,20 +140,16 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
     const double factor = rescale_.factor;
     for (int i = 0; i < Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
     const std::int64_t* off = fine_offset_.data() + k;
-    const std::uint16_t* in = incoming_.data() + k;
     if constexpr (sizeof(T) == sizeof(double)) {
-      // 8 nodes of a row with the same unknowns (inside a face): whole vectors.
-      if (n == lanes && off[lanes - 1] == off[0] + lanes - 1 && in[0] == in[lanes - 1] &&
-          std::all_of(in, in + lanes, [&](std::uint16_t m) { return m == in[0]; })) {
+      if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // 8 nodes of a row: vectors
         for (int i = 0; i < Q; ++i)
-          if (in[0] >> i & 1u) __builtin_memcpy(base + off[0] + i * stride, &f[i], sizeof(Vec));
+          __builtin_memcpy(base + off[0] + i * stride, &f[i], sizeof(Vec));
         continue;
       }
     }
     for (int l = 0; l < n; ++l) {
       T* p = base + off[l];
-      for (int i = 0; i < Q; ++i)
-        if (in[l] >> i & 1u) p[i * stride] = T(f[i][l]);
+      for (int i = 0; i < Q; ++i) p[i * stride] = T(f[i][l]);
     }
   }
 }
@@ -216,7 +182,7 @@ std::vector<std::pair<std::int64_t, double>> CoarseToFine<T>::stencil_of(std::in
 template <class T>
 std::size_t CoarseToFine<T>::bytes() const {
   std::size_t n = transfer_.bytes() + entries_.size() * sizeof(Entry) +
-                  fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3) + 2) +
+                  fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3)) +
                   received_node_.size() * sizeof(std::int64_t);
   for (const auto& h : history_) n += h.size() * sizeof(double);
   return n;

@@ -3,10 +3,10 @@
 // another: the volume weights partition the domain; every coarse node an interface stencil
 // needs arrives exactly once and from its owner; cubic coarse data are interpolated exactly
 // at every fine interface node; and every covered coarse node is restricted exactly once
-// (border layer or interior) from its coincident fine node; the fill writes exactly the
-// populations that stream in from beyond the block (all 15 next to a wall), with the
-// rescaled interpolated values. References: the geometry (volumes, counts, which neighbour
-// lies beyond which face), the cubic polynomials and eq. (A.4), never the code under test.
+// (border layer or interior) from its coincident fine node; the fill writes all 15
+// populations of every interface node, with the rescaled interpolated values, and nothing
+// else. References: the geometry (volumes, counts), the cubic polynomials and eq. (A.4),
+// never the code under test.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -147,7 +147,7 @@ TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
   }
 }
 
-TEST(InterfacePlan, FillWritesExactlyTheUnknownPopulations) {
+TEST(InterfacePlan, FillRebuildsTheInterfaceLayerAndNothingElse) {
   for (const Case& c : cases) {
     const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
     const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
@@ -167,7 +167,6 @@ TEST(InterfacePlan, FillWritesExactlyTheUnknownPopulations) {
     f.fill(NAN);  // what the fill leaves alone stays NaN
     c2f.fill(f, 2);
 
-    const Index3 nf = b.fine_nodes();
     const Box& box = fine.decomposition().box;
     const double factor = spec.tau_fine / (2 * spec.tau_coarse);  // to the fine lattice
     int wrong_set = 0, wrong_value = 0, nodes = 0;
@@ -178,10 +177,6 @@ TEST(InterfacePlan, FillWritesExactlyTheUnknownPopulations) {
         return;
       }
       ++nodes;
-      bool by_wall = false;
-      for (int a = 0; a < 3; ++a)
-        by_wall |= (b.faces[a][0] == FaceKind::wall && q[a] == 0) ||
-                   (b.faces[a][1] == FaceKind::wall && q[a] == nf[a] - 1);
       // The exact rescaled value: moments of the cubic data at the node, eq. (A.4).
       double fi[d3q15::Q];
       for (int i = 0; i < d3q15::Q; ++i)
@@ -189,19 +184,11 @@ TEST(InterfacePlan, FillWritesExactlyTheUnknownPopulations) {
                            b.fine_position(2, q[2]));
       const d3q15::Moments m = d3q15::moments(fi);
       for (int i = 0; i < d3q15::Q; ++i) {
-        // Unknown: the node it streams from lies beyond an interface face of the block.
-        bool unknown = by_wall;
-        for (int a = 0; a < 3; ++a) {
-          const int from = q[a] - d3q15::c(i, a);
-          unknown |= (b.faces[a][0] == FaceKind::interface && from < 0) ||
-                     (b.faces[a][1] == FaceKind::interface && from >= nf[a]);
-        }
         const double v = f(i, x, y, z);
-        if (unknown != !std::isnan(v)) {
+        if (std::isnan(v)) {
           ++wrong_set;
           continue;
         }
-        if (!unknown) continue;
         const double eq = d3q15::equilibrium<double>(i, m.p, m.ux, m.uy, m.uz);
         wrong_value += std::abs(v - (eq + factor * (fi[i] - eq))) > 1e-12;
       }

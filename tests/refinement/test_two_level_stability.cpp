@@ -7,11 +7,9 @@
 // monotonically (sampled every 50 coarse steps) for 2000 coarse steps; without it
 // (RestrictionFilter::none) the same run must blow up — the negative control that shows this
 // case can tell a stable coupling from an unstable one. (Measured: filtered, worst E(t+50)/E(t)
-// = 0.99974; unfiltered it is not finite within 2000 steps. Since the fill rebuilds only the
-// populations that come from beyond the block (coarse_to_fine.hpp), both are stable at W = 64,
-// U = 0.05 down to tau_f = 0.503, where the fill that rebuilt all 15 went unstable unfiltered at
-// 0.507; at W = 96, U = 0.08, tau_f 0.503 both are stable, so the case is on the edge; X_W, X_U,
-// X_TAU vary it for exploring.)
+// = 0.99886; unfiltered it is not finite within 2000 steps. The first form of this test, W = 64,
+// U = 0.05, tau_f = 0.507, separates too, but filtered is stable there down to 0.503: this case
+// is closer to the edge. X_W, X_U, X_TAU vary it for exploring.)
 #include <gtest/gtest.h>
 #include <mpi.h>
 

@@ -3,18 +3,16 @@
 // The scheme (multi-block LBM of Inamuro 2012, following Yu, Mei & Shyy 2002 and Dupuis &
 // Chopard 2003; the paper's section 4):
 //  * After each fine sweep, the populations of the outermost fine layer on an interface face
-//    that would come from beyond the block are unknown: those with c_i pointing into the
-//    block across a face the node lies on (5 on a face, 8 on an edge, 10 at a corner of
-//    D3Q15's 15). Those are rebuilt from the coarse level, which is computed on the whole
-//    domain; the others arrived by streaming from fine nodes and are kept (issue 3's
-//    "incoming interface populations"). Exception: on a node next to a wall face all 15 are
-//    rebuilt, since its bounce-back and slip-cancelling force (walls.cpp) ran before the
-//    fill and read unknowns. The first form rebuilt all 15 everywhere (the layer a pure
-//    Dirichlet condition); keeping the streamed ones measured more stable (a vortex array
-//    through every face, W = 64, U = 0.05: stable to tau_f = 0.503 with and without the
-//    restriction filter, where the all-15 fill blew up at 0.507 unfiltered;
-//    test_two_level_stability.cpp) and cheaper (the fill writes a third of the lines: at
-//    the paper's 121^3 block 5.1 -> 3.1 ms and 3.9 -> 2.4 ms per sub-step, 1 rank).
+//    that would come from beyond the block are unknown. All 15 populations of every node of
+//    that layer are therefore rebuilt from the coarse level, which is computed on the whole
+//    domain, so the layer is a pure boundary condition for the fine interior. (Rebuilding
+//    only the unknown ones, those with c_i pointing into the block, 5 of 15 on a face, was
+//    tried: a third of the fill's memory traffic, 5.1 -> 3.1 ms and 3.9 -> 2.4 ms per
+//    sub-step at the paper's 121^3 block, and as stable in the vortex test with the
+//    restriction filter, stabler without it; but the ground-effect case H = 1L, L = 16
+//    diverged at t/T = 2.37 instead of 2.94, and at L = 20, stable to 4 periods with all 15,
+//    at t/T = 3.24; rebuilding all 15 within 4 fine nodes of the wall still diverged at
+//    2.58. The whole layer rebuilt is what keeps the wall-interface corner stable.)
 //  * Space: an interface node lies on a coarse grid plane (origin and extent are even). Along
 //    each of the face's two tangential axes it either coincides with a coarse node or lies
 //    midway between two, where the coarse populations are interpolated with the cubic
@@ -27,9 +25,9 @@
 //    (linear on the first coarse step after priming, when I(t-2) does not exist yet). Fine
 //    step 2 ends at t+2 and takes I(t+2) itself. Linear is the default: it maps the period-2
 //    oscillation I = (-1)^n to 0 and quadratic maps it to 1/2, feeding the fine level a mode
-//    that BGK barely damps near tau = 1/2. Measured with the all-15 fill, quadratic went
-//    unstable at tau_f = 0.52 (vortex at Mach 0.02) where linear was stable down to 0.51 and
-//    uniform levels lower still, and the two give the same Taylor-Green errors to 0.1 %.
+//    that BGK barely damps near tau = 1/2. Measured, quadratic goes unstable at tau_f = 0.52
+//    (vortex at Mach 0.02) where linear is stable down to 0.51 and uniform levels lower still,
+//    and the two give the same Taylor-Green errors to 0.1 %.
 //  * Lattice change: f = f^eq(p, u) + tau_f / (2 tau_c) (f_I - f^eq(p, u)), with (p, u) the
 //    moments of the interpolated f_I (rescale.hpp); interpolation and the split commute to
 //    the order of the scheme, and splitting last keeps the moments exactly interpolated.
@@ -70,9 +68,7 @@ class CoarseToFine {
   void post(const Field<T>& coarse);
   // Waits for them and interpolates in space: I at the new coarse time, per interface node.
   void complete();
-  // The interface layer of `fine` after fine sub-step 1 (time-interpolated) or 2: the
-  // populations that come from beyond the block (incoming(n)); the others are left as the
-  // sweep streamed them.
+  // The interface layer of `fine` after fine sub-step 1 (time-interpolated) or 2.
   void fill(Field<T>& fine, int substep) const;
   // After sub-step 2: the new coarse time becomes the current one.
   void advance();
@@ -82,8 +78,6 @@ class CoarseToFine {
   // Inspection, for tests and `check`.
   std::int64_t interface_nodes() const { return std::int64_t(fine_offset_.size()); }
   const std::vector<Index3>& interface_node_positions() const { return fine_node_; }  // fine q
-  // Bit i set: population i of interface node n streams in from beyond an interface face.
-  std::uint16_t incoming(std::int64_t n) const { return incoming_[n]; }
   // Spatially interpolated population i of interface node n at the newest coarse time.
   double latest(std::int64_t n, int i) const { return history_[newest_][i * padded_nodes_ + n]; }
   // The global linear coarse index of each node in the receive buffer, and the buffer
@@ -102,7 +96,6 @@ class CoarseToFine {
   TimeInterpolation time_;
   std::vector<std::int64_t> fine_offset_;  // Field offset of each owned interface node
   std::vector<Index3> fine_node_;          // its fine index q
-  std::vector<std::uint16_t> incoming_;    // its unknown populations: bit i for c_i
   std::vector<std::int64_t> first_entry_;  // stencil of node n: [first_entry_[n], [n + 1])
   std::vector<Entry> entries_;
   std::vector<std::int64_t> received_node_;

@@ -28,11 +28,11 @@
 // there, and made it 20x worse. Where a wall face cuts the stencil, the missing weights are
 // dropped and the rest renormalised. Why filter: a coarse node samples every second fine
 // node, so fine-scale content of f_neq aliases onto the coarse lattice, multiplied by ~2 and
-// barely damped there when tau_c is near 1/2. Without the filter the coupling goes unstable
-// at tau_f = 0.502 in the vortex test (W = 96, U = 0.08; with it, stable there, as uniform
-// levels are; with the earlier fill that rebuilt all 15 interface populations the unfiltered
-// coupling failed already at 0.507), below the paper's lowest tau_f = 0.5113 (Lagrava,
-// Malaspinas, Latt & Chopard 2012 filter likewise).
+// barely damped there when tau_c is near 1/2. Without the filter the coupling went unstable
+// at tau_f = 0.507 in the vortex test (W = 64, U = 0.05; with it, stable there and down to
+// 0.503) and at 0.502 with W = 96, U = 0.08 (stable with it, as uniform levels are), below
+// the paper's lowest tau_f = 0.5113 (Lagrava, Malaspinas, Latt & Chopard 2012 filter
+// likewise).
 //
 // Parallel plan: each rank lists the twins its restricted coarse nodes need with their owners
 // in the fine decomposition, once per node and owner, and tells the owners (exchange_wanted);
