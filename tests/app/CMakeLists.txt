@@ -7,3 +7,7 @@ foreach(t equivalence sigterm abort mismatch fields)
                    ${CMAKE_CURRENT_BINARY_DIR}/${t} ${t})
   set_tests_properties(app_restart_${t} PROPERTIES PROCESSORS 2 LABELS "mpi;unit" TIMEOUT 600)
 endforeach()
+
+# check's memory estimate against the allocation it predicts.
+winglbm_test(test_app_plan_memory SOURCES test_plan_memory.cpp PROCESSES 1 2 LABELS unit mpi)
+target_compile_definitions(test_app_plan_memory PRIVATE WINGLBM_INPUTS="${WINGLBM_INPUTS}")
