@@ -90,18 +90,18 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
   MPI_Comm_size(comm, &size);
   const Index3 nf = block.fine_nodes(), nc = block.coarse_nodes();
   auto owner = [&](std::int64_t g) { return fine.owner_of(from_linear_index(g, nf)); };
-  auto local_offset = [&](std::int64_t g) {
-    const Index3 q = from_linear_index(g, nf);
-    return fine_layout.index(q[0] - fine.box.lo[0], q[1] - fine.box.lo[1], q[2] - fine.box.lo[2]);
-  };
 
   // 1. The restricted coarse nodes this rank owns, border layer and interior apart, with the
   //    global fine index of each twin; for the filtered (border) nodes, the fine ranks that
-  //    own part of the stencil, in rank order.
+  //    own part of the stencil, in rank order, and where in each rank's list it was asked.
   std::vector<std::int64_t> twins[2];
-  std::vector<std::vector<std::int64_t>> asks(size);     // [r]: coarse indices asked of rank r
-  std::vector<std::int64_t> share_first{0}, share_rank;  // border node k: its ranks
-  std::vector<std::int64_t> border_global;               // border node k: its coarse index
+  std::vector<std::vector<std::int64_t>> asks(size);  // [r]: coarse indices asked of rank r
+  struct Asked {
+    int rank;
+    std::int64_t index;  // in asks[rank]
+  };
+  std::vector<Asked> shares_of;  // border node k: [share_first[k], [k + 1])
+  std::vector<std::int64_t> share_first{0};
   Set* sets[2] = {&border_, &interior_};
   const bool filtered = filter == RestrictionFilter::full_weighting;
   for_each_node(Box{{0, 0, 0}, coarse_layout.interior()}, [&](int x, int y, int z) {
@@ -112,16 +112,15 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
     sets[which]->coarse_offset.push_back(coarse_layout.index(x, y, z));
     twins[which].push_back(linear_index(q, nf));
     if (which != 0 || !filtered) return;
-    border_global.push_back(linear_index(c, nc));
     std::vector<int> ranks;
     for (const Weighted& e : filter_stencil(block, q)) ranks.push_back(owner(e.fine));
     std::sort(ranks.begin(), ranks.end());
     ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
     for (int r : ranks) {
-      asks[r].push_back(linear_index(c, nc));  // ascending: the nodes come in index order
-      share_rank.push_back(r);
+      shares_of.push_back({r, std::int64_t(asks[r].size())});
+      asks[r].push_back(linear_index(c, nc));
     }
-    share_first.push_back(std::int64_t(share_rank.size()));
+    share_first.push_back(std::int64_t(shares_of.size()));
   });
 
   // 2. The twins' populations: every fine node needed once per owner, sorted; the owners
@@ -159,7 +158,8 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
       const Index3 q = twin_of(block, from_linear_index(g, nc));
       for (const Weighted& e : filter_stencil(block, q))
         if (owner(e.fine) == rank)
-          contributions.push_back({local_offset(e.fine), partials, e.weight});
+          contributions.push_back(
+              {local_offset(e.fine, fine, fine_layout, nf), partials, e.weight});
       send[r].push_back(partials++);
     }
   // Node by node in Field order: each partial sum adds its stencil nodes in the order of
@@ -182,11 +182,9 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
   set.partial_transfer = PopulationTransfer<T>(comm, 303, std::move(send), recv, neq_values);
   // 4. Where each border node finds its partial sums: rank by rank.
   for (std::size_t k = 0; k + 1 < share_first.size(); ++k) {
-    for (std::int64_t s = share_first[k]; s < share_first[k + 1]; ++s) {
-      const int r = int(share_rank[s]);
-      const auto at = std::lower_bound(asks[r].begin(), asks[r].end(), border_global[k]);
-      set.partial_at.push_back(set.partial_transfer.first_node_from(r) + (at - asks[r].begin()));
-    }
+    for (std::int64_t s = share_first[k]; s < share_first[k + 1]; ++s)
+      set.partial_at.push_back(set.partial_transfer.first_node_from(shares_of[s].rank) +
+                               shares_of[s].index);
     set.first_entry.push_back(std::int64_t(set.partial_at.size()));
   }
 }

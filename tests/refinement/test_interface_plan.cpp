@@ -55,6 +55,32 @@ double cubic_data(int i, double x, double y, double z) {
          1e-4 * z * z * z * (1 + 0.1 * i) + 1e-3 * x * y;
 }
 
+// Both levels of a case and the coarse-to-fine plan between them, the coarse level holding
+// cubic data in the domain position (exact for the cubic interpolation where no stencil
+// wraps), posted and interpolated: latest() holds the interface nodes' values.
+struct CubicCoarseToFine {
+  BlockGeometry block;
+  TwoLevelSpec spec;
+  Level<double> coarse, fine;
+  CoarseToFine<double> c2f;
+  CubicCoarseToFine(const Case& c, TimeInterpolation time)
+      : block(place_block(c.domain, c.periodic, c.lo, c.extent)),
+        spec(make_two_level_spec(block, 0.8, {0, 0, 0}, world_size())),
+        coarse(MPI_COMM_WORLD, spec.coarse),
+        fine(MPI_COMM_WORLD, spec.fine),
+        c2f(MPI_COMM_WORLD, block, coarse.decomposition(), fine.decomposition(),
+            coarse.populations(), fine.populations(), spec.tau_fine, spec.tau_coarse, time) {
+    const Decomposition& cd = coarse.decomposition();
+    for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
+      for (int i = 0; i < d3q15::Q; ++i)
+        coarse.populations()(i, x, y, z) = cubic_data(
+            i, 2.0 * (cd.box.lo[0] + x), 2.0 * (cd.box.lo[1] + y), 2.0 * (cd.box.lo[2] + z));
+    });
+    c2f.post(coarse.populations());
+    c2f.complete();
+  }
+};
+
 std::int64_t count_interface_nodes(const BlockGeometry& b) {
   std::int64_t n = 0;
   for_each_node(Box{{0, 0, 0}, b.fine_nodes()}, [&](int x, int y, int z) {
@@ -94,23 +120,10 @@ TEST(InterfacePlan, VolumeWeightsPartitionTheDomain) {
 
 TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
   for (const Case& c : cases) {
-    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
-    const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
-    Level<double> coarse(MPI_COMM_WORLD, spec.coarse), fine(MPI_COMM_WORLD, spec.fine);
-    CoarseToFine<double> c2f(MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
-                             coarse.populations(), fine.populations(), spec.tau_fine,
-                             spec.tau_coarse, TimeInterpolation::quadratic);
+    CubicCoarseToFine setup(c, TimeInterpolation::quadratic);
+    const BlockGeometry& b = setup.block;
+    const CoarseToFine<double>& c2f = setup.c2f;
     EXPECT_EQ(sum_over_ranks(c2f.interface_nodes()), count_interface_nodes(b)) << c.name;
-
-    // Coarse data: cubic in the domain position (unwrapped: the cases that do not wrap).
-    const Decomposition& cd = coarse.decomposition();
-    for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
-      for (int i = 0; i < d3q15::Q; ++i)
-        coarse.populations()(i, x, y, z) = cubic_data(
-            i, 2.0 * (cd.box.lo[0] + x), 2.0 * (cd.box.lo[1] + y), 2.0 * (cd.box.lo[2] + z));
-    });
-    c2f.post(coarse.populations());
-    c2f.complete();
 
     // Exactly once: no coarse node twice in the receive buffer, and each node's stencil,
     // recomputed here from the 1-D rule, is what the plan's buffer positions hold.
@@ -149,25 +162,14 @@ TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
 
 TEST(InterfacePlan, FillRebuildsTheInterfaceLayerAndNothingElse) {
   for (const Case& c : cases) {
-    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
-    const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
-    Level<double> coarse(MPI_COMM_WORLD, spec.coarse), fine(MPI_COMM_WORLD, spec.fine);
-    CoarseToFine<double> c2f(MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
-                             coarse.populations(), fine.populations(), spec.tau_fine,
-                             spec.tau_coarse, TimeInterpolation::linear);
-    const Decomposition& cd = coarse.decomposition();
-    for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
-      for (int i = 0; i < d3q15::Q; ++i)
-        coarse.populations()(i, x, y, z) = cubic_data(
-            i, 2.0 * (cd.box.lo[0] + x), 2.0 * (cd.box.lo[1] + y), 2.0 * (cd.box.lo[2] + z));
-    });
-    c2f.post(coarse.populations());
-    c2f.complete();
-    Field<double>& f = fine.populations();
+    CubicCoarseToFine setup(c, TimeInterpolation::linear);
+    const BlockGeometry& b = setup.block;
+    const TwoLevelSpec& spec = setup.spec;
+    Field<double>& f = setup.fine.populations();
     f.fill(NAN);  // what the fill leaves alone stays NaN
-    c2f.fill(f, 2);
+    setup.c2f.fill(f, 2);
 
-    const Box& box = fine.decomposition().box;
+    const Box& box = setup.fine.decomposition().box;
     const double factor = spec.tau_fine / (2 * spec.tau_coarse);  // to the fine lattice
     int wrong_set = 0, wrong_value = 0, nodes = 0;
     for_each_node(Box{{0, 0, 0}, f.interior()}, [&](int x, int y, int z) {

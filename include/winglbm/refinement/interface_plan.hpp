@@ -24,6 +24,15 @@ inline Index3 from_linear_index(std::int64_t g, const Index3& n) {
   return {int(g % n[0]), int((g / n[0]) % n[1]), int(g / (std::int64_t(n[0]) * n[1]))};
 }
 
+// The field offset, on this rank, of the node with global linear index g of a level of n nodes
+// per axis decomposed as `level` (the node must be this rank's: the caller checks).
+template <class T>
+std::int64_t local_offset(std::int64_t g, const Decomposition& level, const Field<T>& layout,
+                          const Index3& n) {
+  const Index3 q = from_linear_index(g, n);
+  return layout.index(q[0] - level.box.lo[0], q[1] - level.box.lo[1], q[2] - level.box.lo[2]);
+}
+
 // `level`: the decomposition and field layout of the level the nodes live on, `n` its global
 // node counts; `who` names the caller in the error for a node asked of a rank that does not
 // own it. Collective over `comm`.
@@ -34,10 +43,9 @@ WantedPlan plan_level_nodes(MPI_Comm comm, const std::vector<std::int64_t>& node
   return plan_wanted(
       comm, nodes, [&](std::int64_t g) { return level.owner_of(from_linear_index(g, n)); },
       [&](std::int64_t g) {
-        const Index3 q = from_linear_index(g, n);
-        if (!level.box.contains(q))
+        if (!level.box.contains(from_linear_index(g, n)))
           throw std::logic_error(std::string(who) + ": asked for a node this rank does not own");
-        return layout.index(q[0] - level.box.lo[0], q[1] - level.box.lo[1], q[2] - level.box.lo[2]);
+        return local_offset(g, level, layout, n);
       });
 }
 
