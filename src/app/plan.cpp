@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "winglbm/analysis/coefficients.hpp"
 #include "winglbm/app/wing_body.hpp"
+#include "winglbm/body/free_body.hpp"
 
 namespace winglbm {
 
@@ -95,7 +97,9 @@ void check_wings_fit(const Config& config, const RunPlan& plan) {
     for (int a = 0; a < 3; ++a) hi[a] = lo[a] + n[a];
   }
   for (int a = 0; a < 3; ++a) {
-    if (bounds[0][a] >= lo[a] + 1 && bounds[1][a] <= hi[a] - 2) continue;
+    // A block following a free body lags it by up to one coarse cell and a step's travel.
+    const int lag = config.body.free ? 3 : 0;
+    if (bounds[0][a] >= lo[a] + 1 + lag && bounds[1][a] <= hi[a] - 2 - lag) continue;
     const char* axis = "xyz" + a;
     std::ostringstream msg;
     msg << (plan.two_level ? "grid.fine_L = " + num(config.grid.fine_L)
@@ -167,6 +171,50 @@ LevelPlan summarise(const std::string& name, const LevelSpec& spec, int spacing,
   return p;
 }
 
+// Free flight: the body's parameters in lattice units and the room the block has to follow.
+FreeFlightPlan plan_free_flight(const Config& c, const RunPlan& plan) {
+  FreeFlightPlan f;
+  const Dimensional air;
+  const double L = c.grid.L_cells, U = plan.derived.U_ref;
+  f.N_M = c.body.N_M;
+  f.Fr_derived = c.body.Fr == 0;
+  // Fr = U_ref / sqrt(G L) with U_ref = Re nu / L for air (paper section 6.3.3).
+  f.Fr = f.Fr_derived ? air.U(c.flow.Re) / std::sqrt(air.G * air.L) : c.body.Fr;
+  f.mass = f.N_M * L * L * L;
+  f.gravity = c.body.gravity ? U * U / (f.Fr * f.Fr * L) : 0.0;
+  f.release_step = std::llround(c.body.release_periods * c.time.period_steps);
+  f.weight_mN = c.body.gravity ? f.N_M * air.rho * std::pow(air.L, 3) * air.G * 1e3 : 0.0;
+  const double centre[3] = {plan.domain_nodes[0] / 2.0, c.grid.height_L * L,
+                            plan.domain_nodes[2] / 2.0};
+  for (int a = 0; a < 3; ++a) {
+    if (c.boundary.kind[a] == BoundaryKind::periodic) {
+      f.travel_lo[a] = f.travel_hi[a] = -1;
+      continue;
+    }
+    const double w = plan.domain_nodes[a] - 1;  // cells between the walls
+    if (plan.two_level) {
+      // The block may come within one coarse cell of a wall (TwoLevelGrid::shift_block), and
+      // it lags the body by up to one coarse cell.
+      const BlockGeometry& b = plan.two_level->block;
+      f.travel_lo[a] = std::max(0.0, double(b.origin[a]) - 2.0);
+      f.travel_hi[a] = std::max(0.0, w - double(b.origin[a] + b.extent[a]) - 2.0);
+    } else {
+      f.travel_lo[a] = centre[a] - 2.0 * L;  // the wings reach about L from the centre
+      f.travel_hi[a] = w - centre[a] - 2.0 * L;
+    }
+  }
+  if (plan.two_level) {
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < 2; ++s)
+        if (plan.two_level->block.faces[a][s] == FaceKind::wall)
+          throw ConfigError("body.free = true: the fine block (grid.fine_L = " +
+                            num(c.grid.fine_L) + ", grid.height_L = " + num(c.grid.height_L) +
+                            ") reaches a wall along " + std::string(1, "xyz"[a]) +
+                            "; a block that follows the body must start clear of the walls");
+  }
+  return f;
+}
+
 }  // namespace
 
 RunPlan plan_run(const Config& config, int ranks) {
@@ -179,8 +227,11 @@ RunPlan plan_run(const Config& config, int ranks) {
         "case.model = \"translating\": the translating sphere is a verification "
         "test (ctest -L validation, jobs/validate_sphere.sh), not a run of its own "
         "yet; use revolving, flapping or none");
-  if (config.body.free && config.case_.model == Model::flapping)
-    throw ConfigError("body.free = true: free flight is not available yet; set body.free = false");
+  if (config.body.free && config.body.N_M < body::min_mass_number)
+    throw ConfigError("body.N_M = " + num(config.body.N_M) + ": must be at least " +
+                      num(body::min_mass_number) +
+                      " in free flight (body.free = true); lighter bodies make the explicit "
+                      "body-fluid coupling unstable (the wings' added mass, body/free_body.hpp)");
   const double w = config.grid.domain_L * config.grid.L_cells;
   const long long w_cells = std::llround(w);
   if (std::abs(w - double(w_cells)) > 1e-9)
@@ -243,6 +294,7 @@ RunPlan plan_run(const Config& config, int ranks) {
   for (const LevelPlan& l : plan.levels) plan.cells += l.cells;
   if (config.case_.model == Model::revolving || config.case_.model == Model::flapping)
     check_wings_fit(config, plan);
+  if (config.body.free) plan.free_flight = plan_free_flight(config, plan);
   return plan;
 }
 
@@ -280,6 +332,24 @@ std::string describe(const RunPlan& p) {
     s << "\n            split " << v.rank_grid[0] << " x " << v.rank_grid[1] << " x "
       << v.rank_grid[2] << " over " << p.ranks << " ranks, " << l.min_cells_per_rank << " .. "
       << l.max_cells_per_rank << " nodes per rank\n";
+  }
+  if (p.free_flight) {
+    const FreeFlightPlan& f = *p.free_flight;
+    const double L = c.grid.L_cells;
+    s << "free flight N_M = " << f.N_M << ", Fr = " << f.Fr
+      << (f.Fr_derived ? " (air, L = 18.1 mm, at this Re)" : "") << ": M = " << f.mass
+      << ", G = " << f.gravity << " (lattice units), weight M G = " << f.weight_mN
+      << " mN; released at step " << f.release_step << "\n            the body may travel";
+    const char* axis = "xyz";
+    for (int a = 0; a < 3; ++a) {
+      s << (a ? "," : "") << " " << axis[a];
+      if (f.travel_lo[a] < 0)
+        s << " without limit (periodic)";
+      else
+        s << " -" << f.travel_lo[a] / L << " L .. +" << f.travel_hi[a] / L << " L";
+    }
+    s << (p.two_level ? " before the fine block reaches a wall\n"
+                      : " before the wings reach a wall\n");
   }
   if (p.two_level)
     s << "updates     " << 2 * p.updates_per_fine_step

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "winglbm/analysis/coefficients.hpp"
+#include "winglbm/analysis/flight_stats.hpp"
 #include "winglbm/app/commands.hpp"
 #include "winglbm/app/plan.hpp"
 #include "winglbm/app/simulation.hpp"
@@ -60,10 +61,28 @@ struct RunState {
   double energy_start = 0, energy_end = 0;
   bool interrupted = false;
   bool diverged = false;
+  std::string stopped;  // why the run stopped early (the fine block at a wall), if it did
+};
+
+// Free flight's per-stroke values next to the means: the flight statistics of the period
+// with the same number, in physical units for air and L = 18.1 mm.
+struct FlightColumns {
+  const std::vector<FlightPeriod>* periods = nullptr;
+  double weight_mN = 0;
+  double U_ref = 0;  // lattice velocity scale
+  double L = 0;      // fine cells
+
+  const FlightPeriod* of(int period) const {
+    if (!periods) return nullptr;
+    for (const FlightPeriod& f : *periods)
+      if (f.period == period) return &f;
+    return nullptr;
+  }
 };
 
 void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
-                   const std::vector<PeriodMean>& periods, const RunState& r) {
+                   const std::vector<PeriodMean>& periods, const RunState& r,
+                   const FlightColumns& flight = {}) {
   const Config& c = plan.config;
   const Dimensional air;
   std::ofstream out(dir / "summary.json.tmp");
@@ -77,6 +96,7 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
       << ",\n  \"t_over_T\": " << json_number(double(step) / c.time.period_steps)
       << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false")
       << ",\n  \"diverged\": " << (r.diverged ? "true" : "false")
+      << ",\n  \"stopped\": " << (r.stopped.empty() ? "null" : "\"" + r.stopped + "\"")
       << ",\n  \"ranks\": " << plan.ranks << ",\n  \"wall_seconds\": " << json_number(r.seconds)
       << ",\n  \"mlups\": " << json_number(r.mlups);
   if (c.case_.model == Model::none) {
@@ -99,14 +119,28 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
         << ", \"CP\": " << json_number(p.CP) << ", \"CT\": " << json_number(p.CT)
         << ", \"CPL\": " << json_number(p.CPL()) << ", \"F_L_mN\": " << json_number(lift * 1e3)
         << ", \"P_mW\": " << json_number(power * 1e3)
-        << ", \"PL_N_per_W\": " << json_number(power != 0 ? lift / power : 0.0) << "}";
+        << ", \"PL_N_per_W\": " << json_number(power != 0 ? lift / power : 0.0);
+    if (const FlightPeriod* f = flight.of(p.period)) {
+      // Lattice forces to mN: F_L / (rho U^2 L^2) is the same number in both unit systems.
+      const double to_mN =
+          air.lift_N(1.0, c.flow.Re) * 1e3 / (flight.U_ref * flight.U_ref * flight.L * flight.L);
+      const auto& v = f->mean_velocity;
+      out << ", \"body_velocity_over_U_ref\": [" << json_number(v[0] / flight.U_ref) << ", "
+          << json_number(v[1] / flight.U_ref) << ", " << json_number(v[2] / flight.U_ref)
+          << "], \"climb_over_L\": " << json_number(f->climb / flight.L)
+          << ", \"F_L_max_mN\": " << json_number(f->max_lift * to_mN)
+          << ", \"F_L_max_t_over_T\": " << json_number(f->max_lift_t_over_T)
+          << ", \"weight_mN\": " << json_number(flight.weight_mN);
+    }
+    out << "}";
   }
   out << (periods.empty() ? "" : "\n  ") << "]\n}\n";
   out.close();
   fs::rename(dir / "summary.json.tmp", dir / "summary.json");
 }
 
-void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods) {
+void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods,
+                   const FlightColumns& flight = {}) {
   if (periods.empty()) return;
   const Dimensional air;
   const double re = plan.config.flow.Re;
@@ -116,30 +150,82 @@ void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods) 
     std::printf("%6d %10.4f %10.4f %10.4f %10.4f %10.4g %10.4g %8.3f\n", p.period, p.CL, p.CP, p.CT,
                 p.CPL(), lift * 1e3, power * 1e3, power != 0 ? lift / power : 0.0);
   }
+  if (!flight.periods || flight.periods->empty()) return;
+  const double to_mN =
+      air.lift_N(1.0, re) * 1e3 / (flight.U_ref * flight.U_ref * flight.L * flight.L);
+  std::printf("period  Vx/U_ref  Vy/U_ref  climb/L  F_Lmax[mN]  at t/T  weight[mN]\n");
+  for (const FlightPeriod& f : *flight.periods)
+    std::printf("%6d %9.4f %9.4f %8.4f %11.4g %7.3f %11.4g\n", f.period,
+                f.mean_velocity[0] / flight.U_ref, f.mean_velocity[1] / flight.U_ref,
+                f.climb / flight.L, f.max_lift * to_mN, f.max_lift_t_over_T, flight.weight_mN);
 }
 
-std::vector<std::string> force_columns() {
-  return {"step", "t_over_T", "Fx", "Fy", "Fz", "P", "CL", "CT", "CP", "rms_slip"};
+// Free flight adds P_rel and the body state (DESIGN.md section 5).
+std::vector<std::string> force_columns(bool free_flight) {
+  std::vector<std::string> c{"step", "t_over_T", "Fx", "Fy", "Fz",
+                             "P",    "CL",       "CT", "CP", "rms_slip"};
+  if (free_flight)
+    c.insert(c.end(), {"P_rel", "body_x", "body_y", "body_z", "body_vx", "body_vy", "body_vz"});
+  return c;
+}
+
+std::vector<double> force_row(const StepSample& s, const Coefficients& k, int period_steps,
+                              bool free_flight) {
+  std::vector<double> row{double(s.step), double(s.step) / period_steps,
+                          s.force.x(),    s.force.y(),
+                          s.force.z(),    s.power,
+                          k.CL,           k.CT,
+                          k.CP,           s.rms_slip};
+  if (free_flight) {
+    const auto& b = s.body;
+    row.insert(row.end(), {s.power_rel, b.centre.x(), b.centre.y(), b.centre.z(), b.velocity.x(),
+                           b.velocity.y(), b.velocity.z()});
+  }
+  return row;
 }
 
 template <class T>
-int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI_Comm world,
+int run_with(const RunPlan& input_plan, const std::optional<std::string>& restart, MPI_Comm world,
              int rank) {
-  const Config& c = plan.config;
+  const Config& c = input_plan.config;
   const fs::path dir = c.output.dir;
 
-  // 2. How it is resolved.
+  // 2. How it is resolved. A restart places the fine block where the checkpoint had it (a
+  //    free-flying body moves it).
+  std::optional<CheckpointState> cp;
+  if (restart) cp = read_checkpoint_state(*restart, world);
+  RunPlan plan = input_plan;
+  if (cp && plan.two_level && plan.two_level->block.origin != Index3{cp->block_origin}) {
+    BlockGeometry& b = plan.two_level->block;
+    b = place_block(b.domain_cells, b.periodic, Index3{cp->block_origin}, b.extent);
+  }
   Simulation<T> sim(world, plan);
+  const bool free_flight = sim.free_body() != nullptr;
   PeriodAverager averager(c.time.period_steps);
+  FlightAverager flight(c.time.period_steps, sim.has_wings() ? sim.body()->state().centre.y() : 0);
+  FlightColumns flight_columns;
+  if (free_flight)
+    flight_columns = {&flight.periods(), plan.free_flight->weight_mN, plan.derived.U_ref,
+                      double(c.grid.L_cells)};
   RunState state;
   if (restart) {
-    const CheckpointState cp = read_checkpoint_state(*restart, world);
     read_checkpoint_levels<T>(*restart, world, sim.checkpoint_levels());
     sim.restore_interface();
-    sim.set_step(cp.step);
-    averager.restore(cp.periods);
-    state.start_step = cp.step;
-    if (rank == 0) std::printf("restarted from %s at step %lld\n", restart->c_str(), cp.step);
+    sim.set_step(cp->step);
+    averager.restore(cp->periods);
+    if (free_flight) {
+      kinematics::BodyState b;
+      b.centre = Eigen::Vector3d(cp->body_centre.data());
+      b.velocity = Eigen::Vector3d(cp->body_velocity.data());
+      body::ForceHistory h;
+      h.now = Eigen::Vector3d(cp->body_forces.data());
+      h.prev = Eigen::Vector3d(cp->body_forces.data() + 3);
+      h.known = cp->body_forces_known;
+      sim.restore_body(b, h);
+      flight.restore(cp->flight);
+    }
+    state.start_step = cp->step;
+    if (rank == 0) std::printf("restarted from %s at step %lld\n", restart->c_str(), cp->step);
   } else if (c.flow.initial == InitialFlow::taylor_green) {
     sim.set_equilibrium([&](int x, int y, int z) { return taylor_green(plan, x, y, z); });
   } else {
@@ -157,7 +243,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
   // The per-step series: forces.h5 for the wings, history.h5 (kinetic energy) without them.
   const std::string series_path = (dir / (sim.has_wings() ? "forces.h5" : "history.h5")).string();
   const std::vector<std::string> columns =
-      sim.has_wings() ? force_columns()
+      sim.has_wings() ? force_columns(free_flight)
                       : std::vector<std::string>{"step", "t_over_T", "kinetic_energy"};
   std::unique_ptr<TimeSeriesWriter> series;
   if (rank == 0) {
@@ -193,6 +279,18 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     cp.periods = averager.periods();
     const auto o = sim.block_origin();
     cp.block_origin = {o[0], o[1], o[2]};
+    if (body::FreeBody* b = sim.free_body()) {
+      const kinematics::BodyState& s = b->state();
+      const body::ForceHistory& h = b->history();
+      for (int a = 0; a < 3; ++a) {
+        cp.body_centre[a] = s.centre[a];
+        cp.body_velocity[a] = s.velocity[a];
+        cp.body_forces[a] = h.now[a];
+        cp.body_forces[3 + a] = h.prev[a];
+      }
+      cp.body_forces_known = h.known;
+      cp.flight = flight.save();
+    }
     if (series) series->flush();
     sim.prepare_output();
     const double t0 = MPI_Wtime();
@@ -201,7 +299,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     if (rank == 0)
       std::printf("checkpoint  %s: %.1f MiB in %.2f s\n", path.c_str(),
                   double(fs::file_size(path)) / (1 << 20), MPI_Wtime() - t0);
-    if (rank == 0) write_summary(dir, plan, step, averager.periods(), state);
+    if (rank == 0) write_summary(dir, plan, step, averager.periods(), state, flight_columns);
     return path;
   };
 
@@ -219,14 +317,22 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
   double energy = state.energy_start;
   while (sim.step() < plan.derived.total_steps) {
     const long long before = sim.step();
-    sim.advance();
+    try {
+      sim.advance();
+    } catch (const BlockAtWall& e) {  // raised before the step: the state is whole
+      state.stopped = e.what();
+      if (rank == 0) std::fprintf(stderr, "winglbm: %s\n", e.what());
+      break;
+    }
     const long long step = sim.step();
     for (const StepSample& s : sim.samples()) {
       last = coefficients({s.force.x(), s.force.y(), s.force.z()}, s.power, scales);
       averager.add(s.step, last);
+      if (free_flight)
+        flight.add(s.step, {s.body.velocity.x(), s.body.velocity.y(), s.body.velocity.z()},
+                   s.body.centre.y(), s.force.y());
       if (series && s.step % c.output.forces_every_steps == 0)
-        series->append({double(s.step), double(s.step) / c.time.period_steps, s.force.x(),
-                        s.force.y(), s.force.z(), s.power, last.CL, last.CT, last.CP, s.rms_slip});
+        series->append(force_row(s, last, c.time.period_steps, free_flight));
     }
     if (!sim.has_wings() &&
         step / c.output.forces_every_steps != before / c.output.forces_every_steps) {
@@ -270,9 +376,19 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
   const std::string last_checkpoint = state.diverged ? std::string() : checkpoint(step);
   if (rank == 0) {
     if (state.diverged) write_summary(dir, plan, step, averager.periods(), state);
-    print_periods(plan, averager.periods());
+    print_periods(plan, averager.periods(), flight_columns);
+    if (free_flight && plan.two_level) {
+      const BlockShiftLog& log = sim.block_shifts();
+      std::printf(
+          "fine block  followed the body: %lld shifts, %.3f s in all (%.2f %% of the run, "
+          "%.1f ms per shift), %lld nodes filled from the coarse level on rank 0\n",
+          log.shifts, log.seconds, 100 * log.seconds / std::max(state.seconds, 1e-9),
+          log.shifts ? 1e3 * log.seconds / log.shifts : 0.0, log.filled_nodes);
+    }
     std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
-                state.diverged      ? "DIVERGED (non-finite values)"
+                state.diverged ? "DIVERGED (non-finite values)"
+                : !state.stopped.empty()
+                    ? "STOPPED (the body reached the edge), checkpoint written,"
                 : state.interrupted ? "interrupted by a signal, checkpoint written,"
                                     : "finished",
                 step, double(step) / c.time.period_steps, format_duration(state.seconds).c_str(),
@@ -281,7 +397,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
                 fs::path(series_path).filename().c_str(), fields_every > 0 ? ", fields/" : "",
                 last_checkpoint.empty() ? "" : ", checkpoints/");
   }
-  return state.diverged ? 1 : 0;
+  return state.diverged || !state.stopped.empty() ? 1 : 0;
 }
 
 }  // namespace

@@ -1,5 +1,9 @@
 #include "winglbm/app/simulation.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 #include "winglbm/app/plan.hpp"
 
 namespace winglbm {
@@ -17,23 +21,102 @@ Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan) {
     ib_ = std::make_unique<ib::MultiDirectForcing<T>>(finest.decomposition(),
                                                       plan.config.ib.iterations);
   }
+  if (plan.free_flight) {
+    const FreeFlightPlan& f = *plan.free_flight;
+    free_ =
+        std::make_unique<body::FreeBody>(body::FreeBodyParams{f.mass, f.gravity}, body_->state());
+    release_step_ = f.release_step;
+  }
+}
+
+template <class T>
+void Simulation<T>::restore_body(const kinematics::BodyState& s, const body::ForceHistory& h) {
+  if (!free_) return;
+  free_->restore(s, h);
+  body_->set_state(s);
+}
+
+// Between coarse steps: the block follows the body (DESIGN.md section 3, free flight) by whole
+// coarse cells once the body centre is more than one coarse cell from the block centre.
+template <class T>
+void Simulation<T>::follow_body() {
+  if (!free_) return;
+  if (grid_) shift_block_to_body();
+  // The wings must stay clear of the finest level's edges (an interface layer or a wall)
+  // through the coming step.
+  const Level<T>& finest = grid_ ? grid_->fine() : *single_;
+  const auto& pts = body_->in_level(double(step_), level_origin());
+  if (!ib::MultiDirectForcing<T>::supports_inside(pts, finest.decomposition().global, 2))
+    throw BlockAtWall("free flight: at step " + std::to_string(step_) +
+                      " the wings' delta support reaches the edge of the " +
+                      (grid_ ? "fine block" : "domain") +
+                      ": the run stops here (enlarge grid.fine_L or grid.domain_L)");
+}
+
+// The block's domain position of fine node 0 as the body sees it: on a periodic axis the
+// body centre is not wrapped (it flies on), so the image of the block nearest to it.
+template <class T>
+std::array<int, 3> Simulation<T>::level_origin() const {
+  std::array<int, 3> o = block_origin();
+  if (!grid_ || !body_) return o;
+  const BlockGeometry& b = grid_->block();
+  for (int a = 0; a < 3; ++a) {
+    if (!b.periodic[a] || b.faces[a][0] == FaceKind::periodic) continue;
+    const int w = b.domain_cells[a];
+    const double d = body_->state().centre[a] - (o[a] + b.extent[a] / 2.0);
+    o[a] += w * int(std::lround(d / w));
+  }
+  return o;
+}
+
+template <class T>
+void Simulation<T>::shift_block_to_body() {
+  const kinematics::Vec3& c = free_->state().centre;
+  Index3 by = follow_shift(grid_->block(), {c.x(), c.y(), c.z()});
+  // One decision for all ranks (the body state is the same on every rank; this makes sure).
+  MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->fine().decomposition().comm);
+  if (by == Index3{0, 0, 0}) return;
+  const double t0 = MPI_Wtime();
+  try {
+    const BlockShiftCounts n = grid_->shift_block(by);
+    shifts_.filled_nodes += n.filled;
+  } catch (const std::invalid_argument& e) {
+    char where[160];
+    std::snprintf(where, sizeof where,
+                  "free flight: at step %lld the body centre is at (%.1f, %.1f, %.1f) fine cells; ",
+                  step_, c.x(), c.y(), c.z());
+    throw BlockAtWall(std::string(where) + e.what() +
+                      ": the run stops here (enlarge grid.domain_L or move the start, "
+                      "grid.height_L)");
+  }
+  ++shifts_.shifts;
+  shifts_.seconds += MPI_Wtime() - t0;
 }
 
 template <class T>
 void Simulation<T>::immersed_boundary(Level<T>& level, long long step,
                                       const std::array<int, 3>& origin) {
   if (!ib_) return;
+  // Free flight: the body moves to t + 1 with the forces up to t (body/free_body.hpp); held
+  // fixed until its release.
+  if (free_) {
+    if (step > release_step_) free_->advance();
+    body_->set_state(free_->state());
+  }
   // The points at the new time t + 1 (eqs. (A.13)-(A.17) use X_k(t + dt), U_k(t + dt)).
   const auto& pts = body_->in_level(double(step), origin);
   const ib::ForcingResult r = ib_->apply(level.populations(), pts);
-  samples_.push_back({step, r.force, r.power, r.rms_slip});
+  if (free_) free_->record_force(r.force);
+  const kinematics::BodyState& b = body_->state();
+  samples_.push_back({step, r.force, r.power, r.power + r.force.dot(b.velocity), r.rms_slip, b});
 }
 
 template <class T>
 void Simulation<T>::advance() {
   samples_.clear();
+  follow_body();
   if (grid_) {
-    const std::array<int, 3> origin = block_origin();
+    const std::array<int, 3> origin = level_origin();
     grid_->step([&](int substep) { immersed_boundary(grid_->fine(), step_ + substep, origin); });
     step_ += 2;
   } else {

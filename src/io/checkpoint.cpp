@@ -69,6 +69,10 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
       periods.insert(periods.end(), {double(p.period), p.CL, p.CT, p.CP, double(p.samples)});
     if (periods.empty()) periods.push_back(-1);  // HDF5 attributes cannot be empty
     h5::write_attribute(file, "periods", periods);
+    std::vector<double> forces(s.body_forces.begin(), s.body_forces.end());
+    forces.push_back(s.body_forces_known);
+    h5::write_attribute(file, "body_forces", forces);
+    if (!s.flight.empty()) h5::write_attribute(file, "flight", s.flight);
     for (const CheckpointLevel<T>& l : levels) write_level_populations(file, l.name, *l.level);
   }
   if (std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT"))
@@ -99,6 +103,12 @@ CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
     s.body_velocity[a] = v.at(a);
     s.block_origin[a] = int(o.at(a));
   }
+  if (H5Aexists(file, "body_forces") > 0) {  // absent in checkpoints of older versions
+    const auto f = h5::read_attribute_doubles(file, "body_forces");
+    for (int k = 0; k < 6; ++k) s.body_forces[k] = f.at(k);
+    s.body_forces_known = int(f.at(6));
+  }
+  if (H5Aexists(file, "flight") > 0) s.flight = h5::read_attribute_doubles(file, "flight");
   const auto p = h5::read_attribute_doubles(file, "periods");
   for (std::size_t k = 0; k + 5 <= p.size(); k += 5)
     s.periods.push_back({int(p[k]), p[k + 1], p[k + 2], p[k + 3], int(p[k + 4])});

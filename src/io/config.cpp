@@ -400,7 +400,12 @@ const std::vector<SectionSpec>& schema() {
         {"N_M", false, [](Checker& k, Config& c) { k.number(above(0), c.body.N_M); },
          [](C c) { return toml_number(c.body.N_M); }},
         {"gravity", false, [](Checker& k, Config& c) { k.boolean(c.body.gravity); },
-         [](C c) { return toml_bool(c.body.gravity); }}}},
+         [](C c) { return toml_bool(c.body.gravity); }},
+        {"Fr", false, [](Checker& k, Config& c) { k.number(at_least(0), c.body.Fr); },
+         [](C c) { return toml_number(c.body.Fr); }},
+        {"release_periods", false,
+         [](Checker& k, Config& c) { k.number(at_least(0), c.body.release_periods); },
+         [](C c) { return toml_number(c.body.release_periods); }}}},
       {"ib",
        {{"iterations", false, [](Checker& k, Config& c) { k.integer(0, 100, c.ib.iterations); },
          [](C c) { return toml_integer(c.ib.iterations); }},
@@ -566,6 +571,12 @@ void check_cross_keys(const Config& c, Checker& checker) {
     checker.fail_value("grid.height_L", format_double(c.grid.height_L, false),
                        "must be a number in (0, grid.domain_L) = (0, " + domain +
                            "): the body must lie inside the domain");
+  }
+  if (c.body.free && checker.ok("body.free") && checker.ok("case.model") &&
+      c.case_.model != Model::flapping) {
+    checker.fail_value("body.free", "true",
+                       "needs case.model = \"flapping\" (the paper's free-flying model); the "
+                       "revolving wing hovers with its body fixed");
   }
   // Taylor-Green vortices are periodic in every direction; walls would contradict them.
   const char* axes[] = {"boundary.x", "boundary.y", "boundary.z"};

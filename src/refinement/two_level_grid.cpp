@@ -1,6 +1,8 @@
 #include "winglbm/refinement/two_level_grid.hpp"
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace winglbm {
 
@@ -111,6 +113,30 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   if (after_fine_substep) after_fine_substep(2);
   c2f_->advance();
   if (profile_) ++profile_->steps;
+}
+
+template <class T>
+BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
+  const BlockGeometry from = spec_.block;
+  Index3 lo;
+  for (int a = 0; a < 3; ++a) lo[a] = from.origin[a] + by[a];
+  // Unclipped extents: place_block clips a block that reaches a wall, which changes its shape
+  // and is refused below.
+  const BlockGeometry to = place_block(from.domain_cells, from.periodic, lo, from.extent);
+  if (to.fine_nodes() != from.fine_nodes() || to.faces != from.faces)
+    throw std::invalid_argument("fine block: shifted by (" + std::to_string(by[0]) + ", " +
+                                std::to_string(by[1]) + ", " + std::to_string(by[2]) +
+                                ") fine cells it would reach a wall");
+  restrict_all();  // the coarse nodes the block uncovers get the fine solution
+  BlockShiftCounts counts;
+  fine_.replace_populations([&](const Field<T>& now, Field<T>& next) {
+    counts =
+        shift_fine_populations(comm_, from, to, coarse_.decomposition(), coarse_.populations(),
+                               fine_.decomposition(), now, next, spec_.tau_fine, spec_.tau_coarse);
+  });
+  spec_.block = to;
+  rebuild_interface();
+  return counts;
 }
 
 template <class T>

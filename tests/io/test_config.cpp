@@ -60,6 +60,8 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.flapping.theta_m_deg, b.flapping.theta_m_deg);
   EXPECT_EQ(a.flapping.gamma_deg, b.flapping.gamma_deg);
   EXPECT_EQ(a.body.free, b.body.free);
+  EXPECT_EQ(a.body.Fr, b.body.Fr);
+  EXPECT_EQ(a.body.release_periods, b.body.release_periods);
   EXPECT_EQ(a.body.N_M, b.body.N_M);
   EXPECT_EQ(a.body.gravity, b.body.gravity);
   EXPECT_EQ(a.ib.iterations, b.ib.iterations);
@@ -97,6 +99,8 @@ Config unusual_config() {
   c.body.free = true;
   c.body.N_M = 1e-300;
   c.body.gravity = false;
+  c.body.Fr = 1.0 / 7.0;
+  c.body.release_periods = 0.3;
   c.ib.iterations = 0;
   c.ib.body_points = false;
   c.output.dir = "runs/ü/out";
@@ -178,6 +182,8 @@ gamma_deg = 90.0
 free = false
 N_M = 10.0
 gravity = true
+Fr = 0.0
+release_periods = 0.0
 
 [ib]
 iterations = 5
@@ -445,13 +451,28 @@ TEST(ConfigOverrides, ReplaceFileValues) {
   const Config c =
       parse_config(kFile, kSource,
                    {"flow.Re=200", "case.model=\"none\"", "parallel.ranks=[2,1,1]",
-                    " grid.L_cells = 60 ", "body.free=true", "flow.body_force=[0, 1e-6, 0]"});
+                    " grid.L_cells = 60 ", "body.gravity=false", "flow.body_force=[0, 1e-6, 0]"});
   EXPECT_EQ(c.flow.Re, 200.0);
   EXPECT_EQ(c.case_.model, Model::none);
   EXPECT_EQ(c.parallel.ranks, (std::array<int, 3>{2, 1, 1}));
   EXPECT_EQ(c.grid.L_cells, 60);
-  EXPECT_TRUE(c.body.free);
+  EXPECT_FALSE(c.body.gravity);
   EXPECT_EQ(c.flow.body_force[1], 1e-6);
+}
+
+// Free flight is the flapping model's (paper section 3.2): a free revolving wing is refused
+// naming both keys.
+TEST(ConfigOverrides, FreeFlightNeedsTheFlappingModel) {
+  const Config ok = parse_config(kFile, kSource, {"body.free=true", "body.Fr=2.5"});
+  EXPECT_TRUE(ok.body.free);
+  EXPECT_EQ(ok.body.Fr, 2.5);
+  try {
+    parse_config(kFile, kSource, {"body.free=true", "case.model=\"revolving\""});
+    FAIL() << "a free revolving wing was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Contains(e.what(), "body.free")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "case.model = \"flapping\"")) << e.what();
+  }
 }
 
 TEST(ConfigOverrides, BareStrings) {

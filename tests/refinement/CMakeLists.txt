@@ -12,3 +12,5 @@ winglbm_test(test_refinement_rank_invariance SOURCES test_two_level_rank_invaria
              PROCESSES 1 2 4 LABELS verification mpi)
 winglbm_test(test_refinement_stability SOURCES test_two_level_stability.cpp PROCESSES 2
              LABELS verification mpi)
+winglbm_test(test_refinement_block_shift SOURCES test_block_shift.cpp PROCESSES 1 2 4
+             LABELS unit mpi)

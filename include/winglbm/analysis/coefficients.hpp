@@ -31,6 +31,7 @@ struct Dimensional {
   double rho = 1.205;    // kg/m^3
   double nu = 1.512e-5;  // m^2/s
   double L = 18.1e-3;    // m
+  double G = 9.80665;    // m/s^2
   double U(double Re) const { return Re * nu / L; }
   double lift_N(double CL, double Re) const { return CL * rho * U(Re) * U(Re) * L * L; }
   double power_W(double CP, double Re) const { return CP * rho * U(Re) * U(Re) * U(Re) * L * L; }

@@ -3,6 +3,7 @@
 // every rank, so that `winglbm check` and `winglbm run` refuse the same inputs.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -26,12 +27,27 @@ struct LevelPlan {
   std::int64_t min_cells_per_rank = 0, max_cells_per_rank = 0;
 };
 
+// Free flight (body.free): the body's mass and gravity in lattice units (paper section 3.2,
+// DESIGN.md section 1) and how far the fine block can follow it.
+struct FreeFlightPlan {
+  double N_M = 0, Fr = 0;
+  bool Fr_derived = false;  // body.Fr = 0: from Re for air and L = 18.1 mm
+  double mass = 0;          // M = N_M L^3 (rho = 1)
+  double gravity = 0;       // G = U_ref^2 / (Fr^2 L), 0 with body.gravity = false
+  long long release_step = 0;
+  double weight_mN = 0;  // M G for air and L = 18.1 mm
+  // Fine cells the body centre may travel down/up each axis before the block (or, on one
+  // level, the wings) would reach a wall; a negative value: unlimited (periodic axis).
+  std::array<double, 3> travel_lo{0, 0, 0}, travel_hi{0, 0, 0};
+};
+
 struct RunPlan {
   Config config;
   Derived derived;
   LevelSpec level;                        // grid.fine_L = 0: the one uniform fine level
   std::optional<TwoLevelSpec> two_level;  // grid.fine_L > 0: coarse level and fine block
   Index3 domain_nodes{0, 0, 0};  // nodes of the domain at the fine spacing (W; W + 1 walled)
+  std::optional<FreeFlightPlan> free_flight;
   std::vector<LevelPlan> levels;
   int ranks = 1;
   std::int64_t cells = 0;               // nodes of all levels

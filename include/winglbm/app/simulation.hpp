@@ -8,9 +8,11 @@
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "winglbm/app/wing_body.hpp"
+#include "winglbm/body/free_body.hpp"
 #include "winglbm/ib/multi_direct_forcing.hpp"
 #include "winglbm/io/checkpoint.hpp"
 #include "winglbm/io/field_file.hpp"
@@ -24,8 +26,25 @@ struct RunPlan;
 struct StepSample {
   long long step = 0;  // fine step the sample belongs to (time t = step)
   Eigen::Vector3d force{0, 0, 0};
-  double power = 0;
+  double power = 0;      // eq. (8), (A.21): the fluid velocity at the points, lab frame
+  double power_rel = 0;  // P + F_aero . V_body: the power spent moving the wings relative to
+                         // the body (equals P for a fixed body)
   double rms_slip = 0;
+  kinematics::BodyState body;  // the body centre and velocity the forcing used
+};
+
+// Raised between coarse steps when the fine block, following a free-flying body, would
+// reach a wall: the run stops with its state intact (between steps) and a checkpoint.
+class BlockAtWall : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What the moving block cost so far (this rank).
+struct BlockShiftLog {
+  long long shifts = 0;
+  double seconds = 0;
+  long long filled_nodes = 0;  // this rank's nodes filled from the coarse level
 };
 
 template <class T>
@@ -43,6 +62,11 @@ class Simulation {
 
   bool has_wings() const { return body_ != nullptr; }
   WingBody* body() { return body_.get(); }
+  // Free flight (body.free): the integrated body, else nullptr.
+  body::FreeBody* free_body() { return free_.get(); }
+  const BlockShiftLog& block_shifts() const { return shifts_; }
+  // After a restart: the body state and force history of the checkpoint.
+  void restore_body(const kinematics::BodyState& s, const body::ForceHistory& h);
   // Mean of |u|^2/2 per fine cell of the domain, each point counted once.
   double kinetic_energy_density() const;
   // After populations were read from a checkpoint: the interface history restarts from the
@@ -60,6 +84,13 @@ class Simulation {
 
  private:
   void immersed_boundary(Level<T>& level, long long step, const std::array<int, 3>& origin);
+  void follow_body();
+  void shift_block_to_body();
+  std::array<int, 3> level_origin() const;
+
+  long long release_step_ = 0;
+  std::unique_ptr<body::FreeBody> free_;
+  BlockShiftLog shifts_;
 
   std::unique_ptr<Level<T>> single_;
   std::unique_ptr<TwoLevelGrid<T>> grid_;

@@ -25,6 +25,11 @@ struct CheckpointState {
   std::array<double, 3> body_centre{0, 0, 0}, body_velocity{0, 0, 0};
   std::array<int, 3> block_origin{0, 0, 0};
   std::vector<PeriodMean> periods;
+  // Free flight: the integrator's force history F^n, F^{n-1} (body/free_body.hpp), how many
+  // of them are known, and the per-stroke flight statistics (FlightAverager::save).
+  std::array<double, 6> body_forces{0, 0, 0, 0, 0, 0};
+  int body_forces_known = 0;
+  std::vector<double> flight;
 };
 
 template <class T>

@@ -57,10 +57,15 @@ struct FlappingSection {
   double gamma_deg = 90.0;
 };
 
+// Free flight (paper section 3.2): the body translates under the aerodynamic force and
+// gravity. N_M = M / (rho L^3); Fr = U_ref / sqrt(G L), 0 for the value of air and a wing of
+// L = 18.1 mm at this Re (paper section 6.3.3); the body is held until release_periods.
 struct BodySection {
   bool free = false;
   double N_M = 10.0;
   bool gravity = true;
+  double Fr = 0.0;
+  double release_periods = 0.0;
 };
 
 struct IbSection {

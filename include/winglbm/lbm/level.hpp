@@ -61,6 +61,14 @@ class Level {
   // sum over all nodes of all ranks of |u|^2 / 2 (collective)
   double kinetic_energy() const;
 
+  // Replaces the state: `build(now, next)` writes every owned node of `next` (the level's
+  // second copy of the populations, free between steps), which then becomes the state. For
+  // the block shift of free flight (refinement/block_shift.hpp).
+  void replace_populations(const std::function<void(const Field<T>&, Field<T>&)>& build) {
+    build(f_, f_next_);
+    f_.swap(f_next_);
+  }
+
   const LevelSpec& spec() const { return spec_; }
   const Decomposition& decomposition() const { return dec_; }
   const Field<T>& populations() const { return f_; }

@@ -17,6 +17,7 @@
 
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/block_geometry.hpp"
+#include "winglbm/refinement/block_shift.hpp"
 #include "winglbm/refinement/coarse_to_fine.hpp"
 #include "winglbm/refinement/fine_to_coarse.hpp"
 
@@ -86,6 +87,12 @@ class TwoLevelGrid {
   // block is read (field output, checkpoints). It changes nothing else: the next step
   // restricts the border layer again to the same values. Collective.
   void restrict_all();
+  // Moves the fine block by `by` fine cells per axis (even: whole coarse cells), keeping its
+  // shape: the whole block restricted to the coarse level, the fine populations moved or
+  // filled from the coarse level (block_shift.hpp), the interface plans rebuilt. Throws
+  // std::invalid_argument when the shifted block would change shape (reach a wall).
+  // Collective.
+  BlockShiftCounts shift_block(const Index3& by);
   // Rebuilds the interface plans (after the block moved; the levels' data are the caller's)
   // and restarts the interface history from the current coarse state. Collective.
   void rebuild_interface();

@@ -1,0 +1,75 @@
+// The body of the butterfly-like model in free flight (paper section 3.2; Suzuki, Minami &
+// Inamuro 2015, eq. 3.5; DESIGN.md section 1): it translates only, never rotates, under the
+// aerodynamic force and gravity,
+//   M dV/dt = F_aero - M G e_y,   dX/dt = V,
+// with F_aero the force on the whole model from the multi-direct forcing (eq. A.20, rod
+// included; the wings are massless and pass their force to the body at the root).
+//
+// Time integration, once per fine step (dt = 1), explicit:
+//   V^{n+1} = V^n + (3/2 F^n - 1/2 F^{n-1}) / M - G e_y     (Adams-Bashforth 2)
+//   X^{n+1} = X^n + (V^n + V^{n+1}) / 2                      (trapezoidal)
+// with an Euler step, F^n alone, when F^{n-1} is not known yet, and F^n = 0 before the first
+// force (the fluid starts at rest). With F = 0 this is exact for the parabola of free fall;
+// for a smooth F it is second order in dt.
+//
+// Why explicit coupling is stable here: the fluid answers an acceleration a of the body with
+// a force -m_a a, m_a the added mass. Fed back explicitly the velocity increments obey
+// M d_{n+1} = -m_a (3/2 d_n - 1/2 d_{n-1}), whose roots stay inside the unit circle while
+// m_a / M < 1/2 (Euler alone: m_a / M < 1). Two thin square plates of side L moving normal
+// to themselves have at most m_a = 2 x 0.375 rho L^3 (potential flow; Brennen 1982, a
+// rectangular plate of aspect ratio 1: 0.478 x pi/4 rho L^3), so explicit AB2 is stable for
+// N_M = M / (rho L^3) > 1.5: `min_mass_number`. The paper's N_M are 2.27 and 3.36.
+#pragma once
+
+#include <array>
+
+#include "winglbm/kinematics/pose.hpp"
+
+namespace winglbm::body {
+
+using kinematics::Vec3;
+
+// N_M below which the explicit coupling above can go unstable (two square plates).
+inline constexpr double min_mass_number = 1.5;
+
+struct FreeBodyParams {
+  double mass = 1;     // M = N_M rho L^3, lattice units (rho = 1)
+  double gravity = 0;  // G = U_ref^2 / (Fr^2 L), lattice units (per fine step squared)
+};
+
+// What the integrator needs besides X and V to continue exactly (checkpoints).
+struct ForceHistory {
+  Vec3 now = Vec3::Zero();   // F^n
+  Vec3 prev = Vec3::Zero();  // F^{n-1}
+  int known = 0;             // how many of them are set (0, 1, 2)
+};
+
+class FreeBody {
+ public:
+  FreeBody(const FreeBodyParams& params, const kinematics::BodyState& initial)
+      : p_(params), state_(initial) {}
+
+  // The force on the body at the current time (after the state was used for it).
+  void record_force(const Vec3& F) {
+    history_.prev = history_.now;
+    history_.now = F;
+    history_.known = history_.known < 2 ? history_.known + 1 : 2;
+  }
+  // One fine step: X^n, V^n -> X^{n+1}, V^{n+1} with the recorded forces.
+  void advance();
+
+  const kinematics::BodyState& state() const { return state_; }
+  const ForceHistory& history() const { return history_; }
+  const FreeBodyParams& params() const { return p_; }
+  void restore(const kinematics::BodyState& s, const ForceHistory& h) {
+    state_ = s;
+    history_ = h;
+  }
+
+ private:
+  FreeBodyParams p_;
+  kinematics::BodyState state_;
+  ForceHistory history_;
+};
+
+}  // namespace winglbm::body
