@@ -41,6 +41,9 @@ def main():
         # is compared on the scale of the whole force, not of its own round-off.
         groups = {"Fx": ("Fx", "Fy", "Fz"), "Fy": ("Fx", "Fy", "Fz"), "Fz": ("Fx", "Fy", "Fz"),
                   "CL": ("CL", "CT"), "CT": ("CL", "CT")}
+        # The body's velocity likewise (free flight: no lateral motion by symmetry).
+        for v in ("body_vx", "body_vy", "body_vz"):
+            groups[v] = ("body_vx", "body_vy", "body_vz")
         for name in fa:
             scale = None
             if name in groups:

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Free flight end to end (`winglbm run` with body.free = true), on a small flapping case whose
+# body moves several coarse cells, so that the fine block shifts during the run:
+#   restart   run 2N steps straight; run N, restart, run N more: forces.h5 (body state
+#             included) and the final populations bitwise equal on the same rank count, with
+#             block shifts before and after the restart; 1 -> 2 ranks equal to 1e-10.
+#   wall      a body started next to the floor falls until the block would reach the wall:
+#             exit status 1, the reason on stderr and in summary.json, a checkpoint written.
+# Usage: free_flight.sh WINGLBM_BINARY INPUT WORKDIR TEST
+set -euo pipefail
+bin=$1
+input=$2
+work=$3
+test=$4
+run() {  # run NP ARGS...
+  local np=$1
+  shift
+  mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$np" "$bin" run "$input" \
+    --set grid.L_cells=8 --set grid.fine_L=4 --set time.period_steps=400 --set flow.Re=200 \
+    --set body.Fr=0.6 --set output.fields_every_periods=0 --set output.checkpoint_every_steps=0 \
+    --set output.progress_seconds=1000 "$@"
+}
+here=$(cd "$(dirname "$0")" && pwd)
+compare=$here/compare_runs.py
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+shifts() { sed -n 's/.*followed the body: \([0-9]*\) shifts.*/\1/p' "$1"; }
+case $test in
+restart)
+  # 240 = 120 + 120 fine steps (T = 400).
+  run 2 --out straight --set time.periods=0.6 >straight.log
+  run 2 --out split --set time.periods=0.3 >first.log
+  run 2 --out split --set time.periods=0.6 --restart latest >second.log
+  cat straight.log first.log second.log | grep "followed the body"
+  [ "$(shifts first.log)" -ge 1 ] && [ "$(shifts second.log)" -ge 1 ] ||
+    { echo "expected block shifts on both sides of the restart"; exit 1; }
+  /usr/bin/python3 "$compare" straight split 0
+  run 1 --out one --set time.periods=0.3 >/dev/null
+  run 2 --out one --set time.periods=0.6 --restart latest >/dev/null
+  /usr/bin/python3 "$compare" straight one 1e-10
+  ;;
+wall)
+  # Fine block 32 cells from y = 2 (one coarse cell above the floor): no room to follow down.
+  status=0
+  run 2 --out wall --set grid.height_L=2.25 --set time.periods=1 --set body.Fr=0.3 >log 2>&1 ||
+    status=$?
+  cat log
+  [ "$status" -eq 1 ] || { echo "exit status $status, expected 1"; exit 1; }
+  grep -q "would reach a wall" log || { echo "no message naming the wall"; exit 1; }
+  ls wall/checkpoints/checkpoint_*.h5 >/dev/null || { echo "no checkpoint written"; exit 1; }
+  /usr/bin/python3 - <<'PY'
+import json
+s = json.load(open("wall/summary.json"))
+assert s["stopped"] and "wall" in s["stopped"], s["stopped"]
+assert 0 < s["steps"] < 400, s["steps"]
+print("summary: stopped at step", s["steps"])
+PY
+  ;;
+*)
+  echo "unknown test $test"
+  exit 2
+  ;;
+esac
+echo "free flight $test: ok"
