@@ -97,8 +97,10 @@ void check_wings_fit(const Config& config, const RunPlan& plan) {
     for (int a = 0; a < 3; ++a) hi[a] = lo[a] + n[a];
   }
   for (int a = 0; a < 3; ++a) {
-    // A block following a free body lags it by up to one coarse cell and a step's travel.
-    const int lag = config.body.free ? 3 : 0;
+    // A block following a moving body lags it by up to one coarse cell and a step's travel.
+    const auto& v = config.body.velocity;
+    const bool moving = config.body.free || v[0] != 0 || v[1] != 0 || v[2] != 0;
+    const int lag = moving && config.grid.follow_body ? 3 : 0;
     if (bounds[0][a] >= lo[a] + 1 + lag && bounds[1][a] <= hi[a] - 2 - lag) continue;
     const char* axis = "xyz" + a;
     std::ostringstream msg;
@@ -107,7 +109,8 @@ void check_wings_fit(const Config& config, const RunPlan& plan) {
         << ": the wings' delta support spans " << axis[0] << " = [" << bounds[0][a] << ", "
         << bounds[1][a] << "] fine cells over a period, which leaves the "
         << (plan.two_level ? "fine block" : "domain") << " (nodes " << lo[a] + 1 << " .. "
-        << hi[a] - 2 << " usable); enlarge it or move the body (grid.height_L)";
+        << hi[a] - 2 << " usable" << (lag ? ", 3 fewer on each side for a block that follows a moving body" : "")
+        << "); enlarge it or move the body (grid.height_L)";
     throw ConfigError(msg.str());
   }
 }

@@ -160,23 +160,24 @@ void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods,
                 f.climb / flight.L, f.max_lift * to_mN, f.max_lift_t_over_T, flight.weight_mN);
 }
 
-// Free flight adds P_rel and the body state (DESIGN.md section 5).
-std::vector<std::string> force_columns(bool free_flight) {
+// A moving body (free flight, a prescribed translation) adds P_rel and the body state
+// (DESIGN.md section 5).
+std::vector<std::string> force_columns(bool moving) {
   std::vector<std::string> c{"step", "t_over_T", "Fx", "Fy", "Fz",
                              "P",    "CL",       "CT", "CP", "rms_slip"};
-  if (free_flight)
+  if (moving)
     c.insert(c.end(), {"P_rel", "body_x", "body_y", "body_z", "body_vx", "body_vy", "body_vz"});
   return c;
 }
 
 std::vector<double> force_row(const StepSample& s, const Coefficients& k, int period_steps,
-                              bool free_flight) {
+                              bool moving) {
   std::vector<double> row{double(s.step), double(s.step) / period_steps,
                           s.force.x(),    s.force.y(),
                           s.force.z(),    s.power,
                           k.CL,           k.CT,
                           k.CP,           s.rms_slip};
-  if (free_flight) {
+  if (moving) {
     const auto& b = s.body;
     row.insert(row.end(), {s.power_rel, b.centre.x(), b.centre.y(), b.centre.z(), b.velocity.x(),
                            b.velocity.y(), b.velocity.z()});
@@ -243,7 +244,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   // The per-step series: forces.h5 for the wings, history.h5 (kinetic energy) without them.
   const std::string series_path = (dir / (sim.has_wings() ? "forces.h5" : "history.h5")).string();
   const std::vector<std::string> columns =
-      sim.has_wings() ? force_columns(free_flight)
+      sim.has_wings() ? force_columns(sim.body_moves())
                       : std::vector<std::string>{"step", "t_over_T", "kinetic_energy"};
   std::unique_ptr<TimeSeriesWriter> series;
   if (rank == 0) {
@@ -332,7 +333,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
         flight.add(s.step, {s.body.velocity.x(), s.body.velocity.y(), s.body.velocity.z()},
                    s.body.centre.y(), s.force.y());
       if (series && s.step % c.output.forces_every_steps == 0)
-        series->append(force_row(s, last, c.time.period_steps, free_flight));
+        series->append(force_row(s, last, c.time.period_steps, sim.body_moves()));
     }
     if (!sim.has_wings() &&
         step / c.output.forces_every_steps != before / c.output.forces_every_steps) {
@@ -377,7 +378,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   if (rank == 0) {
     if (state.diverged) write_summary(dir, plan, step, averager.periods(), state);
     print_periods(plan, averager.periods(), flight_columns);
-    if (free_flight && plan.two_level) {
+    if (sim.body_moves() && plan.two_level) {
       const BlockShiftLog& log = sim.block_shifts();
       std::printf(
           "fine block  followed the body: %lld shifts, %.3f s in all (%.2f %% of the run, "

@@ -21,6 +21,13 @@ Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan) {
     ib_ = std::make_unique<ib::MultiDirectForcing<T>>(finest.decomposition(),
                                                       plan.config.ib.iterations);
   }
+  const auto& v = plan.config.body.velocity;
+  if (body_ && (v[0] != 0 || v[1] != 0 || v[2] != 0)) {
+    start_ = body_->state().centre;
+    velocity_ = kinematics::Vec3(v[0], v[1], v[2]) * plan.derived.U_ref;
+    prescribed_ = true;
+  }
+  follow_ = plan.config.grid.follow_body;
   if (plan.free_flight) {
     const FreeFlightPlan& f = *plan.free_flight;
     free_ =
@@ -39,9 +46,23 @@ void Simulation<T>::restore_body(const kinematics::BodyState& s, const body::For
 // Between coarse steps: the block follows the body (DESIGN.md section 3, free flight) by whole
 // coarse cells once the body centre is more than one coarse cell from the block centre.
 template <class T>
+void Simulation<T>::move_body(long long step) {
+  if (free_) {
+    if (step > release_step_) free_->advance();
+    body_->set_state(free_->state());
+  } else if (prescribed_) {  // closed form in t: exact after a restart
+    kinematics::BodyState b;
+    b.centre = start_ + velocity_ * double(step);
+    b.velocity = velocity_;
+    body_->set_state(b);
+  }
+}
+
+template <class T>
 void Simulation<T>::follow_body() {
-  if (!free_) return;
-  if (grid_) shift_block_to_body();
+  if (!free_ && !prescribed_) return;
+  if (prescribed_) move_body(step_);
+  if (grid_ && follow_) shift_block_to_body();
   // The wings must stay clear of the finest level's edges (an interface layer or a wall)
   // through the coming step.
   const Level<T>& finest = grid_ ? grid_->fine() : *single_;
@@ -71,7 +92,7 @@ std::array<int, 3> Simulation<T>::level_origin() const {
 
 template <class T>
 void Simulation<T>::shift_block_to_body() {
-  const kinematics::Vec3& c = free_->state().centre;
+  const kinematics::Vec3& c = body_->state().centre;
   Index3 by = follow_shift(grid_->block(), {c.x(), c.y(), c.z()});
   // One decision for all ranks (the body state is the same on every rank; this makes sure).
   MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->fine().decomposition().comm);
@@ -98,11 +119,8 @@ void Simulation<T>::immersed_boundary(Level<T>& level, long long step,
                                       const std::array<int, 3>& origin) {
   if (!ib_) return;
   // Free flight: the body moves to t + 1 with the forces up to t (body/free_body.hpp); held
-  // fixed until its release.
-  if (free_) {
-    if (step > release_step_) free_->advance();
-    body_->set_state(free_->state());
-  }
+  // fixed until its release. A prescribed translation: the body at t + 1.
+  move_body(step);
   // The points at the new time t + 1 (eqs. (A.13)-(A.17) use X_k(t + dt), U_k(t + dt)).
   const auto& pts = body_->in_level(double(step), origin);
   const ib::ForcingResult r = ib_->apply(level.populations(), pts);

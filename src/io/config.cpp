@@ -372,7 +372,9 @@ const std::vector<SectionSpec>& schema() {
         {"fine_L", false, [](Checker& k, Config& c) { k.number(at_least(0), c.grid.fine_L); },
          [](C c) { return toml_number(c.grid.fine_L); }},
         {"height_L", false, [](Checker& k, Config& c) { k.number(above(0), c.grid.height_L); },
-         [](C c) { return toml_number(c.grid.height_L); }}}},
+         [](C c) { return toml_number(c.grid.height_L); }},
+        {"follow_body", false, [](Checker& k, Config& c) { k.boolean(c.grid.follow_body); },
+         [](C c) { return toml_bool(c.grid.follow_body); }}}},
       {"time",
        {{"period_steps", false,
          [](Checker& k, Config& c) { k.integer(1, INT_MAX, c.time.period_steps); },
@@ -405,7 +407,9 @@ const std::vector<SectionSpec>& schema() {
          [](C c) { return toml_number(c.body.Fr); }},
         {"release_periods", false,
          [](Checker& k, Config& c) { k.number(at_least(0), c.body.release_periods); },
-         [](C c) { return toml_number(c.body.release_periods); }}}},
+         [](C c) { return toml_number(c.body.release_periods); }},
+        {"velocity", false, [](Checker& k, Config& c) { k.numbers3(c.body.velocity); },
+         [](C c) { return toml_numbers3(c.body.velocity); }}}},
       {"ib",
        {{"iterations", false, [](Checker& k, Config& c) { k.integer(0, 100, c.ib.iterations); },
          [](C c) { return toml_integer(c.ib.iterations); }},
@@ -571,6 +575,16 @@ void check_cross_keys(const Config& c, Checker& checker) {
     checker.fail_value("grid.height_L", format_double(c.grid.height_L, false),
                        "must be a number in (0, grid.domain_L) = (0, " + domain +
                            "): the body must lie inside the domain");
+  }
+  const auto& v = c.body.velocity;
+  if (checker.ok("body.velocity") && (v[0] != 0 || v[1] != 0 || v[2] != 0)) {
+    if (c.body.free && checker.ok("body.free"))
+      checker.fail_value("body.velocity", toml_numbers3(v),
+                         "must be [0, 0, 0] with body.free = true (a free body's velocity is "
+                         "integrated, not prescribed)");
+    else if (!(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= 2))
+      checker.fail_value("body.velocity", toml_numbers3(v),
+                         "must have a magnitude of at most 2 (units of U_ref)");
   }
   if (c.body.free && checker.ok("body.free") && checker.ok("case.model") &&
       c.case_.model != Model::flapping) {

@@ -4,6 +4,9 @@
 #   restart   run 2N steps straight; run N, restart, run N more: forces.h5 (body state
 #             included) and the final populations bitwise equal on the same rank count, with
 #             block shifts before and after the restart; 1 -> 2 ranks equal to 1e-10.
+#   translate the body translated at a prescribed constant velocity (body.velocity, 0.3 U_ref
+#             along x, along y, and diagonally) with the block following, against a larger
+#             static block covering the whole path (translation.py).
 #   wall      a body started next to the floor falls until the block would reach the wall:
 #             exit status 1, the reason on stderr and in summary.json, a checkpoint written.
 # Usage: free_flight.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -39,6 +42,17 @@ restart)
   run 1 --out one --set time.periods=0.3 >/dev/null
   run 2 --out one --set time.periods=0.6 --restart latest >/dev/null
   /usr/bin/python3 "$compare" straight one 1e-10
+  ;;
+translate)
+  for v in "0.3,0,0" "0,0.3,0" "0.2,0.2,0.2"; do
+    common=(--set body.free=false --set "body.velocity=[$v]" --set time.periods=1)
+    run 2 --out "follow_$v" "${common[@]}" >/dev/null
+    run 2 --out "static_$v" "${common[@]}" --set grid.fine_L=5 --set grid.follow_body=false \
+      >/dev/null
+    echo "velocity [$v] U_ref:"
+    # The following block of the run above: 32 cells from (32, 32, 32) (L = 8, W = 96).
+    /usr/bin/python3 "$here/translation.py" "follow_$v" "static_$v" 32 32 32 32
+  done
   ;;
 wall)
   # Fine block 32 cells from y = 2 (one coarse cell above the floor): no room to follow down.

@@ -64,6 +64,8 @@ class Simulation {
   WingBody* body() { return body_.get(); }
   // Free flight (body.free): the integrated body, else nullptr.
   body::FreeBody* free_body() { return free_.get(); }
+  // Free or translating at a prescribed velocity (body.velocity).
+  bool body_moves() const { return free_ || prescribed_; }
   const BlockShiftLog& block_shifts() const { return shifts_; }
   // After a restart: the body state and force history of the checkpoint.
   void restore_body(const kinematics::BodyState& s, const body::ForceHistory& h);
@@ -85,11 +87,14 @@ class Simulation {
  private:
   void immersed_boundary(Level<T>& level, long long step, const std::array<int, 3>& origin);
   void follow_body();
+  void move_body(long long step);
   void shift_block_to_body();
   std::array<int, 3> level_origin() const;
 
   long long release_step_ = 0;
   std::unique_ptr<body::FreeBody> free_;
+  bool prescribed_ = false, follow_ = true;  // body.velocity; grid.follow_body
+  kinematics::Vec3 start_ = kinematics::Vec3::Zero(), velocity_ = kinematics::Vec3::Zero();
   BlockShiftLog shifts_;
 
   std::unique_ptr<Level<T>> single_;

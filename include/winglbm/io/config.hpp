@@ -40,6 +40,7 @@ struct GridSection {
   double domain_L = 12.0;  // W / L
   double fine_L = 3.0;     // D / L (0: no fine block, one uniform level)
   double height_L = 6.0;   // H / L, body-centre height above the bottom wall
+  bool follow_body = true;  // a moving body takes the fine block with it
 };
 
 struct TimeSection {
@@ -66,6 +67,9 @@ struct BodySection {
   bool gravity = true;
   double Fr = 0.0;
   double release_periods = 0.0;
+  // A body that is not free may translate at this constant velocity (units of U_ref): forward
+  // flight at a prescribed speed, and the test of a block that follows a moving body.
+  std::array<double, 3> velocity{0.0, 0.0, 0.0};
 };
 
 struct IbSection {
