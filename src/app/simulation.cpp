@@ -30,8 +30,8 @@ Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan) {
   follow_ = plan.config.grid.follow_body;
   if (plan.free_flight) {
     const FreeFlightPlan& f = *plan.free_flight;
-    free_ =
-        std::make_unique<body::FreeBody>(body::FreeBodyParams{f.mass, f.gravity}, body_->state());
+    free_ = std::make_unique<body::FreeBody>(body::FreeBodyParams{f.mass, f.gravity},
+                                             body_->state(), body::FreeBody::at_rest());
     release_step_ = f.release_step;
   }
 }
@@ -152,6 +152,22 @@ double Simulation<T>::kinetic_energy_density() const {
   }
   const Index3& n = single_->decomposition().global;
   return single_->kinetic_energy() / (double(n[0]) * n[1] * n[2]);
+}
+
+template <class T>
+Eigen::Vector3d Simulation<T>::fluid_momentum() {
+  if (grid_) {
+    grid_->restrict_all();
+    const std::array<double, 3> m = grid_->momentum();
+    return {m[0], m[1], m[2]};
+  }
+  Eigen::Vector3d local(0, 0, 0), total(0, 0, 0);
+  for_each_node(Box{{0, 0, 0}, single_->populations().interior()}, [&](int x, int y, int z) {
+    const d3q15::Moments m = single_->moments_at(x, y, z);
+    local += Eigen::Vector3d(m.ux, m.uy, m.uz);
+  });
+  MPI_Allreduce(local.data(), total.data(), 3, MPI_DOUBLE, MPI_SUM, single_->decomposition().comm);
+  return total;
 }
 
 template <class T>

@@ -3,7 +3,7 @@
 namespace winglbm::body {
 
 void FreeBody::advance() {
-  Vec3 F = Vec3::Zero();  // before the first force: the fluid at rest exerts none
+  Vec3 F = Vec3::Zero();  // no force known: none applied
   if (history_.known == 1) F = history_.now;                              // Euler
   if (history_.known == 2) F = 1.5 * history_.now - 0.5 * history_.prev;  // AB2
   const Vec3 v_old = state_.velocity;

@@ -186,6 +186,13 @@ double TwoLevelGrid<T>::kinetic_energy() const {
 }
 
 template <class T>
+std::array<double, 3> TwoLevelGrid<T>::momentum() const {
+  return {weighted_sum([](const d3q15::Moments& m) { return m.ux; }),
+          weighted_sum([](const d3q15::Moments& m) { return m.uy; }),
+          weighted_sum([](const d3q15::Moments& m) { return m.uz; })};
+}
+
+template <class T>
 double TwoLevelGrid<T>::updates_per_step() const {
   return double(spec_.block.coarse_cells()) + 2.0 * double(spec_.block.fine_cells());
 }

@@ -21,3 +21,7 @@ foreach(t restart translate wall)
   set_tests_properties(app_free_flight_${t} PROPERTIES PROCESSORS 2 LABELS "mpi;verification"
                                                        TIMEOUT 600)
 endforeach()
+
+# Free flight: fluid + body momentum against the impulse of gravity.
+winglbm_test(test_app_momentum_budget SOURCES test_momentum_budget.cpp PROCESSES 2
+             LABELS verification mpi)

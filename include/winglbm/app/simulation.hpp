@@ -71,6 +71,9 @@ class Simulation {
   void restore_body(const kinematics::BodyState& s, const body::ForceHistory& h);
   // Mean of |u|^2/2 per fine cell of the domain, each point counted once.
   double kinetic_energy_density() const;
+  // The fluid's total momentum, sum of u over the domain at the fine spacing (each point once;
+  // rho_0 = 1). Collective; the two-level grid's coarse nodes under the block restricted first.
+  Eigen::Vector3d fluid_momentum();
   // After populations were read from a checkpoint: the interface history restarts from the
   // current coarse state (exact for the linear time interpolation, the default).
   void restore_interface();

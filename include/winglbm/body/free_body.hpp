@@ -8,9 +8,12 @@
 // Time integration, once per fine step (dt = 1), explicit:
 //   V^{n+1} = V^n + (3/2 F^n - 1/2 F^{n-1}) / M - G e_y     (Adams-Bashforth 2)
 //   X^{n+1} = X^n + (V^n + V^{n+1}) / 2                      (trapezoidal)
-// with an Euler step, F^n alone, when F^{n-1} is not known yet, and F^n = 0 before the first
-// force (the fluid starts at rest). With F = 0 this is exact for the parabola of free fall;
-// for a smooth F it is second order in dt.
+// with an Euler step, F^n alone, when F^{n-1} is not known. A run starts with the history
+// F^0 = 0 known (the fluid at rest has exerted no force yet), so AB2 runs from the second step
+// on; its extrapolation terms then telescope, and the impulse the body receives equals the sum
+// of the forces up to the last one (half of the latest force early): an impulsive start's
+// spike is passed to the body whole (an Euler step on it would drop half of it). With F = 0
+// this is exact for the parabola of free fall; for a smooth F it is second order in dt.
 //
 // Why explicit coupling is stable here: the fluid answers an acceleration a of the body with
 // a force -m_a a, m_a the added mass. Fed back explicitly the velocity increments obey
@@ -46,8 +49,11 @@ struct ForceHistory {
 
 class FreeBody {
  public:
-  FreeBody(const FreeBodyParams& params, const kinematics::BodyState& initial)
-      : p_(params), state_(initial) {}
+  FreeBody(const FreeBodyParams& params, const kinematics::BodyState& initial,
+           const ForceHistory& history = {})
+      : p_(params), state_(initial), history_(history) {}
+  // The history of a body that starts with the fluid at rest: F^0 = 0 known.
+  static ForceHistory at_rest() { return {Vec3::Zero(), Vec3::Zero(), 1}; }
 
   // The force on the body at the current time (after the state was used for it).
   void record_force(const Vec3& F) {

@@ -101,6 +101,7 @@ class TwoLevelGrid {
   // fine cell volumes). Collective.
   double mass() const;            // sum of p
   double kinetic_energy() const;  // sum of |u|^2 / 2
+  std::array<double, 3> momentum() const;  // sum of u (rho_0 = 1, eq. A.6)
 
   const TwoLevelSpec& spec() const { return spec_; }
   const BlockGeometry& block() const { return spec_.block; }
