@@ -16,14 +16,18 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
       f_next_(d3q15::Q, box_size(dec_)),
       halo_(dec_, f_),
       walls_(dec_, f_, spec.wall_faces()),
-      collision_(spec.tau) {}
+      collision_(make_collision<T>(spec.collision, spec.tau)) {}
 
 template <class T>
 void Level<T>::step(const std::function<void(int)>& after_plane) {
-  if (after_plane)
-    stream_collide(f_, f_next_, collision_, SweepKernel::lines, after_plane);  // eq. (A.8)
-  else
-    stream_collide(f_, f_next_, collision_);
+  std::visit(
+      [&](const auto& collision) {
+        if (after_plane)
+          stream_collide(f_, f_next_, collision, SweepKernel::lines, after_plane);  // eq. (A.8)
+        else
+          stream_collide(f_, f_next_, collision);
+      },
+      collision_);
   halo_.exchange(f_next_);
   walls_.apply(f_next_);    // eq. (A.19) and the slip-cancelling force
   add_body_force(f_next_);  // eq. (A.9)

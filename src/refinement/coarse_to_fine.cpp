@@ -16,8 +16,9 @@ template <class T>
 CoarseToFine<T>::CoarseToFine(MPI_Comm comm, const BlockGeometry& block,
                               const Decomposition& coarse, const Decomposition& fine,
                               const Field<T>& coarse_layout, const Field<T>& fine_layout,
-                              double tau_fine, double tau_coarse, TimeInterpolation time)
-    : rescale_(NonEquilibriumRescale::to_fine(tau_fine, tau_coarse)), time_(time) {
+                              double tau_fine, double tau_coarse, TimeInterpolation time,
+                              const CollisionSpec& collision)
+    : rescale_(NonEquilibriumRescale::to_fine(collision, tau_fine, tau_coarse)), time_(time) {
   int size = 1;
   MPI_Comm_size(comm, &size);
   const Index3 nc = block.coarse_nodes();
@@ -94,7 +95,6 @@ void CoarseToFine<T>::complete() {
 
 template <class T>
 void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
-  constexpr int Q = d3q15::Q;
   // Weights of I(t-2), I(t), I(t+2) at the end of the sub-step.
   double w_old = 0, w_cur = 0, w_new = 1;
   if (substep == 1) {
@@ -107,6 +107,18 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
       w_new = 0.5;
     }
   }
+  // One instance per form of the rescaling, so that BGK's is the plain loop.
+  if (rescale_.by_moment())
+    fill_weighted<true>(fine, w_old, w_cur, w_new);
+  else
+    fill_weighted<false>(fine, w_old, w_cur, w_new);
+}
+
+template <class T>
+template <bool by_moment>
+void CoarseToFine<T>::fill_weighted(Field<T>& fine, double w_old, double w_cur,
+                                    double w_new) const {
+  constexpr int Q = d3q15::Q;
   using namespace node_simd;
   const double* old = history_[oldest_].data();
   const double* cur = history_[current_].data();
@@ -138,7 +150,16 @@ void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
     Vec eq[Q];
     equilibria(moments(f), eq);
     const double factor = rescale_.factor;
-    for (int i = 0; i < Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
+    if constexpr (by_moment) {
+      Vec neq[Q];
+      for (int i = 0; i < Q; ++i) {
+        neq[i] = f[i] - eq[i];
+        f[i] = eq[i] + factor * neq[i];
+      }
+      rescale_.add_moment_terms(f, neq);
+    } else {
+      for (int i = 0; i < Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
+    }
     const std::int64_t* off = fine_offset_.data() + k;
     if constexpr (sizeof(T) == sizeof(double)) {
       if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // 8 nodes of a row: vectors

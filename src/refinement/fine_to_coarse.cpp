@@ -83,8 +83,9 @@ template <class T>
 FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
                               const Decomposition& coarse, const Decomposition& fine,
                               const Field<T>& coarse_layout, const Field<T>& fine_layout,
-                              double tau_fine, double tau_coarse, RestrictionFilter filter)
-    : factor_(NonEquilibriumRescale::to_coarse(tau_fine, tau_coarse).factor) {
+                              double tau_fine, double tau_coarse, RestrictionFilter filter,
+                              const CollisionSpec& collision)
+    : rescale_(NonEquilibriumRescale::to_coarse(collision, tau_fine, tau_coarse)) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -236,9 +237,8 @@ void FineToCoarse<T>::Set::pack_until(const Field<T>& fine, std::int64_t limit) 
 }
 
 template <class T>
-void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse, double factor) {
-  using namespace node_simd;
-  constexpr int Q = d3q15::Q;
+void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse,
+                                  const NonEquilibriumRescale& rescale) {
   // Sent from every rank: one without border nodes of its own may still own fine nodes that
   // others' filters need.
   transfer.finish_parts(fine, PopulationTransfer<T>::pack_populations);
@@ -256,6 +256,29 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse, double
       });
   transfer.wait();
   partial_transfer.wait();
+  // One instance per form of the rescaling, so that BGK's is the plain loop.
+  if (rescale.by_moment())
+    store<true>(coarse, rescale);
+  else
+    store<false>(coarse, rescale);
+}
+
+template <class T>
+template <bool by_moment>
+void FineToCoarse<T>::Set::store(Field<T>& coarse, const NonEquilibriumRescale& rescale) const {
+  using namespace node_simd;
+  constexpr int Q = d3q15::Q;
+  const double factor = rescale.factor;
+  // TRT and MRT: f^eq + factor neq, then the other moment groups' terms (rescale.hpp).
+  auto store_by_moment = [&](T* p, const Vec(&eq)[Q], int lane, const double* neq) {
+    double g[Q], n[Q];
+    for (int i = 0; i < Q; ++i) {
+      n[i] = neq[i];
+      g[i] = eq[i][lane] + factor * n[i];
+    }
+    rescale.add_moment_terms(g, n);
+    for (int i = 0; i < Q; ++i) p[i * coarse.stride()] = T(g[i]);
+  };
   const T* in = transfer.received().data();
   const T* sums = partial_transfer.received().data();
   const std::int64_t stride = coarse.stride();
@@ -274,7 +297,13 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse, double
       const std::size_t c = k + l;
       T* p = base + coarse_offset[c];
       if (first_entry[c + 1] == first_entry[c]) {  // rescale the twin's own f - f^eq
-        for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * (f[i][l] - eq[i][l]));
+        if constexpr (by_moment) {
+          double neq[Q];
+          for (int i = 0; i < Q; ++i) neq[i] = f[i][l] - eq[i][l];
+          store_by_moment(p, eq, l, neq);
+        } else {
+          for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * (f[i][l] - eq[i][l]));
+        }
         continue;
       }
       // The filtered non-equilibrium part F[f - f^eq] (see the header): the fine ranks'
@@ -285,7 +314,10 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse, double
 #pragma omp simd aligned(neq : 64)
         for (int i = 0; i < neq_values; ++i) neq[i] += double(g[i]);
       }
-      for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * neq[i]);
+      if constexpr (by_moment)
+        store_by_moment(p, eq, l, neq);
+      else
+        for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * neq[i]);
     }
   }
 }

@@ -16,7 +16,7 @@ MPI_Comm duplicate(MPI_Comm comm) {
 
 TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
                                  const std::array<double, 3>& body_force, int ranks,
-                                 const Index3& requested) {
+                                 const Index3& requested, const CollisionSpec& collision) {
   TwoLevelSpec s;
   s.block = block;
   s.tau_fine = tau_fine;
@@ -25,6 +25,7 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
   s.fine = fine_level_shape(block);
   s.coarse.tau = s.tau_coarse;
   s.fine.tau = tau_fine;
+  s.coarse.collision = s.fine.collision = collision;
   for (int a = 0; a < 3; ++a) {
     s.fine.body_force[a] = body_force[a];
     s.coarse.body_force[a] = 2 * body_force[a];  // the velocity gained in two fine steps
@@ -50,12 +51,14 @@ TwoLevelGrid<T>::~TwoLevelGrid() {
 template <class T>
 void TwoLevelGrid<T>::rebuild_interface() {
   const BlockGeometry& b = spec_.block;
-  c2f_ = std::make_unique<CoarseToFine<T>>(
-      comm_, b, coarse_.decomposition(), fine_.decomposition(), coarse_.populations(),
-      fine_.populations(), spec_.tau_fine, spec_.tau_coarse, spec_.time_interpolation);
-  f2c_ = std::make_unique<FineToCoarse<T>>(
-      comm_, b, coarse_.decomposition(), fine_.decomposition(), coarse_.populations(),
-      fine_.populations(), spec_.tau_fine, spec_.tau_coarse, spec_.restriction_filter);
+  c2f_ = std::make_unique<CoarseToFine<T>>(comm_, b, coarse_.decomposition(), fine_.decomposition(),
+                                           coarse_.populations(), fine_.populations(),
+                                           spec_.tau_fine, spec_.tau_coarse,
+                                           spec_.time_interpolation, spec_.fine.collision);
+  f2c_ = std::make_unique<FineToCoarse<T>>(comm_, b, coarse_.decomposition(), fine_.decomposition(),
+                                           coarse_.populations(), fine_.populations(),
+                                           spec_.tau_fine, spec_.tau_coarse,
+                                           spec_.restriction_filter, spec_.fine.collision);
   c2f_->prime(coarse_.populations());
 }
 

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "winglbm/boundary/walls.hpp"
-#include "winglbm/collision/bgk.hpp"
+#include "winglbm/collision/any.hpp"
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/parallel/decomposition.hpp"
@@ -27,6 +27,7 @@ struct LevelSpec {
   // [axis][0 low, 1 high]: a face of a non-periodic axis is a wall unless marked here.
   std::array<std::array<bool, 2>, 3> interface_face{};
   double tau = 0.6;                           // relaxation time on this level's lattice
+  CollisionSpec collision;                    // the operator (BGK by default), tau its shear time
   Index3 rank_grid{1, 1, 1};                  // from choose_rank_grid
   std::array<double, 3> body_force{0, 0, 0};  // uniform g on the non-wall nodes
 
@@ -50,8 +51,14 @@ class Level {
   Level(MPI_Comm comm, const LevelSpec& spec);
 
   // One step: collide and stream (A.8), halo exchange, walls (A.19 + slip force), uniform
-  // body force (A.9). `after_plane(z)`, if given, runs during the sweep once plane z of the
-  // state at the start of the step has been read (stream_collide.hpp).
+  // body force (A.9). Only the collision depends on spec.collision: the walls, the body force
+  // and the immersed boundary act after streaming on the moments p and u, which every
+  // operator conserves, and the forcing 3 E_i c_i.g has the shape of the equilibrium's own
+  // u-term, so it moves f^eq with u and leaves f - f^eq unchanged to O(u g) whatever relaxes
+  // it next; bounce-back reflects populations whichever operator made them (with TRT and MRT
+  // the wall's exact position follows from Lambda, not from tau). `after_plane(z)`, if given, runs
+  // during the sweep once plane z of the state at the start of the step has been read
+  // (stream_collide.hpp).
   void step(const std::function<void(int)>& after_plane = {});
 
   // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
@@ -75,7 +82,7 @@ class Level {
   Field<T> f_, f_next_;
   PopulationHalo<T> halo_;
   Walls<T> walls_;
-  BGK<T> collision_;
+  AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau
 };
 
 }  // namespace winglbm

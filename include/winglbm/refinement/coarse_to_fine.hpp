@@ -31,6 +31,7 @@
 //  * Lattice change: f = f^eq(p, u) + tau_f / (2 tau_c) (f_I - f^eq(p, u)), with (p, u) the
 //    moments of the interpolated f_I (rescale.hpp); interpolation and the split commute to
 //    the order of the scheme, and splitting last keeps the moments exactly interpolated.
+//    With TRT or MRT each moment group's part is rescaled by its own times (rescale.hpp).
 //
 // Parallel plan: each rank lists, for the interface nodes it owns on the fine level, the
 // coarse stencil nodes and their owners (from the coarse decomposition), once per node and
@@ -62,7 +63,7 @@ class CoarseToFine {
   CoarseToFine(MPI_Comm comm, const BlockGeometry& block, const Decomposition& coarse,
                const Decomposition& fine, const Field<T>& coarse_layout,
                const Field<T>& fine_layout, double tau_fine, double tau_coarse,
-               TimeInterpolation time);
+               TimeInterpolation time, const CollisionSpec& collision = {});
 
   // Posts the messages carrying the coarse stencil populations of the current coarse state.
   void post(const Field<T>& coarse);
@@ -91,6 +92,9 @@ class CoarseToFine {
     std::int64_t node;  // position in the receive buffer, in nodes
     double weight;
   };
+  // fill() with the weights of I(t-2), I(t), I(t+2); by_moment: rescale.by_moment().
+  template <bool by_moment>
+  void fill_weighted(Field<T>& fine, double w_old, double w_cur, double w_new) const;
   PopulationTransfer<T> transfer_;
   NonEquilibriumRescale rescale_;
   TimeInterpolation time_;

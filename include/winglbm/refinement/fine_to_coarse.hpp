@@ -5,6 +5,8 @@
 // comes from the coincident fine node's moments, the non-equilibrium part is rescaled for the
 // coarse lattice (rescale.hpp):
 //   f_c = f^eq(p, u) + 2 tau_c / tau_f F[f_f - f^eq]   (Dupuis & Chopard 2003, Inamuro 2012)
+// (with TRT or MRT, each moment group of F[f_f - f^eq] by its own times; F is linear, so
+// filtering and rescaling commute).
 //
 // Which nodes, when: every coarse step the "border" layer, the restricted nodes next to an
 // unrestricted one. Those are the only ones whose populations leave the restricted region in
@@ -71,10 +73,13 @@ class FineToCoarse {
   FineToCoarse(MPI_Comm comm, const BlockGeometry& block, const Decomposition& coarse,
                const Decomposition& fine, const Field<T>& coarse_layout,
                const Field<T>& fine_layout, double tau_fine, double tau_coarse,
-               RestrictionFilter filter = RestrictionFilter::full_weighting);
+               RestrictionFilter filter = RestrictionFilter::full_weighting,
+               const CollisionSpec& collision = {});
 
   // Collective: this rank's border-layer coarse nodes from the fine level (every step).
-  void restrict_to(const Field<T>& fine, Field<T>& coarse) { border_.apply(fine, coarse, factor_); }
+  void restrict_to(const Field<T>& fine, Field<T>& coarse) {
+    border_.apply(fine, coarse, rescale_);
+  }
   // The same in three parts, so that the packing of the fine nodes follows a sweep that reads
   // `fine` (two_level_grid.cpp): start_border(); pack_border_until(fine, limit) for the nodes
   // at Field offsets below `limit`, as the sweep passes them; finish_border (collective) packs
@@ -84,11 +89,11 @@ class FineToCoarse {
     border_.pack_until(fine, limit);
   }
   void finish_border(const Field<T>& fine, Field<T>& coarse) {
-    border_.finish(fine, coarse, factor_);
+    border_.finish(fine, coarse, rescale_);
   }
   // Collective: the deeper restricted coarse nodes (for output; no effect on the dynamics).
   void restrict_interior(const Field<T>& fine, Field<T>& coarse) {
-    interior_.apply(fine, coarse, factor_);
+    interior_.apply(fine, coarse, rescale_);
   }
 
   std::int64_t border_nodes() const { return border_.nodes(); }
@@ -122,15 +127,17 @@ class FineToCoarse {
     void start();
     void accumulate(const Field<T>& fine, std::size_t to);  // stencil nodes up to `to`
     void pack_until(const Field<T>& fine, std::int64_t limit);
-    void finish(const Field<T>& fine, Field<T>& coarse, double factor);
-    void apply(const Field<T>& fine, Field<T>& coarse, double factor) {
+    void finish(const Field<T>& fine, Field<T>& coarse, const NonEquilibriumRescale& rescale);
+    template <bool by_moment>  // rescale.by_moment()
+    void store(Field<T>& coarse, const NonEquilibriumRescale& rescale) const;
+    void apply(const Field<T>& fine, Field<T>& coarse, const NonEquilibriumRescale& rescale) {
       start();
-      finish(fine, coarse, factor);
+      finish(fine, coarse, rescale);
     }
     std::int64_t nodes() const { return std::int64_t(coarse_offset.size()); }
     std::size_t bytes() const;
   };
-  double factor_;  // 2 tau_c / tau_f
+  NonEquilibriumRescale rescale_;  // 2 tau_c / tau_f (per moment group for TRT and MRT)
   Set border_, interior_;
 };
 

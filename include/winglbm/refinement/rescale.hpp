@@ -8,8 +8,24 @@
 // between steps is the pre-collision f of eq. (A.9) on both levels, whose non-equilibrium part
 // this is. Since p and u are the same numbers on both lattices (c = 1 on each), nothing else
 // changes.
+//
+// TRT and MRT relax the moment groups of collision/spec.hpp at their own times tau_k, and the
+// same first-order argument holds moment by moment: the non-equilibrium part of moment k is
+// -tau_k dt (d_t + c.grad) m_k^eq, so it scales by tau_k,f / (2 tau_k,c) (its inverse
+// towards the coarse level), each group with its own times on the two levels:
+//   stress   tau_f / (2 tau_c), as BGK;
+//   bulk     the same form with tau_e: the ratio (tau_e - 1/2) / (tau - 1/2) is one number on
+//            both levels, so both have the same bulk viscosity;
+//   odd      (q, m_xyz; TRT's antisymmetric half) with tau- = 1/2 + Lambda / (tau - 1/2), one
+//            Lambda on both levels; near tau = 1/2 the factor tends to 1/4, which is also
+//            how their leading part scales: their first-order term nearly cancels (it is
+//            d_t u + grad p), what is left is O(Lambda dx^2);
+//   ghost    epsilon at one rate on both levels: 1/2 (only dx changes).
+// For BGK every factor is the stress one and the formula above is used as it stands.
 #pragma once
 
+#include "winglbm/collision/moments.hpp"
+#include "winglbm/collision/spec.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
@@ -28,6 +44,8 @@ inline void equilibria(const d3q15::Moments& m, double (&eq)[d3q15::Q]) {
 
 struct NonEquilibriumRescale {
   double factor;  // tau_f / (2 tau_c) towards the fine level, its inverse towards the coarse
+  // The other groups' factors less `factor`, over their rows' squared norms: zero for BGK.
+  double bulk = 0, ghost = 0, odd_q = 0, odd_m = 0;
 
   static NonEquilibriumRescale to_fine(double tau_fine, double tau_coarse) {
     return {tau_fine / (2 * tau_coarse)};
@@ -35,12 +53,55 @@ struct NonEquilibriumRescale {
   static NonEquilibriumRescale to_coarse(double tau_fine, double tau_coarse) {
     return {2 * tau_coarse / tau_fine};
   }
+  // Moment by moment for the operator `c` (the header); the BGK forms above for BGK.
+  static NonEquilibriumRescale to_fine(const CollisionSpec& c, double tau_fine, double tau_coarse) {
+    return by_group(relaxation_times(c, tau_fine), relaxation_times(c, tau_coarse), false);
+  }
+  static NonEquilibriumRescale to_coarse(const CollisionSpec& c, double tau_fine,
+                                         double tau_coarse) {
+    return by_group(relaxation_times(c, tau_fine), relaxation_times(c, tau_coarse), true);
+  }
+
+  bool by_moment() const { return bulk != 0 || ghost != 0 || odd_q != 0 || odd_m != 0; }
+
+  // f += sum_k (factor_k - factor) P_k neq over the groups other than the stress, P_k the
+  // projection on row k of the moment basis: with f = f^eq + factor neq beforehand, f then
+  // carries every group's rescaled non-equilibrium part. V: a double or a vector of doubles.
+  template <class V>
+  void add_moment_terms(V (&f)[d3q15::Q], const V (&neq)[d3q15::Q]) const {
+    moment_basis::NonConserved<V> w = moment_basis::non_conserved<double>(neq);
+    w.e *= -bulk;
+    w.epsilon *= -ghost;
+    w.qx *= -odd_q;
+    w.qy *= -odd_q;
+    w.qz *= -odd_q;
+    w.m *= -odd_m;
+    w.pxx = w.pww = w.pxy = w.pyz = w.pxz = V{};
+    moment_basis::subtract_rows<double>(f, w);
+  }
 
   void apply(double (&f)[d3q15::Q]) const {
-    double eq[d3q15::Q];
+    double eq[d3q15::Q], neq[d3q15::Q];
     equilibria(d3q15::moments(f), eq);
 #pragma GCC unroll 15
-    for (int i = 0; i < d3q15::Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
+    for (int i = 0; i < d3q15::Q; ++i) {
+      neq[i] = f[i] - eq[i];
+      f[i] = eq[i] + factor * (f[i] - eq[i]);
+    }
+    if (by_moment()) add_moment_terms(f, neq);
+  }
+
+ private:
+  static NonEquilibriumRescale by_group(const RelaxationTimes& fine, const RelaxationTimes& coarse,
+                                        bool towards_coarse) {
+    auto ratio = [&](double tf, double tc) { return towards_coarse ? 2 * tc / tf : tf / (2 * tc); };
+    NonEquilibriumRescale r{ratio(fine.shear, coarse.shear)};
+    r.bulk = (ratio(fine.bulk, coarse.bulk) - r.factor) / moment_basis::norm_e;
+    r.ghost = (ratio(fine.ghost, coarse.ghost) - r.factor) / moment_basis::norm_epsilon;
+    const double odd = ratio(fine.odd, coarse.odd) - r.factor;
+    r.odd_q = odd / moment_basis::norm_q;
+    r.odd_m = odd / moment_basis::norm_m;
+    return r;
   }
 };
 

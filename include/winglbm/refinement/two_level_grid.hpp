@@ -33,11 +33,13 @@ struct TwoLevelSpec {
 };
 
 // Resolves both levels for `ranks` ranks. `body_force` is in fine lattice units; `requested`
-// is parallel.ranks (0 = automatic), applied to each level's own shape. Throws ConfigError
-// (from choose_rank_grid) when a level cannot be split so.
+// is parallel.ranks (0 = automatic), applied to each level's own shape; `collision` is the
+// operator of both levels (each with its own tau). Throws ConfigError (from choose_rank_grid)
+// when a level cannot be split so.
 TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
                                  const std::array<double, 3>& body_force, int ranks,
-                                 const Index3& requested = {0, 0, 0});
+                                 const Index3& requested = {0, 0, 0},
+                                 const CollisionSpec& collision = {});
 
 // Wall-clock seconds spent in each phase of step(), summed over the steps since reset (this
 // rank; for `winglbm bench`). The phases are those of the numbered comments in step().
