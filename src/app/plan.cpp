@@ -147,7 +147,8 @@ TwoLevelSpec plan_two_level(const Config& config, const Derived& derived, long l
                       "the whole domain; use grid.fine_L = 0 for one uniform fine level");
   const Index3 requested{config.parallel.ranks[0], config.parallel.ranks[1],
                          config.parallel.ranks[2]};
-  return make_two_level_spec(block, derived.tau_fine, config.flow.body_force, ranks, requested);
+  return make_two_level_spec(block, derived.tau_fine, config.flow.body_force, ranks, requested,
+                             config.lattice.collision);
 }
 
 LevelPlan summarise(const std::string& name, const LevelSpec& spec, int spacing,
@@ -230,6 +231,7 @@ RunPlan plan_run(const Config& config, int ranks) {
       level.periodic[a] = config.boundary.kind[a] == BoundaryKind::periodic;
     level.nodes = plan.domain_nodes;
     level.tau = plan.derived.tau_fine;
+    level.collision = config.lattice.collision;
     level.body_force = config.flow.body_force;
     level.rank_grid = choose_rank_grid(ranks, level.nodes, config.parallel.ranks);
     plan.levels.push_back(summarise("fine", level, 1, {0, 0, 0}, ranks));
@@ -246,6 +248,28 @@ RunPlan plan_run(const Config& config, int ranks) {
   return plan;
 }
 
+namespace {
+
+// The collision operator and the relaxation times of its moment groups on each level.
+std::string describe_collision(const CollisionSpec& c, const Derived& d, bool two_level) {
+  std::ostringstream s;
+  s.precision(6);
+  const RelaxationTimes f = relaxation_times(c, d.tau_fine), k = relaxation_times(c, d.tau_coarse);
+  s << "collision   " << to_string(c.kind);
+  if (c.kind == CollisionKind::bgk) return s.str() + " (the paper's, eq. A.3)\n";
+  s << ", Lambda = " << c.trt_magic << ": tau- (odd moments) = " << f.odd;
+  if (two_level) s << " fine, " << k.odd << " coarse";
+  if (c.kind == CollisionKind::mrt) {
+    s << "\n            bulk viscosity zeta = " << 2.0 / 9.0 * (f.bulk - 0.5) << " = "
+      << c.bulk_viscosity_ratio << " x BGK's 2 nu / 3; tau_e = " << f.bulk;
+    if (two_level) s << " fine, " << k.bulk << " coarse";
+    s << "; ghost rate " << c.ghost_rate;
+  }
+  return s.str() + "\n";
+}
+
+}  // namespace
+
 // The per-rank rate check's time estimates assume: lattice updates per second measured for a
 // two-level run with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the
 // kernel alone).
@@ -260,6 +284,7 @@ std::string describe(const RunPlan& p) {
     << "flow        Re = " << c.flow.Re << ", U_ref = " << d.U_ref << " (lattice units)"
     << ", nu = " << d.nu << ", Mach = U_ref*sqrt(3) = " << d.mach << "\n"
     << "relaxation  tau_fine = " << d.tau_fine << ", tau_coarse = " << d.tau_coarse << "\n"
+    << describe_collision(c.lattice.collision, d, p.two_level.has_value())
     << "time        T = " << c.time.period_steps << " steps, " << c.time.periods
     << " periods = " << d.total_steps << " steps";
   if (p.two_level) s << " (" << (d.total_steps + 1) / 2 << " coarse steps of 2 fine steps)";
@@ -338,6 +363,10 @@ std::string describe_json(const RunPlan& p) {
     << ",\n  \"model\": " << json_string(to_string(c.case_.model)) << ",\n  \"Re\": " << c.flow.Re
     << ",\n  \"U_ref\": " << d.U_ref << ",\n  \"nu\": " << d.nu << ",\n  \"mach\": " << d.mach
     << ",\n  \"tau_fine\": " << d.tau_fine << ",\n  \"tau_coarse\": " << d.tau_coarse
+    << ",\n  \"collision\": " << json_string(to_string(c.lattice.collision.kind))
+    << ",\n  \"trt_magic\": " << c.lattice.collision.trt_magic
+    << ",\n  \"bulk_viscosity_ratio\": " << c.lattice.collision.bulk_viscosity_ratio
+    << ",\n  \"ghost_rate\": " << c.lattice.collision.ghost_rate
     << ",\n  \"period_steps\": " << c.time.period_steps << ",\n  \"periods\": " << c.time.periods
     << ",\n  \"total_steps\": " << d.total_steps
     << ",\n  \"two_level\": " << (p.two_level ? "true" : "false") << ",\n  \"levels\": [";

@@ -42,6 +42,8 @@ constexpr Word<BoundaryKind> kBoundaries[] = {{"periodic", BoundaryKind::periodi
                                               {"wall", BoundaryKind::wall}};
 constexpr Word<Precision> kPrecisions[] = {{"double", Precision::double_},
                                            {"float", Precision::float_}};
+constexpr Word<CollisionKind> kCollisions[] = {
+    {"bgk", CollisionKind::bgk}, {"trt", CollisionKind::trt}, {"mrt", CollisionKind::mrt}};
 constexpr Word<InitialFlow> kInitialFlows[] = {{"rest", InitialFlow::rest},
                                                {"taylor_green", InitialFlow::taylor_green}};
 
@@ -439,7 +441,24 @@ const std::vector<SectionSpec>& schema() {
          [](C c) { return quote(to_string(c.boundary.kind[2])); }}}},
       {"lattice",
        {{"precision", true, [](Checker& k, Config& c) { k.word(kPrecisions, c.lattice.precision); },
-         [](C c) { return quote(to_string(c.lattice.precision)); }}}},
+         [](C c) { return quote(to_string(c.lattice.precision)); }},
+        {"collision", true,
+         [](Checker& k, Config& c) { k.word(kCollisions, c.lattice.collision.kind); },
+         [](C c) { return quote(to_string(c.lattice.collision.kind)); }},
+        // Lambda = (tau+ - 1/2)(tau- - 1/2) of TRT and of MRT's odd moments.
+        {"trt_magic", false,
+         [](Checker& k, Config& c) { k.number(above(0), c.lattice.collision.trt_magic); },
+         [](C c) { return toml_number(c.lattice.collision.trt_magic); }},
+        // MRT: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2).
+        {"bulk_viscosity_ratio", false,
+         [](Checker& k, Config& c) {
+           k.number(above(0), c.lattice.collision.bulk_viscosity_ratio);
+         },
+         [](C c) { return toml_number(c.lattice.collision.bulk_viscosity_ratio); }},
+        // MRT: the relaxation rate of the ghost moment epsilon; a rate of 2 or more is unstable.
+        {"ghost_rate", false,
+         [](Checker& k, Config& c) { k.number(open(0, 2), c.lattice.collision.ghost_rate); },
+         [](C c) { return toml_number(c.lattice.collision.ghost_rate); }}}},
   };
   return sections;
 }
@@ -636,5 +655,6 @@ const char* to_string(Model m) { return word_of(kModels, m); }
 const char* to_string(BoundaryKind b) { return word_of(kBoundaries, b); }
 const char* to_string(Precision p) { return word_of(kPrecisions, p); }
 const char* to_string(InitialFlow f) { return word_of(kInitialFlows, f); }
+const char* to_string(CollisionKind k) { return word_of(kCollisions, k); }
 
 }  // namespace winglbm

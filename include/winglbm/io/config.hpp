@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "winglbm/collision/spec.hpp"
+
 namespace winglbm {
 
 // An input error. The message always names the key (`section.key`), the offending value
@@ -88,8 +90,12 @@ struct BoundarySection {
   std::array<BoundaryKind, 3> kind{BoundaryKind::periodic, BoundaryKind::wall, BoundaryKind::wall};
 };
 
+// collision: "bgk" (the paper's), "trt" or "mrt", with the parameters of collision/spec.hpp
+// (trt_magic, bulk_viscosity_ratio, ghost_rate); keys the chosen operator does not use are
+// kept but have no effect.
 struct LatticeSection {
   Precision precision = Precision::double_;
+  CollisionSpec collision;
 };
 
 struct Config {
@@ -124,5 +130,6 @@ const char* to_string(Model m);
 const char* to_string(BoundaryKind b);
 const char* to_string(Precision p);
 const char* to_string(InitialFlow f);
+const char* to_string(CollisionKind k);
 
 }  // namespace winglbm
