@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "winglbm/collision/bgk.hpp"
+#include "winglbm/collision/any.hpp"
 #include "winglbm/lbm/stream_collide.hpp"
 
 using namespace winglbm;
@@ -63,15 +63,14 @@ TEST(BGK, ConservesMassAndMomentum) {
   EXPECT_NEAR(after.uz, before.uz, 1e-16);
 }
 
-template <class T>
-void compare_kernels(const Index3& n, double tol) {
+template <class T, class Collision = BGK<T>>
+void compare_kernels(const Index3& n, double tol, const Collision& collision = BGK<T>(0.56)) {
   Field<T> src(Q, n), by_lines(Q, n), by_nodes(Q, n);
   fill_random(src, 11);
   fill_random(by_lines, 12);  // different garbage in the slots the contract leaves undefined
   fill_random(by_nodes, 13);
-  const BGK<T> bgk(0.56);
-  stream_collide(src, by_lines, bgk, SweepKernel::lines);
-  stream_collide(src, by_nodes, bgk, SweepKernel::nodes);
+  stream_collide(src, by_lines, collision, SweepKernel::lines);
+  stream_collide(src, by_nodes, collision, SweepKernel::nodes);
   int checked = 0;
   for (int i = 0; i < Q; ++i)
     for (int z = -1; z <= n[2]; ++z)
@@ -97,6 +96,17 @@ TEST(StreamCollide, LineKernelEqualsNodeKernelFloat) {
   compare_kernels<float>({13, 7, 5}, 1e-7);
   compare_kernels<float>({14, 3, 3}, 1e-7);  // exactly one line per row
   compare_kernels<float>({33, 2, 3}, 1e-7);
+}
+
+// TRT and MRT have their own instances of the sweep (collision/any.hpp).
+TEST(StreamCollide, LineKernelEqualsNodeKernelTrtAndMrt) {
+  CollisionSpec mrt;
+  mrt.kind = CollisionKind::mrt;
+  const RelaxationTimes t = relaxation_times(mrt, 0.507);
+  compare_kernels<double>({13, 7, 5}, 1e-15, TRT<double>(t.shear, t.odd));
+  compare_kernels<double>({13, 7, 5}, 1e-15, MRT<double>(t));
+  compare_kernels<float>({13, 7, 5}, 1e-7, TRT<float>(t.shear, t.odd));
+  compare_kernels<float>({14, 3, 3}, 1e-7, MRT<float>(t));
 }
 
 TEST(StreamCollide, PushesEveryPopulationAlongItsVelocity) {

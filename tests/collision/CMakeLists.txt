@@ -1,0 +1,3 @@
+# The collision operators (include/winglbm/collision/): BGK, TRT, MRT, and their flows.
+winglbm_test(test_collision SOURCES test_collision.cpp test_collision_config.cpp PROCESSES 1
+             LABELS unit)
