@@ -1,3 +1,5 @@
 # The collision operators (include/winglbm/collision/): BGK, TRT, MRT, and their flows.
 winglbm_test(test_collision SOURCES test_collision.cpp test_collision_config.cpp PROCESSES 1
              LABELS unit)
+winglbm_test(test_collision_poiseuille SOURCES test_collision_poiseuille.cpp PROCESSES 1 2
+             LABELS verification mpi)
