@@ -3,3 +3,5 @@ winglbm_test(test_collision SOURCES test_collision.cpp test_collision_config.cpp
              LABELS unit)
 winglbm_test(test_collision_poiseuille SOURCES test_collision_poiseuille.cpp PROCESSES 1 2
              LABELS verification mpi)
+winglbm_test(test_collision_flows SOURCES test_collision_flows.cpp PROCESSES 1 2
+             LABELS verification mpi)
