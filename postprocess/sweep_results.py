@@ -14,6 +14,8 @@ import numpy as np
 import coefficients
 
 PAPER_STROKE = 10
+BEST_FLAPPING = (90.0, 45.0, 90.0)  # (alpha_m, theta_m, gamma), paper section 6.1
+BEST_REVOLVING = 45.0  # alpha_r, section 6.2
 # (key in a record, section, key in the input, default)
 PARAMETERS = (("model", "case", "model", ""), ("Re", "flow", "Re", math.nan),
               ("alpha_r_deg", "revolving", "alpha_deg", math.nan),
@@ -21,7 +23,9 @@ PARAMETERS = (("model", "case", "model", ""), ("Re", "flow", "Re", math.nan),
               ("theta_m_deg", "flapping", "theta_m_deg", math.nan),
               ("gamma_deg", "flapping", "gamma_deg", math.nan),
               ("height_L", "grid", "height_L", 6.0), ("L_cells", "grid", "L_cells", math.nan),
-              ("periods", "time", "periods", math.nan))
+              ("periods", "time", "periods", math.nan),
+              ("free", "body", "free", False), ("N_M", "body", "N_M", math.nan),
+              ("Fr", "body", "Fr", math.nan))
 
 
 def run_dirs(sweep_dir):
@@ -35,7 +39,8 @@ def run_dirs(sweep_dir):
 
 
 def run_parameters(run_dir):
-    """The parameters of PARAMETERS from config.toml (every key resolved) or input.toml."""
+    """The parameters of PARAMETERS from config.toml (every key resolved) or input.toml;
+    `free` (body.free, free flight) stays a bool, strings stay str, the rest are floats."""
     for name in ("config.toml", "input.toml"):
         path = pathlib.Path(run_dir) / name
         if path.is_file():
@@ -47,7 +52,7 @@ def run_parameters(run_dir):
     out = {}
     for key, section, name, default in PARAMETERS:
         value = config.get(section, {}).get(name, default)
-        out[key] = value if isinstance(value, str) else float(value)
+        out[key] = value if isinstance(value, (str, bool)) else float(value)
     other = {"revolving": ("alpha_m_deg", "theta_m_deg", "gamma_deg"),
              "flapping": ("alpha_r_deg",)}.get(out["model"], ())
     for key in other:  # the resolved config holds both models' sections

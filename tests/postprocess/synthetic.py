@@ -1,6 +1,7 @@
 """Small synthetic winglbm output files, written with h5py in the layout of DESIGN.md
 section 5, whose per-period means, velocities and Q isosurfaces are known in closed form."""
 
+import json
 import math
 import pathlib
 import sys
@@ -194,3 +195,105 @@ def assert_png(testcase, path, min_bytes=5000):
     testcase.assertGreater(path.stat().st_size, min_bytes)
     with open(path, "rb") as f:
         testcase.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+
+# ---- a free-flight run folder (body.free = true) -----------------------------------------
+# forces.h5 with the free-flight columns, config.toml and the summary.json the solver writes
+# (src/app/run.cpp). Signals, sampled every step, N steps per period:
+#   C_L = A + B sin(2 pi t/T) + S sin(4 pi t/T) + E t/T,  C_P = P0 + Q cos(2 pi t/T) + G t/T,
+#   C_T = C0 + D sin(2 pi t/T),
+#   body y = y0 + L (c t/T + h sin(2 pi t/T)), x = x0 + L w t/T, z = z0 (fine cells),
+# so over the N rows of stroke k the means are A + E m_k, P0 + G m_k, C0 with
+# m_k = (k - 1) + (N + 1)/(2N), the climb is c L and the mean velocity (w L / N, c L / N, 0).
+AIR = dict(rho=1.205, nu=1.512e-5, L=18.1e-3, G=9.80665)  # DESIGN.md section 1
+FREE = dict(A=0.62, B=1.1, S=0.9, E=0.004, P0=0.95, Q=0.5, G=0.002, C0=0.05, D=0.3,
+            c=0.4, h=0.05, w=0.7, x0=180.0, y0=60.0, z0=180.0)
+
+
+def free_flight_signals(c, t):
+    """C_L, C_P, C_T and the body centre (x, y, z) in units of L relative to (x0, y0, z0)."""
+    cl = c["A"] + c["B"] * np.sin(2 * np.pi * t) + c["S"] * np.sin(4 * np.pi * t) + c["E"] * t
+    cp = c["P0"] + c["Q"] * np.cos(2 * np.pi * t) + c["G"] * t
+    ct = c["C0"] + c["D"] * np.sin(2 * np.pi * t)
+    return cl, cp, ct, c["w"] * t, c["c"] * t + c["h"] * np.sin(2 * np.pi * t)
+
+
+def dimensional_scale(re):
+    """(N per unit C_L, W per unit C_P) for air and L = 18.1 mm: 1/2 rho U^2 2L^2 and
+    1/2 rho U^3 2L^2 with U = Re nu / L."""
+    u = re * AIR["nu"] / AIR["L"]
+    q = AIR["rho"] * u * u * AIR["L"] ** 2
+    return q, q * u
+
+
+def write_free_flight_run(run_dir, re, n_m, periods, c=None, n=20, l_cells=10.0, u_ref=0.05,
+                          stopped=None, flight_fields=True, config=True):
+    """A free-flight run folder with `periods` complete strokes of `n` steps. The summary's
+    per-stroke values are computed from the rows as the solver does; `stopped` goes into
+    summary.json; flight_fields=False leaves the free-flight entries out of it (a foreign
+    summary); config=False writes no config.toml."""
+    c = {**FREE, **(c or {})}
+    run_dir = pathlib.Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    step = np.arange(0, periods * n + 1, dtype=np.float64)
+    t = step / n
+    cl, cp, ct, x_l, y_l = free_flight_signals(c, t)
+    scale = 0.5 * u_ref ** 2 * 2 * l_cells ** 2  # lattice force per unit C_L (rho = 1)
+    vx = np.full_like(t, c["w"] * l_cells / n)
+    vy = l_cells * (c["c"] + 2 * np.pi * c["h"] * np.cos(2 * np.pi * t)) / n
+    columns = dict(step=step, t_over_T=t, Fx=-ct * scale, Fy=cl * scale, Fz=0 * t,
+                   P=cp * scale * u_ref, CL=cl, CT=ct, CP=cp, rms_slip=0 * t,
+                   P_rel=0.8 * cp * scale * u_ref, body_x=c["x0"] + l_cells * x_l,
+                   body_y=c["y0"] + l_cells * y_l, body_z=np.full_like(t, c["z0"]),
+                   body_vx=vx, body_vy=vy, body_vz=0 * t)
+    with h5py.File(run_dir / "forces.h5", "w") as h:
+        for name, v in columns.items():
+            h.create_dataset(name, data=v, maxshape=(None,))
+        for name, v in dict(Re=re, U_ref=u_ref, L_cells=l_cells, period_steps=float(n),
+                            tau_fine=0.51, tau_coarse=0.505).items():
+            h.attrs[name] = np.float64(v)
+    if config:
+        (run_dir / "config.toml").write_text(
+            f'[case]\nname = "{run_dir.name}"\nmodel = "flapping"\n[flow]\nRe = {float(re)}\n'
+            f"[grid]\nL_cells = {int(l_cells)}\nheight_L = 6.0\n[time]\nperiod_steps = {n}\n"
+            f"periods = 10.0\n[revolving]\nalpha_deg = 45.0\n[flapping]\nalpha_m_deg = 90.0\n"
+            "theta_m_deg = 45.0\ngamma_deg = 90.0\n"
+            f"[body]\nfree = true\nN_M = {n_m}\ngravity = true\nFr = 0.0\n"
+            "release_periods = 0.0\n")
+    q, qu = dimensional_scale(re)
+    weight = 1e3 * n_m * AIR["rho"] * AIR["L"] ** 3 * AIR["G"]
+    rows = []
+    for k in range(1, periods + 1):
+        sel = (step > (k - 1) * n) & (step <= k * n)
+        m = {key: float(np.mean(columns[key][sel])) for key in ("CL", "CP", "CT")}
+        row = {"period": k, **m, "CPL": m["CL"] / m["CP"], "F_L_mN": 1e3 * m["CL"] * q,
+               "P_mW": 1e3 * m["CP"] * qu, "PL_N_per_W": m["CL"] * q / (m["CP"] * qu)}
+        if flight_fields:
+            i = np.flatnonzero(sel)[np.argmax(columns["Fy"][sel])]
+            row.update({"body_velocity_over_U_ref": [float(np.mean(columns[v][sel])) / u_ref
+                                                     for v in ("body_vx", "body_vy", "body_vz")],
+                        "climb_over_L": float(y_l[k * n] - y_l[(k - 1) * n]),
+                        "F_L_max_mN": 1e3 * float(cl[i]) * q, "F_L_max_t_over_T": float(t[i]),
+                        "weight_mN": weight})
+        rows.append(row)
+    summary = {"case": run_dir.name, "model": "flapping", "Re": float(re), "U_ref": u_ref,
+               "L_cells": l_cells, "period_steps": n, "steps": periods * n,
+               "t_over_T": float(periods), "interrupted": False, "diverged": False,
+               "stopped": stopped, "periods": rows}
+    (run_dir / "summary.json").write_text(json.dumps(summary, indent=1))
+
+
+def write_revolving_summary(run_dir, re, periods, alpha=45.0, height=6.0):
+    """A revolving run folder holding only config.toml and a summary.json whose `periods` are
+    the given {period: (CL, CP)} (hand-picked coefficients)."""
+    run_dir = pathlib.Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / "config.toml").write_text(
+        f'[case]\nname = "{run_dir.name}"\nmodel = "revolving"\n[flow]\nRe = {float(re)}\n'
+        f"[grid]\nL_cells = 10\nheight_L = {float(height)}\n[revolving]\nalpha_deg = "
+        f"{float(alpha)}\n[body]\nfree = false\n")
+    rows = [{"period": k, "CL": cl, "CP": cp, "CT": 0.0, "CPL": cl / cp}
+            for k, (cl, cp) in sorted(periods.items())]
+    (run_dir / "summary.json").write_text(json.dumps(
+        {"case": run_dir.name, "model": "revolving", "Re": float(re), "diverged": False,
+         "stopped": None, "periods": rows}))
