@@ -1,10 +1,10 @@
 # The Python post-processing (postprocess/*.py) on small synthetic files, run by Debian's
 # Python (it has numpy, h5py, matplotlib, skimage); no test needs the C++ build.
-foreach(script coefficients plot_history fields qcriterion figures)
+foreach(script coefficients plot_history fields qcriterion figures figures_free_flight)
   add_test(NAME postprocess_${script}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
   set_tests_properties(postprocess_${script} PROPERTIES LABELS unit TIMEOUT 120
                                                         ENVIRONMENT "MPLBACKEND=Agg")
 endforeach()
-# seven figure commands, each reading every synthetic run
-set_tests_properties(postprocess_figures PROPERTIES TIMEOUT 300)
+# seven figure commands, each reading every synthetic run; figures 14 and 15: about twenty
+set_tests_properties(postprocess_figures postprocess_figures_free_flight PROPERTIES TIMEOUT 300)
