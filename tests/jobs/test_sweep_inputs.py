@@ -11,6 +11,7 @@ import pathlib
 import subprocess
 import sys
 import tempfile
+import tomllib
 import unittest
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -36,7 +37,7 @@ class SweepInputs(unittest.TestCase):
 
     def test_every_paper_figure_has_both_resolutions(self):
         figures = {"fig4_flapping_params", "fig7_revolving_alpha", "fig10_revolving_height",
-                   "fig11_13_best_parameters"}
+                   "fig11_13_best_parameters", "fig14_15_free_flight"}
         for stem in figures:
             paper, reduced = self.manifests[stem], self.manifests[stem + "_reduced"]
             self.assertEqual([p["name"] for p in paper["points"]],
@@ -44,6 +45,23 @@ class SweepInputs(unittest.TestCase):
         self.assertEqual(len(self.manifests["fig4_flapping_params"]["points"]), 17)
         self.assertEqual(len(self.manifests["fig7_revolving_alpha"]["points"]), 6 * 9)
         self.assertEqual(len(self.manifests["fig11_13_best_parameters"]["points"]), 12)
+        self.assertEqual(len(self.manifests["fig14_15_free_flight"]["points"]), 2)
+
+    def test_free_flight_points_are_the_papers(self):
+        """Figures 14-15: (Re_f, N_M) = (1000, 2.27) and (1190, 3.36), body free from rest,
+        Fr from Re (0), at the paper's resolution (L = 120, T = 12000) and reduced (24, 1200)."""
+        for stem, (length, period) in (("fig14_15_free_flight", (120, 12000)),
+                                       ("fig14_15_free_flight_reduced", (24, 1200))):
+            got = []
+            for p in self.manifests[stem]["points"]:
+                with open(pathlib.Path(self.tmp.name) / stem / p["dir"] / "input.toml", "rb") as f:
+                    c = tomllib.load(f)
+                self.assertIs(c["body"]["free"], True, p["name"])
+                self.assertEqual(c["body"]["Fr"], 0.0, p["name"])
+                self.assertEqual((c["grid"]["L_cells"], c["time"]["period_steps"]),
+                                 (length, period), p["name"])
+                got.append((c["flow"]["Re"], c["body"]["N_M"]))
+            self.assertEqual(got, [(1000, 2.27), (1190, 3.36)], stem)
 
     def test_names_match_files(self):
         for stem, manifest in self.manifests.items():
