@@ -11,7 +11,8 @@ The sweep folder defaults to output/sweeps/<name>/ and holds manifest.json and o
 per point (input.toml, and the run's outputs: output.dir is set to that folder). A point is
 finished when its summary.json says neither interrupted nor diverged and its steps reach
 time.periods; finished (and diverged) points are skipped, interrupted ones restart from their
-newest checkpoint. A point whose run.lock names a live process (winglbm run writes it while it
+newest checkpoint. A free flight whose body reached a wall (summary.json "stopped", exit
+status 1) is "stopped" and skipped like a diverged point: a restart would stop again. A point whose run.lock names a live process (winglbm run writes it while it
 runs) is "running" and skipped; "running?" is another host's lock, which cannot be checked. `kill -USR1` (or -TERM) to a running `sweep.py run` checkpoints the
 current run and stops the sweep; run it again to continue. The sweep file format is described
 in jobs/sweep_spec.py.
@@ -113,7 +114,8 @@ def lock_state(run_dir):
 
 
 def point_state(run_dir, sets=()):
-    """"running" or "running?" (lock_state), "finished", "diverged", "interrupted" (stopped
+    """"running" or "running?" (lock_state), "finished", "diverged", "stopped" (a free flight
+    whose body reached a wall: summary.json "stopped"), "interrupted" (stopped by a signal
     with a checkpoint, or a summary from a mid-run checkpoint), or "pending"; with the summary
     (or None). `sets`: the run's --set overrides."""
     run_dir = pathlib.Path(run_dir)
@@ -128,6 +130,8 @@ def point_state(run_dir, sets=()):
         return "pending", None
     if summary.get("diverged"):
         return "diverged", summary
+    if summary.get("stopped"):
+        return "stopped", summary
     t = run_time(run_dir, sets)
     total = round(float(t["periods"]) * int(t["period_steps"]))
     if summary.get("interrupted") or int(summary.get("steps", 0)) < total:
@@ -192,7 +196,7 @@ def cmd_run(a):
     for p in selected(manifest, a.only):
         run_dir = out_dir / p["dir"]
         state, _ = point_state(run_dir, a.set)
-        if state in ("finished", "running", "running?") or (
+        if state in ("finished", "stopped", "running", "running?") or (
                 state == "diverged" and not a.retry_diverged):
             print(f"skip  {p['name']}: {state}")
             continue
@@ -258,8 +262,8 @@ def sweep_scripts(out_dir, manifest, points, sizing, binary=None):
 def cmd_slurm(a):
     out_dir, manifest = open_sweep(a.sweep, a.dir)
     todo = [p for p in selected(manifest, a.only)
-            if point_state(out_dir / p["dir"])[0] not in ("finished", "diverged", "running",
-                                                          "running?")]
+            if point_state(out_dir / p["dir"])[0] not in ("finished", "diverged", "stopped",
+                                                          "running", "running?")]
     if not todo:
         print("every point is finished; nothing to submit")
         return 0

@@ -67,10 +67,10 @@ def read_toml(path):
         return tomllib.load(f)
 
 
-def summary(run_dir, steps, interrupted=False, diverged=False):
+def summary(run_dir, steps, interrupted=False, diverged=False, stopped=None):
     (run_dir / "summary.json").write_text(json.dumps(
         {"steps": steps, "t_over_T": steps / 1800, "interrupted": interrupted,
-         "diverged": diverged, "periods": []}))
+         "diverged": diverged, "stopped": stopped, "periods": []}))
 
 
 class Sweep(unittest.TestCase):
@@ -168,6 +168,25 @@ class Sweep(unittest.TestCase):
         sweep("run", self.dir, "--mpirun", f"{sys.executable} {fake}")
         self.assertEqual(len((fake.parent / "calls.txt").read_text().splitlines()), 3)
         self.assertIn("4 finished", sweep("status", self.dir).stdout)
+
+    def test_free_flight_stopped_at_a_wall_is_skipped(self):
+        """A run whose body reached a wall (summary.json "stopped", exit 1) would stop again
+        on a restart: it is reported and skipped, and the sweep goes on to the next point."""
+        names = [p["name"] for p in self.expand()["points"]]
+        fake = pathlib.Path(self.tmp.name) / "fake_mpirun.py"
+        fake.write_text(FAKE_MPIRUN)
+        at_wall = self.dir / names[0]
+        summary(at_wall, 1000, stopped="free flight: the fine block reached the y wall")
+        (at_wall / "checkpoints").mkdir()
+        (at_wall / "checkpoints" / "checkpoint_1000.h5").write_bytes(b"")
+        self.assertRegex(sweep("status", self.dir).stdout, rf"{names[0]}\s+stopped")
+        out = sweep("run", self.dir, "--mpirun", f"{sys.executable} {fake}",
+                    "--binary", "/bin/winglbm").stdout
+        self.assertIn(f"skip  {names[0]}: stopped", out)
+        calls = [json.loads(line) for line in
+                 (fake.parent / "calls.txt").read_text().splitlines()]
+        self.assertEqual([c[c.index("run") + 1] for c in calls],
+                         [str(self.dir / n / "input.toml") for n in names[1:]])
 
     def test_running_points_are_seen_and_skipped(self):
         # run.lock as winglbm run writes it: a live process of this host (this test's own) is
