@@ -246,6 +246,9 @@ def figure14(records, free):
     note = stroke_note(chosen) if chosen else "no fixed-body or revolving runs given"
     spans = sorted({strokes_span(r["strokes"]) for r in free})
     note += "; free flight: means over " + ", ".join(spans)
+    stopped = [r["name"] for r in free if r["stopped"]]
+    if stopped:
+        note += f" ({', '.join(stopped)}: stopped early at a wall, its last complete stroke)"
     fig, axes = new_figure(1, 2, "Figure 14: free flight beside figure 12's fixed body and "
                            "revolving wing (labels: Re; free flight: (Re_f, N_M))", note,
                            width=5.0, height=4.2)
@@ -269,8 +272,9 @@ def figure14(records, free):
         for i, r in enumerate(free_rows):
             ax.plot([r["P_mW"]], [r[y]], **{**FREE_STYLE, "label": FREE_STYLE["label"]
                                             if i == 0 else None})
-            ax.annotate(f"({r['Re']:g}, {r['N_M']:g})", (r["P_mW"], r[y]), fontsize=7,
-                        textcoords="offset points", xytext=(5, -9))
+            text = f"({r['Re']:g}, {r['N_M']:g})" + (", stopped" if r["stopped"] else "")
+            ax.annotate(text, (r["P_mW"], r[y]), fontsize=7, textcoords="offset points",
+                        xytext=(5, -9))
         ax.set_xscale("log")
         ax.set_yscale("log")
         finish(ax, r"$\overline{P}$ (mW)", label, tag)
