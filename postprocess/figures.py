@@ -245,13 +245,13 @@ def figure14(records, free):
     chosen = [r for r in records if is_best(r)]
     note = stroke_note(chosen) if chosen else "no fixed-body or revolving runs given"
     spans = sorted({strokes_span(r["strokes"]) for r in free})
-    note += "; free flight: means over " + ", ".join(spans)
+    note = "fixed body and revolving: " + note + "\nfree flight: means over " + ", ".join(spans)
     stopped = [r["name"] for r in free if r["stopped"]]
     if stopped:
         note += f" ({', '.join(stopped)}: stopped early at a wall, its last complete stroke)"
     fig, axes = new_figure(1, 2, "Figure 14: free flight beside figure 12's fixed body and "
                            "revolving wing (labels: Re; free flight: (Re_f, N_M))", note,
-                           width=5.0, height=4.2)
+                           width=5.6, height=4.6)
     extension = revolving_extension(chosen, [r["P_mW"] for r in free + chosen])
     revolving = [r for r in chosen if r["model"] == "revolving"]
     top = max(revolving, key=lambda r: r["Re"]) if revolving else None
@@ -269,15 +269,21 @@ def figure14(records, free):
             ax.plot([e["P_mW"] for e in extension], [e[y] for e in extension], "--",
                     color="tab:blue", alpha=0.6, linewidth=1.2,
                     label=f"revolving, C$_L$, C$_P$ of Re$_r$ = {top['Re']:g} held (fig. 15's estimate)")
-        for i, r in enumerate(free_rows):
+        # labels stacked down from the highest point in (a), up from the lowest in (b)
+        for i, r in enumerate(sorted(free_rows, key=lambda r: -r[y] if tag == "a" else r[y])):
             ax.plot([r["P_mW"]], [r[y]], **{**FREE_STYLE, "label": FREE_STYLE["label"]
                                             if i == 0 else None})
             text = f"({r['Re']:g}, {r['N_M']:g})" + (", stopped" if r["stopped"] else "")
             ax.annotate(text, (r["P_mW"], r[y]), fontsize=7, textcoords="offset points",
-                        xytext=(5, -9))
+                        xytext=(8, -12 - 9 * i) if tag == "a" else (8, 8 + 9 * i),
+                        color="tab:green",
+                        arrowprops=dict(arrowstyle="-", color="tab:green", linewidth=0.5))
         ax.set_xscale("log")
         ax.set_yscale("log")
-        finish(ax, r"$\overline{P}$ (mW)", label, tag)
+        ax.set_xlim(right=ax.get_xlim()[1] * 4)  # room for the free-flight labels
+        finish(ax, r"$\overline{P}$ (mW)", label, tag, legend=False)
+    # one legend for both panels, below them, clear of the points (draw leaves it room)
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), fontsize=8, loc="lower center", ncol=2)
     rows = [{**r, "panel": ""} for r in sorted(chosen, key=lambda r: (r["model"], r["Re"]))]
     return fig, rows + extension + free_rows
 
@@ -412,13 +418,16 @@ def draw(number, records, out_dir, free=()):
     if not rows:
         plt.close(fig)
         return []
-    fig.tight_layout()
+    fig.tight_layout(rect=LAYOUT_RECT.get(number, (0, 0, 1, 1)))
     out_dir = pathlib.Path(out_dir)
     written = save_figure(fig, out_dir / f"fig{number}.pdf")
     columns = ("name", "Re", "period", "t_over_T", "CL", "CP") if number == "6" else \
         CSV_COLUMNS + FREE_COLUMNS if number == "14" else CSV_COLUMNS
     write_csv(rows, out_dir / f"fig{number}.csv", columns)
     return written + [out_dir / f"fig{number}.csv"]
+
+
+LAYOUT_RECT = {"14": (0, 0.1, 1, 1)}  # figure 14's legend is below the panels
 
 
 FIG15_SERIES = ("t_over_T", "in_strokes", "CL", "F_L_mN", "body_x_minus_x0_over_L",
