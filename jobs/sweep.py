@@ -12,9 +12,11 @@ per point (input.toml, and the run's outputs: output.dir is set to that folder).
 finished when its summary.json says neither interrupted nor diverged and its steps reach
 time.periods; finished (and diverged) points are skipped, interrupted ones restart from their
 newest checkpoint. A free flight whose body reached a wall (summary.json "stopped", exit
-status 1) is "stopped" and skipped like a diverged point: a restart would stop again. A point whose run.lock names a live process (winglbm run writes it while it
-runs) is "running" and skipped; "running?" is another host's lock, which cannot be checked. `kill -USR1` (or -TERM) to a running `sweep.py run` checkpoints the
-current run and stops the sweep; run it again to continue. The sweep file format is described
+status 1) is "stopped" and skipped like a diverged point: a restart would stop again. A point
+whose run.lock names a live process (winglbm run writes it while it runs) is "running" and
+skipped; "running?" is another host's lock, which cannot be checked. `kill -USR1` (or -TERM)
+to a running `sweep.py run` checkpoints the current run and stops the sweep; run it again to
+continue. The sweep file format is described
 in jobs/sweep_spec.py.
 """
 

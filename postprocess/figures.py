@@ -36,7 +36,6 @@ import sys
 import numpy as np
 
 import coefficients
-
 import free_flight
 from figure_output import plt, save_figure
 from free_flight import InputError, parse_strokes, strokes_label, strokes_span
@@ -268,7 +267,8 @@ def figure14(records, free):
         if extension:
             ax.plot([e["P_mW"] for e in extension], [e[y] for e in extension], "--",
                     color="tab:blue", alpha=0.6, linewidth=1.2,
-                    label=f"revolving, C$_L$, C$_P$ of Re$_r$ = {top['Re']:g} held (fig. 15's estimate)")
+                    label=f"revolving, C$_L$, C$_P$ of Re$_r$ = {top['Re']:g} held "
+                          "(fig. 15's estimate)")
         # labels stacked down from the highest point in (a), up from the lowest in (b)
         for i, r in enumerate(sorted(free_rows, key=lambda r: -r[y] if tag == "a" else r[y])):
             ax.plot([r["P_mW"]], [r[y]], **{**FREE_STYLE, "label": FREE_STYLE["label"]

@@ -147,8 +147,8 @@ def free_flight_record(run_dir, strokes=None):
 
 
 def free_flight_records(dirs, strokes=None, warn=print):
-    """The free-flight runs among the run folders of `dirs` (other runs are left out; a
-    diverged one is reported through `warn` and left out)."""
+    """The free-flight runs among the run folders of `dirs` (other runs are left out; one
+    that diverged, or has no complete stroke yet, is reported through `warn` and left out)."""
     records = []
     for d in dirs:
         for run_dir in run_folders(d):
@@ -157,6 +157,9 @@ def free_flight_records(dirs, strokes=None, warn=print):
             summary = read_summary(run_dir)
             if summary is not None and summary.get("diverged"):
                 warn(f"figures: skipping {run_dir.name}: the run diverged")
+                continue
+            if summary is None or not summary.get("periods"):
+                warn(f"figures: skipping {run_dir.name}: no complete stroke yet")
                 continue
             records.append(free_flight_record(run_dir, strokes))
     return records

@@ -10,7 +10,6 @@ hand-picked C_L,r, C_P,r; then the error paths (exit 2, one line)."""
 
 import csv
 import json
-import math
 import pathlib
 import subprocess
 import sys
@@ -96,6 +95,11 @@ class FreeFlightFigures(unittest.TestCase):
                                   u_ref=U_REF, stopped=stopped)
             cls.free_runs[name] = dict(c={**FREE, **c}, re=re, n_m=n_m, periods=periods)
             points.append({"index": i, "name": name, "dir": name})
+        # a point not started yet: figure 14 says so and goes on
+        (cls.free / "ff_pending").mkdir()
+        (cls.free / "ff_pending" / "config.toml").write_text(
+            (cls.free / "ff1190" / "config.toml").read_text())
+        points.append({"index": len(points), "name": "ff_pending", "dir": "ff_pending"})
         (cls.free / "manifest.json").write_text(json.dumps({"name": "free", "points": points}))
         name, re, n_m, periods, c, stopped = STOPPED
         cls.stopped = root / "stopped"  # a sweep folder without a manifest
@@ -120,6 +124,7 @@ class FreeFlightFigures(unittest.TestCase):
         out = pathlib.Path(self.tmp.name) / (out or f"out{figure}")
         proc = self.run_figures(figure, *args, "-o", out)
         self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        self.stderr = proc.stderr
         assert_png(self, out / f"fig{figure}.png", min_bytes=20000)
         self.assertTrue((out / f"fig{figure}.pdf").is_file())
         return out
@@ -160,6 +165,7 @@ class FreeFlightFigures(unittest.TestCase):
 
     def test_figure14_free_flight_beside_figure12(self):
         out = self.draw("14", self.sweep, self.free, self.stopped)
+        self.assertIn("skipping ff_pending: no complete stroke yet", self.stderr)
         rows = self.read_csv(out / "fig14.csv")
         free = self.check_free_rows(rows, ["ff1000", "ff1190", "ff_stopped"],
                                     lambda run: [run["periods"]])
@@ -293,13 +299,17 @@ class FreeFlightFigures(unittest.TestCase):
             (("14", self.sweep, root / "foreign"), "not written by a free-flight run"),
             (("14", self.sweep, root / "nowhere"), "no such folder"),
             (("14", self.free, self.stopped, "--strokes", "8-10"), "stroke 8, 9, 10 not complete"),
-            (("12", self.sweep, "--revolving", root / "rev_single"), "--revolving is for figure 15"),
+            (("12", self.sweep, "--revolving", root / "rev_single"),
+             "--revolving is for figure 15"),
         ]
         for args, text in cases:
             proc = self.run_figures(*args, "-o", root / "err")
             self.assertEqual(proc.returncode, 2, f"{args}: {proc.stdout}{proc.stderr}")
-            lines = proc.stderr.strip().splitlines()
+            # one line of error (after any "figures: skipping ..." notes)
+            lines = [x for x in proc.stderr.strip().splitlines()
+                     if not x.startswith("figures: skipping")]
             self.assertEqual(len(lines), 1, f"{args}: {proc.stderr}")
+            self.assertTrue(lines[0].startswith("figures.py: "), lines[0])
             self.assertIn(text, lines[0], args)
             self.assertFalse((root / "err" / "fig15.png").exists())
         proc = self.run_figures("15", self.free / "ff1190", "--strokes", "3-1")
