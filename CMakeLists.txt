@@ -29,7 +29,7 @@ set(HDF5_PREFER_PARALLEL ON)
 if(EXISTS /usr/bin/h5pcc AND NOT HDF5_C_COMPILER_EXECUTABLE)
   set(HDF5_C_COMPILER_EXECUTABLE /usr/bin/h5pcc)
 endif()
-find_package(HDF5 COMPONENTS C)
+find_package(HDF5 COMPONENTS C HL)
 winglbm_require(HDF5_FOUND "parallel HDF5" "libhdf5-openmpi-dev")
 if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "winglbm needs the parallel (MPI) build of HDF5, found a serial one: "
@@ -57,10 +57,19 @@ endif()
 file(GLOB_RECURSE WINGLBM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM WINGLBM_SOURCES ${PROJECT_SOURCE_DIR}/src/main.cpp)
 add_library(winglbm_core STATIC ${WINGLBM_SOURCES})
+# The code version written into every output file: git describe, refreshed at each build.
+set(WINGLBM_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/winglbm_version.hpp)
+add_custom_target(winglbm_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${WINGLBM_VERSION_HEADER}
+          -DFALLBACK=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${WINGLBM_VERSION_HEADER}
+  COMMENT "winglbm code version")
+add_dependencies(winglbm_core winglbm_version)
+target_include_directories(winglbm_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(winglbm_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(winglbm_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(winglbm_core PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(winglbm_core PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} Eigen3::Eigen
+target_link_libraries(winglbm_core PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${HDF5_HL_LIBRARIES} Eigen3::Eigen
                                           toml11::toml11 CLI11::CLI11
                                    PRIVATE winglbm_flags)
 

@@ -20,6 +20,7 @@
 #include "winglbm/app/plan.hpp"
 #include "winglbm/app/simulation.hpp"
 #include "winglbm/io/checkpoint.hpp"
+#include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/field_file.hpp"
 #include "winglbm/io/progress.hpp"
 #include "winglbm/io/restart_check.hpp"
@@ -118,6 +119,12 @@ void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods) 
   }
 }
 
+std::map<std::string, double> with_model_parameters(std::map<std::string, double> a,
+                                                    const Config& c) {
+  a.merge(model_parameters(c));
+  return a;
+}
+
 std::vector<std::string> force_columns() {
   return {"step", "t_over_T", "Fx", "Fy", "Fz", "P", "CL", "CT", "CP", "rms_slip"};
 }
@@ -165,8 +172,11 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
       series = std::make_unique<TimeSeriesWriter>(
           TimeSeriesWriter::reopen(series_path, columns, double(state.start_step)));
     else
-      series = std::make_unique<TimeSeriesWriter>(series_path, columns, attributes);
+      series = std::make_unique<TimeSeriesWriter>(series_path, columns,
+                                                  with_model_parameters(attributes, c),
+                                                  run_text_attributes(c));
   }
+  if (rank == 0 && restart) write_temporal_xdmf(dir.string(), state.start_step);
   state.energy_start = sim.kinetic_energy_density() * energy_scale;
   if (series && !restart && !sim.has_wings()) series->append({0.0, 0.0, state.energy_start});
 
@@ -182,9 +192,12 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
       info.points = sim.body()->at(double(step)).X;
       info.points_part = sim.body()->parts();
     }
+    info.text_attributes = run_text_attributes(c);
+    info.number_attributes = with_model_parameters(attributes, c);
     char name[64];
     std::snprintf(name, sizeof name, "fields_%08lld.h5", step);
     write_field_file<T>((dir / "fields" / name).string(), world, sim.levels(), info);
+    if (rank == 0) write_temporal_xdmf(dir.string(), step);  // fields.xmf: every snapshot so far
   };
   auto checkpoint = [&](long long step) {
     CheckpointState cp;

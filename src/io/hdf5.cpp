@@ -1,5 +1,7 @@
 #include "winglbm/io/hdf5.hpp"
 
+#include <hdf5_hl.h>
+
 #include <stdexcept>
 
 namespace winglbm::h5 {
@@ -147,6 +149,56 @@ void write_attribute(hid_t loc, const std::string& name, const std::string& valu
                     "cannot create attribute " + name),
               H5Aclose);
   check_status(H5Awrite(attr, type, value.c_str()), "writing attribute " + name);
+}
+
+void write_attribute(hid_t loc, const std::string& name, long long value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(
+      check(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT),
+            "cannot create attribute " + name),
+      H5Aclose);
+  check_status(H5Awrite(attr, H5T_NATIVE_LLONG, &value), "writing attribute " + name);
+}
+
+void describe(hid_t parent, const std::string& name, const std::string& units,
+              const std::string& long_name) {
+  Handle set(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name), H5Dclose);
+  write_attribute(set, "units", units);
+  write_attribute(set, "long_name", long_name);
+}
+
+void write_array(hid_t parent, const std::string& name, hid_t file_type,
+                 const std::vector<hsize_t>& dims, const std::vector<double>& values,
+                 bool writer) {
+  Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle set(check(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT,
+                              H5P_DEFAULT),
+                   "cannot create dataset " + name),
+             H5Dclose);
+  Handle mem(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  if (!writer) {
+    H5Sselect_none(space);
+    H5Sselect_none(mem);
+  }
+  check_status(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, values.data()),
+               "writing dataset " + name);
+}
+
+void make_scale(hid_t parent, const std::string& name) {
+  Handle set(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name), H5Dclose);
+  check_status(H5DSset_scale(set, name.c_str()), "making " + name + " a dimension scale");
+}
+
+void attach_scales(hid_t parent, const std::string& dataset,
+                   const std::vector<std::string>& scales) {
+  Handle set(check(H5Dopen2(parent, dataset.c_str(), H5P_DEFAULT), "no dataset " + dataset),
+             H5Dclose);
+  for (std::size_t d = 0; d < scales.size(); ++d) {
+    Handle scale(check(H5Dopen2(parent, scales[d].c_str(), H5P_DEFAULT), "no scale " + scales[d]),
+                 H5Dclose);
+    check_status(H5DSattach_scale(set, scale, unsigned(d)),
+                 "attaching " + scales[d] + " to " + dataset);
+  }
 }
 
 std::vector<double> read_attribute_doubles(hid_t loc, const std::string& name) {

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "winglbm/analysis/qcriterion.hpp"
+#include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/hdf5.hpp"
 
 namespace winglbm {
@@ -44,6 +45,24 @@ void write_level_fields(hid_t file, const std::string& name, const Level<T>& lev
                   [&](int, int x, int y, int z) { return p(0, x, y, z); });
   h5::write_nodes(group, "Q", layout_of(level, 1, false), H5T_NATIVE_FLOAT,
                   [&](int, int x, int y, int z) { return q(0, x, y, z); });
+
+  // Coordinates as dimension scales, so xarray sees (z, y, x, component) with positions.
+  const Decomposition& d = level.decomposition();
+  const bool writer = d.rank == 0;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> c(std::size_t(d.global[a]));
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = placement.origin[a] + i * placement.spacing;
+    h5::write_array(group, axes[a], H5T_NATIVE_DOUBLE, {hsize_t(c.size())}, c, writer);
+  }
+  h5::write_array(group, "component", H5T_STD_I32LE, {3}, {0, 1, 2}, writer);
+  for (const char* s : {"x", "y", "z", "component"}) h5::make_scale(group, s);
+  h5::attach_scales(group, "u", {"z", "y", "x", "component"});
+  for (const char* s : {"p", "Q"}) h5::attach_scales(group, s, {"z", "y", "x"});
+  for (const char* s : {"u", "p", "Q", "x", "y", "z", "component"}) {
+    const Description dsc = describe_field(s);
+    h5::describe(group, s, dsc.units, dsc.long_name);
+  }
 }
 
 template <class T>

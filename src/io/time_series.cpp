@@ -1,7 +1,12 @@
 #include "winglbm/io/time_series.hpp"
 
+#include <hdf5_hl.h>
+
 #include <stdexcept>
 #include <utility>
+
+#include "winglbm/io/descriptions.hpp"
+#include "winglbm/io/hdf5.hpp"
 
 namespace winglbm {
 
@@ -16,7 +21,8 @@ hid_t checked(hid_t id, const std::string& what) {
 }  // namespace
 
 TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const std::vector<std::string>& columns,
-                                   const std::map<std::string, double>& attributes)
+                                   const std::map<std::string, double>& attributes,
+                                   const std::map<std::string, std::string>& text_attributes)
     : buffer_(columns.size()) {
   file_ = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                   "cannot create " + path);
@@ -25,12 +31,23 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const std::vector<st
     const hid_t space = H5Screate_simple(1, &zero, &unlimited);
     const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(props, 1, &chunk);
-    datasets_.push_back(checked(
-        H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props, H5P_DEFAULT),
-        "cannot create dataset " + name + " in " + path));
+    // Rows arrive as doubles; HDF5 converts the step column to integers as it writes.
+    const hid_t type = datasets_.empty() && name == "step" ? H5T_STD_I64LE : H5T_NATIVE_DOUBLE;
+    datasets_.push_back(
+        checked(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, props, H5P_DEFAULT),
+                "cannot create dataset " + name + " in " + path));
     H5Pclose(props);
     H5Sclose(space);
+    const Description d = describe_column(name);
+    h5::write_attribute(datasets_.back(), "units", d.units);
+    h5::write_attribute(datasets_.back(), "long_name", d.long_name);
   }
+  if (!datasets_.empty()) {
+    check(H5DSset_scale(datasets_[0], columns[0].c_str()), "making " + columns[0] + " a scale");
+    for (std::size_t c = 1; c < datasets_.size(); ++c)
+      check(H5DSattach_scale(datasets_[c], datasets_[0], 0), "attaching " + columns[0]);
+  }
+  for (const auto& [name, value] : text_attributes) h5::write_attribute(file_, name, value);
   const hid_t scalar = H5Screate(H5S_SCALAR);
   for (const auto& [name, value] : attributes) {
     const hid_t attr = checked(

@@ -45,9 +45,24 @@ bool exists(hid_t parent, const std::string& name);
 void write_attribute(hid_t loc, const std::string& name, double value);
 void write_attribute(hid_t loc, const std::string& name, const std::vector<double>& values);
 void write_attribute(hid_t loc, const std::string& name, const std::string& value);
+void write_attribute(hid_t loc, const std::string& name, long long value);  // 64-bit integer
+// The `units` and `long_name` attributes of dataset `name` under `parent`.
+void describe(hid_t parent, const std::string& name, const std::string& units,
+              const std::string& long_name);
 double read_attribute_double(hid_t loc, const std::string& name);
 std::vector<double> read_attribute_doubles(hid_t loc, const std::string& name);
 std::string read_attribute_string(hid_t loc, const std::string& name);
+
+// A small dataset of shape `dims` (C order) from `values`, written by the ranks with
+// `writer` true (in a file opened collectively every rank calls it, and one writes).
+void write_array(hid_t parent, const std::string& name, hid_t file_type,
+                 const std::vector<hsize_t>& dims, const std::vector<double>& values,
+                 bool writer = true);
+// Makes the 1-D dataset `name` an HDF5 dimension scale (H5DS) named after itself, and attaches
+// scales[d] to dimension d of `dataset`: how netCDF readers (xarray's h5netcdf) find
+// coordinates. Collective in a parallel file.
+void make_scale(hid_t parent, const std::string& name);
+void attach_scales(hid_t parent, const std::string& dataset, const std::vector<std::string>& scales);
 
 // A dataset of shape (components?, nz, ny, nx) over a level of `global` nodes, C order with
 // x fastest; `components_first` puts the component axis first (populations), otherwise last

@@ -19,7 +19,8 @@ struct LevelPlacement {
 
 // Group `name` with datasets u (nz, ny, nx, 3), p (nz, ny, nx) and Q (nz, ny, nx), in lattice
 // units of the fine level (u in units of c, p the lattice pressure of eq. (A.5), Q in fine
-// steps^-2), and attributes origin and spacing (x, y, z order), Q_convention. Collective.
+// steps^-2), and attributes origin and spacing (x, y, z order), Q_convention; node positions
+// x, y, z and `component` as dimension scales of u, p, Q; units and long_name on each. Collective.
 template <class T>
 void write_level_fields(hid_t file, const std::string& name, const Level<T>& level,
                         const LevelPlacement& placement);

@@ -13,9 +13,13 @@ namespace winglbm {
 
 class TimeSeriesWriter {
  public:
-  // Creates (truncates) `path` with one dataset per column and the given scalar attributes.
+  // Creates (truncates) `path` with one dataset per column and the given scalar and text
+  // attributes. Each column has `units` and `long_name` (io/descriptions.hpp); the first column
+  // (`step`) is stored as a 64-bit integer and is the dimension scale of all the others, so
+  // xarray reads the file as variables over `step`.
   TimeSeriesWriter(const std::string& path, const std::vector<std::string>& columns,
-                   const std::map<std::string, double>& attributes);
+                   const std::map<std::string, double>& attributes,
+                   const std::map<std::string, std::string>& text_attributes = {});
   // Reopens an existing file for a restart: keeps the rows whose `step` column is at most
   // `last_step` (rows a crashed run wrote after its checkpoint are dropped) and appends after
   // them, so the series has neither gaps nor duplicates. Throws when the columns differ.
