@@ -8,7 +8,8 @@ build=${1:-$root/build}
 packages=(build-essential cmake ninja-build pkg-config
           libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libeigen3-dev
           libtoml11-dev libcli11-dev libgtest-dev
-          python3 python3-numpy python3-h5py python3-matplotlib python3-skimage)
+          python3 python3-numpy python3-h5py python3-matplotlib python3-skimage
+          python3-xarray python3-h5netcdf python3-tqdm paraview python3-paraview xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -172,9 +172,8 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
       series = std::make_unique<TimeSeriesWriter>(
           TimeSeriesWriter::reopen(series_path, columns, double(state.start_step)));
     else
-      series = std::make_unique<TimeSeriesWriter>(series_path, columns,
-                                                  with_model_parameters(attributes, c),
-                                                  run_text_attributes(c));
+      series = std::make_unique<TimeSeriesWriter>(
+          series_path, columns, with_model_parameters(attributes, c), run_text_attributes(c));
   }
   if (rank == 0 && restart) write_temporal_xdmf(dir.string(), state.start_step);
   state.energy_start = sim.kinetic_energy_density() * energy_scale;

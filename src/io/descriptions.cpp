@@ -61,7 +61,8 @@ Description describe_field(const std::string& name) {
        {kDimensionless, "VTK ghost flag per cell: 32 hidden (under the fine block), 0 shown"}},
       {"points", {kLength, "immersed-boundary point positions (x, y, z)"}},
       {"point", {kDimensionless, "immersed-boundary point index"}},
-      {"points_part", {kDimensionless, "body part of a point: 0 wing 1, 1 wing 2, 2 body, 3 sphere"}},
+      {"points_part",
+       {kDimensionless, "body part of a point: 0 wing 1, 1 wing 2, 2 body, 3 sphere"}},
   };
   return lookup(table, name);
 }

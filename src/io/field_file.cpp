@@ -32,8 +32,8 @@ void snapshot_grid(std::ostream& x, const XdmfSnapshot& s, const std::string& in
       << in << "  <Time Value=\"" << s.time << "\"/>\n"
       << in << "  <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << dims << "\"/>\n"
       << in << "  <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
-      << in << "   <DataItem Dimensions=\"3\" Format=\"XML\">" << l.origin[2] << " "
-      << l.origin[1] << " " << l.origin[0] << "</DataItem>\n"
+      << in << "   <DataItem Dimensions=\"3\" Format=\"XML\">" << l.origin[2] << " " << l.origin[1]
+      << " " << l.origin[0] << "</DataItem>\n"
       << in << "   <DataItem Dimensions=\"3\" Format=\"XML\">" << l.spacing[2] << " "
       << l.spacing[1] << " " << l.spacing[0] << "</DataItem>\n"
       << in << "  </Geometry>\n"
@@ -210,8 +210,11 @@ void write_field_file(const std::string& path, MPI_Comm comm,
     for (std::size_t k = 0; k < levels.size(); ++k) {
       const LevelView<T>& l = levels[k];
       const double h = l.placement.spacing;
-      s.levels.push_back(
-          {l.name, l.level->decomposition().global, l.placement.origin, {h, h, h}, ghost && k == 0});
+      s.levels.push_back({l.name,
+                          l.level->decomposition().global,
+                          l.placement.origin,
+                          {h, h, h},
+                          ghost && k == 0});
     }
     s.points = info.points.cols();
     s.point_index = true;

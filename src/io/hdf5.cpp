@@ -153,10 +153,9 @@ void write_attribute(hid_t loc, const std::string& name, const std::string& valu
 
 void write_attribute(hid_t loc, const std::string& name, long long value) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle attr(
-      check(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT),
-            "cannot create attribute " + name),
-      H5Aclose);
+  Handle attr(check(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create attribute " + name),
+              H5Aclose);
   check_status(H5Awrite(attr, H5T_NATIVE_LLONG, &value), "writing attribute " + name);
 }
 
@@ -168,8 +167,7 @@ void describe(hid_t parent, const std::string& name, const std::string& units,
 }
 
 void write_array(hid_t parent, const std::string& name, hid_t file_type,
-                 const std::vector<hsize_t>& dims, const std::vector<double>& values,
-                 bool writer) {
+                 const std::vector<hsize_t>& dims, const std::vector<double>& values, bool writer) {
   Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle set(check(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT,
                               H5P_DEFAULT),

@@ -63,7 +63,7 @@ TEST(FieldFile, XdmfNamesTheDatasetsOfTheFile) {
     H5Dclose(d);
     ++found;
   }
-  EXPECT_EQ(found, 4);  // u, p, Q, points
+  EXPECT_EQ(found, 6);  // u, p, Q, and the points: connectivity, positions, part
   // The points come back as written, x y z per row.
   std::vector<double> pts(21);
   const hid_t d = H5Dopen2(file, "points", H5P_DEFAULT);

@@ -62,7 +62,8 @@ void write_array(hid_t parent, const std::string& name, hid_t file_type,
 // scales[d] to dimension d of `dataset`: how netCDF readers (xarray's h5netcdf) find
 // coordinates. Collective in a parallel file.
 void make_scale(hid_t parent, const std::string& name);
-void attach_scales(hid_t parent, const std::string& dataset, const std::vector<std::string>& scales);
+void attach_scales(hid_t parent, const std::string& dataset,
+                   const std::vector<std::string>& scales);
 
 // A dataset of shape (components?, nz, ny, nx) over a level of `global` nodes, C order with
 // x fastest; `components_first` puts the component axis first (populations), otherwise last
