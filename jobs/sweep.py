@@ -184,12 +184,21 @@ def run_forwarding_signals(cmd, log):
             signal.signal(s, handler)
 
 
+def progress(points, desc, unit):
+    """tqdm's bar (count, ETA) over the points when stderr is a terminal and tqdm is there."""
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return points
+    return tqdm(points, desc=desc, unit=unit, disable=None)
+
+
 def cmd_run(a):
     out_dir, manifest = open_sweep(a.sweep, a.dir)
     binary = pathlib.Path(a.binary or slurm_sizing.winglbm_binary())
     launcher = shlex.split(a.mpirun) + ["-np", str(a.ranks)]
     failed = 0
-    for p in selected(manifest, a.only):
+    for p in progress(selected(manifest, a.only), "sweep points", "point"):
         run_dir = out_dir / p["dir"]
         state, _ = point_state(run_dir, a.set)
         if state in ("finished", "running", "running?") or (

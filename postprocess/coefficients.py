@@ -20,6 +20,7 @@ import h5py
 import numpy as np
 
 from h5attrs import attr_float, attr_str
+from inputs import HelpFormatter, require_h5, run
 
 # Air at 20 C and the wing side of a small butterfly (paper section 3.1, DESIGN.md section 1).
 AIR_RHO = 1.205  # kg/m^3
@@ -146,14 +147,16 @@ def write_csv(rows, path):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=HelpFormatter)
     parser.add_argument("forces", help="forces.h5 written by winglbm run")
-    parser.add_argument("--csv", help="also write the table to this CSV file")
+    parser.add_argument("--csv", help="also write the table to this CSV file (default: none)")
     parser.add_argument("--rho", type=float, default=AIR_RHO, help="fluid density, kg/m^3")
     parser.add_argument("--nu", type=float, default=AIR_NU, help="kinematic viscosity, m^2/s")
     parser.add_argument("--length-mm", type=float, default=WING_L_M * 1e3,
-                        help="wing side L in mm (default 18.1)")
+                        help="wing side L in mm")
     args = parser.parse_args(argv)
+    require_h5(args.forces, "forces file (forces.h5)", any_of=("t_over_T", "step"))
     data = load_forces(args.forces)
     if data["t_over_T"].size == 0:
         print(f"{args.forces}: no rows yet", file=sys.stderr)
@@ -173,4 +176,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))

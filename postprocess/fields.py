@@ -4,12 +4,14 @@
 Reads fields/fields_<step>.h5 (groups `coarse` and `fine` with u, p, Q, origin, spacing; the
 Lagrangian `points`) and draws the in-plane velocity vectors on a plane through the domain
 centre -- by default the x-y plane through the revolving model's axis, as in figure 8 --
-every 8 fine cells as in the paper, coloured by the flow speed |u|/U_ref. Where the fine
+coloured by the flow speed |u|/U_ref. By default a window of +-2L around the body with a
+vector every L/5 (the paper's 8 cells at L = 40); --half-width and --every change them,
+--whole draws the entire plane. Where the fine
 block covers the plane its velocities are drawn, the coarse level's elsewhere; the wing and
 rod points are projected onto the plane in red and the fine block's outline is dashed.
 
     /usr/bin/python3 postprocess/fields.py OUT/fields/fields_60000.h5 -o slice.png
-        [--plane z|y|x] [--at POSITION_IN_FINE_CELLS] [--every 8] [--half-width L]
+        [--plane z|y|x] [--at POSITION_IN_FINE_CELLS] [--every CELLS] [--half-width 2 | --whole]
 
 `load_fields(path)` is the reader the other scripts share.
 """
@@ -22,6 +24,7 @@ import h5py
 import numpy as np
 
 from h5attrs import attr_float, attr_str, attr_vector
+from inputs import HelpFormatter, require_h5, run
 
 LEVELS = ("coarse", "fine")  # coarsest first: finer levels are drawn over coarser ones
 DATASETS = ("u", "p", "Q")
@@ -115,6 +118,14 @@ def domain_centre(data):
     return 0.5 * (lo + hi)
 
 
+def body_centre(data):
+    """The centre of the Lagrangian points' bounding box (the body), else the domain centre."""
+    pts = data["points"]
+    if pts is not None and len(pts):
+        return 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+    return domain_centre(data)
+
+
 def slice_level(level, plane, at, name="u"):
     """The level's `name` on the plane normal to `plane` at position `at` (fine cells),
     linearly interpolated between the two node planes around it. Returns (h, v, values):
@@ -192,8 +203,8 @@ def draw_slice(data, out, plane="z", at=None, every=8.0, half_width=None, arrow=
                title=None):
     """Draws the velocity slice of `data` (from load_fields) and saves it to `out`.
     `at`: plane position in fine cells (default the domain centre); `every`: vector spacing
-    in fine cells; `half_width`: half the side of the window drawn, in L, around the domain
-    centre (default the whole plane); `arrow`: length, in vector spacings, of an arrow of
+    in fine cells; `half_width`: half the side of the window drawn, in L, around the body
+    (default the whole plane); `arrow`: length, in vector spacings, of an arrow of
     speed U_ref. Returns the paths written."""
     from figure_output import plt, save_figure
 
@@ -207,8 +218,9 @@ def draw_slice(data, out, plane="z", at=None, every=8.0, half_width=None, arrow=
         at = centre[normal]
     lo, hi = level_extent(coarsest_level(data))
     if half_width is not None:
-        lo = np.maximum(lo, centre - half_width * length)
-        hi = np.minimum(hi, centre + half_width * length)
+        body = body_centre(data)
+        lo = np.maximum(lo, body - half_width * length)
+        hi = np.minimum(hi, body + half_width * length)
 
     def grid(axis):  # sample positions every `every` cells, one line through the centre
         m0 = math.ceil((lo[axis] - centre[axis]) / every - 1e-9)
@@ -256,7 +268,8 @@ def draw_slice(data, out, plane="z", at=None, every=8.0, half_width=None, arrow=
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=HelpFormatter)
     parser.add_argument("fields", help="fields_<step>.h5 written by winglbm run")
     parser.add_argument("-o", "--output", required=True, help="PNG (or PDF) to write")
     parser.add_argument("--plane", choices=("z", "y", "x"), default="z",
@@ -265,25 +278,31 @@ def main(argv=None):
     parser.add_argument("--at", type=float,
                         help="position of the plane along its normal, in fine cells "
                              "(default: the domain centre)")
-    parser.add_argument("--every", type=float, default=8.0,
-                        help="vector spacing in fine cells (paper: 8)")
-    parser.add_argument("--half-width", type=float,
-                        help="draw only this many L either side of the domain centre")
+    parser.add_argument("--every", type=float,
+                        help="vector spacing in fine cells (default: L/5, rounded; the paper "
+                             "drew every 8 cells at L = 40)")
+    region = parser.add_mutually_exclusive_group()
+    region.add_argument("--half-width", type=float, default=2.0,
+                        help="draw this many L either side of the body")
+    region.add_argument("--whole", action="store_true", help="draw the whole plane")
     parser.add_argument("--arrow", type=float, default=2.0,
                         help="arrow length of speed U_ref, in vector spacings")
     args = parser.parse_args(argv)
+    require_h5(args.fields, "field file (fields_<step>.h5)", any_of=LEVELS)
     normal = AXIS[args.plane]
+    meta = load_fields(args.fields, names=())
     at = args.at
     if at is None:
-        at = domain_centre(load_fields(args.fields, names=()))[normal]
+        at = domain_centre(meta)[normal]
+    every = args.every or max(1.0, round(meta["attrs"].get("L_cells", 40.0) / 5))
     lo, hi = np.full(3, -np.inf), np.full(3, np.inf)
     lo[normal] = hi[normal] = at  # read only the node planes around the slice
     data = load_fields(args.fields, names=("u",), box=(lo, hi))
-    for path in draw_slice(data, args.output, args.plane, at, args.every, args.half_width,
-                           args.arrow):
+    half_width = None if args.whole else args.half_width
+    for path in draw_slice(data, args.output, args.plane, at, every, half_width, args.arrow):
         print(f"wrote {path}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))

@@ -24,7 +24,8 @@ import pathlib
 import sys
 
 from figure_output import plt, save_figure
-from sweep_results import PAPER_STROKE, close, load_records, series, stroke_note
+from inputs import HelpFormatter, require_dir, run
+from sweep_results import PAPER_STROKE, close, load_records, progress, series, stroke_note
 
 CSV_COLUMNS = ("panel", "name", "model", "Re", "alpha_r_deg", "alpha_m_deg", "theta_m_deg",
                "gamma_deg", "height_L", "period", "CL", "CP", "CT", "CPL", "F_L_mN", "P_mW",
@@ -233,21 +234,23 @@ def draw(number, records, out_dir):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                formatter_class=HelpFormatter,
                                 epilog=__doc__.split("\n\n", 1)[1])
     p.add_argument("figure", choices=[*FIGURES, "all"])
     p.add_argument("sweep_dirs", nargs="+", help="sweep folders (jobs/sweep.py) or run folders")
     p.add_argument("-o", "--out", help="output folder (default SWEEP_DIR/figures)")
     p.add_argument("--stroke", type=int, default=PAPER_STROKE,
-                   help="the stroke to average over (default 10, the paper's)")
+                   help="the stroke to average over (the paper's)")
     a = p.parse_args(argv)
+    for d in a.sweep_dirs:
+        require_dir(d, "a sweep folder (jobs/sweep.py) or a run folder")
     records = load_records(a.sweep_dirs, a.stroke)
     if not records:
         print("no run with a complete period in " + ", ".join(a.sweep_dirs), file=sys.stderr)
         return 1
     out_dir = pathlib.Path(a.out or pathlib.Path(a.sweep_dirs[0]) / "figures")
     status = 0
-    for number in FIGURES if a.figure == "all" else [a.figure]:
+    for number in progress(FIGURES if a.figure == "all" else [a.figure], "figures", "figure"):
         written = draw(number, records, out_dir)
         if written:
             print(f"figure {number}: " + ", ".join(str(w) for w in written))
@@ -258,4 +261,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))

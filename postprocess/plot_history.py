@@ -4,17 +4,21 @@
 Reads one or more forces.h5 files and draws C_L(t/T) above C_P(t/T) on a shared t/T axis,
 with each completed period's mean (coefficients.period_means) as a horizontal dashed segment
 over that period. Several files (e.g. Re = 50 ... 1000 at alpha_r = 45 deg, as in figure 6)
-are overlaid and labelled by case and Re. Writes a PNG; for -o X.pdf writes X.pdf and X.png.
+are overlaid and labelled by case and Re. By default only the last complete period is drawn
+(figure 6's window: the start-up transient, C_L up to ~11, would flatten the periodic signal);
+--all draws the whole history. Writes a PNG; for -o X.pdf writes X.pdf and X.png.
 
     /usr/bin/python3 postprocess/plot_history.py OUT/forces.h5 [MORE.h5 ...] -o history.png
-        [--from 9 --to 10]
+        [--from 9 --to 10 | --all]
 """
 
 import argparse
+import math
 import sys
 
 from coefficients import load_forces, period_means
 from figure_output import plt, save_figure
+from inputs import HelpFormatter, require_h5, run
 
 
 def _label(data, path, several):
@@ -25,6 +29,14 @@ def _label(data, path, several):
     if "Re" in a:
         parts.append(f"Re = {a['Re']:g}")
     return ", ".join(parts) if parts else str(path)
+
+
+def last_complete_period(paths):
+    """(k - 1, k) for the last period k that every file has completed; None when one has not
+    completed any."""
+    ends = [float(load_forces(p)["t_over_T"].max(initial=0.0)) for p in paths]
+    k = math.floor(min(ends) + 1e-9)
+    return (k - 1.0, float(k)) if k >= 1 else None
 
 
 def plot_history(paths, out, t_from=None, t_to=None):
@@ -68,16 +80,24 @@ def plot_history(paths, out, t_from=None, t_to=None):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=HelpFormatter)
     parser.add_argument("forces", nargs="+", help="forces.h5 files written by winglbm run")
     parser.add_argument("-o", "--output", required=True, help="PNG (or PDF) to write")
-    parser.add_argument("--from", dest="t_from", type=float, help="first t/T drawn")
-    parser.add_argument("--to", dest="t_to", type=float, help="last t/T drawn")
+    window = parser.add_argument_group("window (default: the last complete period, k-1 to k)")
+    window.add_argument("--from", dest="t_from", type=float, help="first t/T drawn")
+    window.add_argument("--to", dest="t_to", type=float, help="last t/T drawn")
+    window.add_argument("--all", action="store_true", help="the whole history")
     args = parser.parse_args(argv)
-    for path in plot_history(args.forces, args.output, args.t_from, args.t_to):
+    for path in args.forces:
+        require_h5(path, "forces file (forces.h5)", datasets=("CL", "CP"), any_of=("t_over_T", "step"))
+    t_from, t_to = args.t_from, args.t_to
+    if not args.all and t_from is None and t_to is None:
+        t_from, t_to = last_complete_period(args.forces) or (None, None)
+    for path in plot_history(args.forces, args.output, t_from, t_to):
         print(f"wrote {path}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))

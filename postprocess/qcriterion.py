@@ -4,9 +4,12 @@
 Reads a fields/fields_<step>.h5 file, extracts the isosurface Q = LEVEL (U_ref/L)^2 (paper
 eq. 13 convention, Q = -du_i/dx_j du_j/dx_i, so the paper's LEVEL is 15) with
 skimage.measure.marching_cubes on the fine level and on the coarse level outside the fine
-block, and renders it in grey with the wing and rod points in red (matplotlib Poly3DCollection,
-headless). Prints the Q range and the number of triangles per level. By default only a cube of
-half-side 2L around the model is read and drawn (--whole for the entire domain).
+block, and renders it in grey with the wing and rod points in red drawn over it (matplotlib
+Poly3DCollection, headless). Prints the Q range and the number of triangles per level. By
+default only a cube of half-side 2L around the model is read and drawn (--whole for the entire
+domain). Without --level the paper's 15 is used where it gives a surface; at a reduced
+resolution, where Q stays below 15 (U_ref/L)^2, a level of a third of the largest Q drawn is
+chosen instead and the title says so. An empty surface is an error (exit status 1).
 
     /usr/bin/python3 postprocess/qcriterion.py OUT/fields/fields_60000.h5 -o q.png
         [--level 15] [--view top|side|persp] [--half-width 2 | --whole]
@@ -19,6 +22,9 @@ import numpy as np
 from skimage.measure import marching_cubes
 
 from fields import LEVELS, coarsest_level, domain_centre, level_extent, load_fields
+from inputs import HelpFormatter, require_h5, run
+
+PAPER_LEVEL = 15.0  # (U_ref/L)^2, figures 5 and 9
 
 VIEWS = {"persp": (28.0, -60.0), "top": (89.0, -90.0), "side": (0.0, -90.0)}  # elev, azim
 
@@ -90,6 +96,20 @@ def q_surfaces(data, level=15.0, step_size=1, box=None):
     return out
 
 
+def choose_level(data, box=None, paper=PAPER_LEVEL):
+    """(level, automatic): the paper's level where Q reaches it inside `box` (fine level first),
+    else a third of the largest Q there, to two significant digits, in (U_ref/L)^2."""
+    unit = q_unit(data["attrs"])
+    peak = 0.0
+    for name in LEVELS:
+        lev = data["levels"].get(name)
+        if lev is not None and "Q" in lev and lev["Q"].size:
+            peak = max(peak, float(np.nanmax(lev["Q"])) / unit)
+    if peak > paper or peak <= 0:
+        return paper, False
+    return float(f"{peak / 3:.2g}"), True
+
+
 def model_centre(data):
     """The body centre: the fine block's centre (the block is centred on the body), else the
     mean of the Lagrangian points, else the domain centre."""
@@ -129,13 +149,15 @@ def render(data, surfaces, out, view="persp", box=None, title=None):
             continue
         tris = verts[faces][:, :, to_plot] / length
         ax.add_collection3d(Poly3DCollection(tris, facecolors=_shaded_grey(tris),
-                                             edgecolors="none", linewidths=0))
+                                             edgecolors="none", linewidths=0, zorder=1))
         lows.append(verts.min(axis=0))
         highs.append(verts.max(axis=0))
     pts = data["points"]
     if pts is not None and len(pts):
         p = pts[:, to_plot] / length
-        ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=0.6, c="red", depthshade=False)
+        # Drawn last, over the surface: mplot3d's depth sort would hide most wing points.
+        ax.computed_zorder = False
+        ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=0.8, c="red", depthshade=False, zorder=2)
         lows.append(pts.min(axis=0))
         highs.append(pts.max(axis=0))
     if box is not None:
@@ -166,11 +188,13 @@ def render(data, surfaces, out, view="persp", box=None, title=None):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=HelpFormatter)
     parser.add_argument("fields", help="fields_<step>.h5 written by winglbm run")
     parser.add_argument("-o", "--output", required=True, help="PNG (or PDF) to write")
-    parser.add_argument("--level", type=float, default=15.0,
-                        help="isosurface level in (U_ref/L)^2 (paper: 15)")
+    parser.add_argument("--level", type=float,
+                        help="isosurface level in (U_ref/L)^2 (default: the paper's 15 where it "
+                             "gives a surface, else a third of the largest Q drawn)")
     parser.add_argument("--view", choices=sorted(VIEWS), default="persp",
                         help="persp (figure 5), top (figure 9: from above), side")
     region = parser.add_mutually_exclusive_group()
@@ -181,6 +205,7 @@ def main(argv=None):
                         help="coarsen the marching cubes (step_size) until the drawn surface "
                              "has at most this many triangles")
     args = parser.parse_args(argv)
+    require_h5(args.fields, "field file (fields_<step>.h5)", any_of=LEVELS)
 
     box = None
     if not args.whole:
@@ -197,23 +222,34 @@ def main(argv=None):
             q = lev["Q"]
             print(f"Q range {name}: [{np.nanmin(q):.6g}, {np.nanmax(q):.6g}] lattice = "
                   f"[{np.nanmin(q) / unit:.6g}, {np.nanmax(q) / unit:.6g}] (U_ref/L)^2")
-    surfaces = q_surfaces(data, args.level, 1, box)
+    level, automatic = (args.level, False) if args.level is not None else choose_level(data, box)
+    if automatic:
+        print(f"Q stays below the paper's {PAPER_LEVEL:g} (U_ref/L)^2 at this resolution: "
+              f"drawing Q = {level:g} (U_ref/L)^2 instead")
+    surfaces = q_surfaces(data, level, 1, box)
     counts = {name: len(f) for name, (_, f) in surfaces.items()}
     total = sum(counts.values())
-    print(f"isosurface Q = {args.level:g} (U_ref/L)^2 = {args.level * unit:.6g} lattice: "
+    print(f"isosurface Q = {level:g} (U_ref/L)^2 = {level * unit:.6g} lattice: "
           f"{total} triangles (" + ", ".join(f"{n} {c}" for n, c in counts.items()) + ")")
+    if total == 0:
+        print(f"{args.fields}: the isosurface Q = {level:g} (U_ref/L)^2 is empty in the region "
+              "drawn; nothing written (try a lower --level)", file=sys.stderr)
+        return 1
     step = 1
     while total > args.max_triangles and step < 8:
         step += 1
-        surfaces = q_surfaces(data, args.level, step, box)
+        surfaces = q_surfaces(data, level, step, box)
         total = sum(len(f) for _, f in surfaces.values())
         print(f"drawn with marching-cubes step_size {step}: {total} triangles")
     t = data["attrs"].get("t_over_T")
-    title = f"Q = {args.level:g} $(U_\\mathrm{{ref}}/L)^2$" + (f", t/T = {t:.3g}" if t else "")
+    title = f"Q = {level:g} $(U_\\mathrm{{ref}}/L)^2$" + (f", t/T = {t:.3g}" if t else "")
+    if automatic:
+        title += f"\n(level chosen automatically: Q < the paper's {PAPER_LEVEL:g} at L = " \
+                 f"{data['attrs']['L_cells']:g})"
     for path in render(data, surfaces, args.output, args.view, box, title):
         print(f"wrote {path}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))

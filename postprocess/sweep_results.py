@@ -71,35 +71,45 @@ def net_force_mN(cl, ct, re):
     return 1e3 * coefficients.AIR_RHO * u * u * coefficients.WING_L_M ** 2 * math.hypot(cl, ct)
 
 
+def progress(items, desc, unit):
+    """A tqdm progress bar (counts, rate, ETA) over `items` on a terminal; the items alone where
+    tqdm (Debian's python3-tqdm) is missing or stderr is not a terminal."""
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return items
+    return tqdm(items, desc=desc, unit=unit, disable=None)
+
+
 def load_records(sweep_dirs, stroke=PAPER_STROKE):
     """One dict per run with a complete period: "dir", the parameters, "period" (the stroke
     used), CL, CP, CT, CPL, F_L_mN, P_mW, PL_N_per_W, F_net_mN, and "data" (its forces)."""
     records = []
-    for sweep_dir in sweep_dirs:
-        for run_dir in run_dirs(sweep_dir):
-            forces = run_dir / "forces.h5"
-            if not forces.is_file():
-                continue
-            summary = run_dir / "summary.json"
-            if summary.is_file() and json.loads(summary.read_text()).get("diverged"):
-                print(f"figures: skipping {run_dir.name}: the run diverged", file=sys.stderr)
-                continue
-            try:
-                data = coefficients.load_forces(forces)
-            except OSError as err:  # a run still writing it holds HDF5's file lock
-                print(f"figures: skipping {run_dir.name}: {forces} cannot be read now ({err})",
-                      file=sys.stderr)
-                continue
-            row = stroke_means(data, stroke)
-            if row is None:
-                continue
-            rec = {"dir": str(run_dir), "name": run_dir.name, **run_parameters(run_dir)}
-            if not math.isfinite(rec["Re"]):
-                rec["Re"] = data["attrs"].get("Re", math.nan)
-            rec.update({k: row[k] for k in coefficients.COLUMNS})
-            rec["F_net_mN"] = net_force_mN(row["CL"], row["CT"], rec["Re"])
-            rec["data"] = data
-            records.append(rec)
+    dirs = [run_dir for sweep_dir in sweep_dirs for run_dir in run_dirs(sweep_dir)]
+    for run_dir in progress(dirs, "reading runs", "run"):
+        forces = run_dir / "forces.h5"
+        if not forces.is_file():
+            continue
+        summary = run_dir / "summary.json"
+        if summary.is_file() and json.loads(summary.read_text()).get("diverged"):
+            print(f"figures: skipping {run_dir.name}: the run diverged", file=sys.stderr)
+            continue
+        try:
+            data = coefficients.load_forces(forces)
+        except OSError as err:  # a run still writing it holds HDF5's file lock
+            print(f"figures: skipping {run_dir.name}: {forces} cannot be read now ({err})",
+                  file=sys.stderr)
+            continue
+        row = stroke_means(data, stroke)
+        if row is None:
+            continue
+        rec = {"dir": str(run_dir), "name": run_dir.name, **run_parameters(run_dir)}
+        if not math.isfinite(rec["Re"]):
+            rec["Re"] = data["attrs"].get("Re", math.nan)
+        rec.update({k: row[k] for k in coefficients.COLUMNS})
+        rec["F_net_mN"] = net_force_mN(row["CL"], row["CT"], rec["Re"])
+        rec["data"] = data
+        records.append(rec)
     return records
 
 
