@@ -24,3 +24,7 @@ add_test(NAME io_xarray COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tes
                                 ${CMAKE_CURRENT_BINARY_DIR}/short_run)
 set_tests_properties(io_paraview io_xarray PROPERTIES LABELS unit TIMEOUT 300
                                                       FIXTURES_REQUIRED short_run)
+add_test(NAME io_fields_xmf_parses
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xmf.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/short_run/fields.xmf)
+set_tests_properties(io_fields_xmf_parses PROPERTIES LABELS unit FIXTURES_REQUIRED short_run)

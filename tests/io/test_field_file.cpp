@@ -5,6 +5,7 @@
 #include <hdf5.h>
 #include <mpi.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -73,4 +74,65 @@ TEST(FieldFile, XdmfNamesTheDatasetsOfTheFile) {
     for (int a = 0; a < 3; ++a) EXPECT_EQ(pts[3 * k + a], info.points(a, k));
   EXPECT_EQ(h5::read_attribute_double(file, "step"), 40.0);
   H5Fclose(file);
+}
+
+// The coarse cells under the fine block, and only those, are VTK's hidden cells (32).
+TEST(FieldFile, CoarseCellsUnderTheFineBlockAreHidden) {
+  const Index3 coarse{8, 6, 5};
+  const Index3 fine{5, 3, 5};  // spans x 4..8, y 2..4, z 2..6 in fine cells
+  const auto g = hidden_coarse_cells(coarse, LevelPlacement{{0, 0, 0}, 2.0}, fine,
+                                     LevelPlacement{{4, 2, 2}, 1.0});
+  ASSERT_EQ(g.size(), std::size_t(7 * 5 * 4));
+  std::size_t k = 0, hidden = 0;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 7; ++x, ++k) {
+        const bool under = (x == 2 || x == 3) && y == 1 && (z == 1 || z == 2);
+        EXPECT_EQ(g[k], under ? 32 : 0) << x << " " << y << " " << z;
+        hidden += g[k] != 0;
+      }
+  EXPECT_EQ(hidden, 4u);
+}
+
+// fields.xmf lists the complete field files of a run folder up to a step, in step order, and
+// leaves out those after it (a crashed run's, before a restart rewrites them) and broken ones.
+TEST(FieldFile, TemporalXdmfIsRebuiltFromTheFilesPresent) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  LevelSpec spec;
+  spec.nodes = {6, 5, 4};
+  spec.periodic = {true, false, false};
+  spec.tau = 0.6;
+  spec.rank_grid = choose_rank_grid(size, spec.nodes, {0, 0, 0});
+  Level<double> level(MPI_COMM_WORLD, spec);
+  level.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
+  const std::string dir = "temporal_np" + std::to_string(size);
+  if (rank == 0) {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir + "/fields");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  for (long long step : {300, 100, 200}) {
+    FieldFileInfo info;
+    info.step = step;
+    info.t_over_T = step / 100.0;
+    write_field_file<double>(dir + "/fields/fields_" + std::to_string(step) + ".h5", MPI_COMM_WORLD,
+                             {{"coarse", &level, LevelPlacement{}}}, info);
+  }
+  if (rank != 0) return;
+  std::ofstream(dir + "/fields/fields_150.h5") << "a crash while writing";
+  EXPECT_EQ(write_temporal_xdmf(dir, 250), 2);
+  std::ifstream in(dir + "/fields.xmf");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xmf = text.str();
+  const auto at100 = xmf.find("fields/fields_100.h5"), at200 = xmf.find("fields/fields_200.h5");
+  EXPECT_NE(at100, std::string::npos);
+  EXPECT_NE(at200, std::string::npos);
+  EXPECT_LT(at100, at200);
+  EXPECT_EQ(xmf.find("fields_300"), std::string::npos);
+  EXPECT_EQ(xmf.find("fields_150"), std::string::npos);
+  EXPECT_NE(xmf.find("CollectionType=\"Temporal\""), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/fields.xmf.tmp"));
 }
