@@ -7,9 +7,9 @@ skimage.measure.marching_cubes on the fine level and on the coarse level outside
 block, and renders it in grey with the wing and rod points in red drawn over it (matplotlib
 Poly3DCollection, headless). Prints the Q range and the number of triangles per level. By
 default only a cube of half-side 2L around the model is read and drawn (--whole for the entire
-domain). Without --level the paper's 15 is used where it gives a surface; at a reduced
-resolution, where Q stays below 15 (U_ref/L)^2, a level of a third of the largest Q drawn is
-chosen instead and the title says so. An empty surface is an error (exit status 1).
+domain). Without --level the paper's 15 is used where it gives a surface (at least
+--min-triangles); at a reduced resolution, where Q barely reaches 15 (U_ref/L)^2, a level of a
+third of the largest Q drawn is chosen instead and the title says so. An empty surface is an error (exit status 1).
 
     /usr/bin/python3 postprocess/qcriterion.py OUT/fields/fields_60000.h5 -o q.png
         [--level 15] [--view top|side|persp] [--half-width 2 | --whole]
@@ -96,16 +96,23 @@ def q_surfaces(data, level=15.0, step_size=1, box=None):
     return out
 
 
-def choose_level(data, box=None, paper=PAPER_LEVEL):
-    """(level, automatic): the paper's level where Q reaches it inside `box` (fine level first),
-    else a third of the largest Q there, to two significant digits, in (U_ref/L)^2."""
+def peak_q(data):
+    """The largest Q of the levels of `data`, in (U_ref/L)^2."""
     unit = q_unit(data["attrs"])
     peak = 0.0
     for name in LEVELS:
         lev = data["levels"].get(name)
         if lev is not None and "Q" in lev and lev["Q"].size:
             peak = max(peak, float(np.nanmax(lev["Q"])) / unit)
-    if peak > paper or peak <= 0:
+    return peak
+
+
+def choose_level(data, box=None, min_triangles=1000, paper=PAPER_LEVEL):
+    """(level, automatic): the paper's level where its isosurface inside `box` has at least
+    `min_triangles`, else a third of the largest Q (two significant digits), in (U_ref/L)^2."""
+    surfaces = q_surfaces(data, paper, 1, box)
+    peak = peak_q(data)
+    if sum(len(f) for _, f in surfaces.values()) >= min_triangles or peak <= 0:
         return paper, False
     return float(f"{peak / 3:.2g}"), True
 
@@ -194,7 +201,9 @@ def main(argv=None):
     parser.add_argument("-o", "--output", required=True, help="PNG (or PDF) to write")
     parser.add_argument("--level", type=float,
                         help="isosurface level in (U_ref/L)^2 (default: the paper's 15 where it "
-                             "gives a surface, else a third of the largest Q drawn)")
+                             "gives --min-triangles, else a third of the largest Q drawn)")
+    parser.add_argument("--min-triangles", type=int, default=1000,
+                        help="the fewest triangles for which the paper's level is kept")
     parser.add_argument("--view", choices=sorted(VIEWS), default="persp",
                         help="persp (figure 5), top (figure 9: from above), side")
     region = parser.add_mutually_exclusive_group()
@@ -222,10 +231,10 @@ def main(argv=None):
             q = lev["Q"]
             print(f"Q range {name}: [{np.nanmin(q):.6g}, {np.nanmax(q):.6g}] lattice = "
                   f"[{np.nanmin(q) / unit:.6g}, {np.nanmax(q) / unit:.6g}] (U_ref/L)^2")
-    level, automatic = (args.level, False) if args.level is not None else choose_level(data, box)
+    level, automatic = (args.level, False) if args.level is not None else choose_level(data, box, args.min_triangles)
     if automatic:
-        print(f"Q stays below the paper's {PAPER_LEVEL:g} (U_ref/L)^2 at this resolution: "
-              f"drawing Q = {level:g} (U_ref/L)^2 instead")
+        print(f"Q barely reaches the paper's {PAPER_LEVEL:g} (U_ref/L)^2 at this resolution "
+              f"(largest {peak_q(data):.3g}): drawing Q = {level:g} (U_ref/L)^2 instead")
     surfaces = q_surfaces(data, level, 1, box)
     counts = {name: len(f) for name, (_, f) in surfaces.items()}
     total = sum(counts.values())
@@ -244,8 +253,8 @@ def main(argv=None):
     t = data["attrs"].get("t_over_T")
     title = f"Q = {level:g} $(U_\\mathrm{{ref}}/L)^2$" + (f", t/T = {t:.3g}" if t else "")
     if automatic:
-        title += f"\n(level chosen automatically: Q < the paper's {PAPER_LEVEL:g} at L = " \
-                 f"{data['attrs']['L_cells']:g})"
+        title += f"\n(chosen automatically: the paper's {PAPER_LEVEL:g} gives almost no " \
+                 f"surface at L = {data['attrs']['L_cells']:g})"
     for path in render(data, surfaces, args.output, args.view, box, title):
         print(f"wrote {path}")
     return 0

@@ -8,7 +8,7 @@ import json
 import sys
 
 from paraview import servermanager
-from paraview.simple import (Contour, GetActiveCamera, GetActiveViewOrCreate, OpenDataFile, ResetCamera,
+from paraview.simple import (ColorBy, Contour, GetActiveCamera, Threshold, GetActiveViewOrCreate, OpenDataFile, ResetCamera,
                              SaveScreenshot, Show, XDMFReader, Xdmf3ReaderS, Xdmf3ReaderT)
 
 
@@ -84,6 +84,14 @@ def main():
     camera.Elevation(-60)
     camera.Azimuth(30)
     Show(opened, view).Representation = "Outline"
+    # The wing points in red: the only cells with a `part`.
+    points = Threshold(Input=opened, Scalars=["POINTS", "part"], LowerThreshold=0,
+                       UpperThreshold=3)
+    shown = Show(points, view)
+    shown.Representation = "Points"
+    shown.PointSize = 3
+    ColorBy(shown, None)
+    shown.AmbientColor = shown.DiffuseColor = [1.0, 0.1, 0.1]
     SaveScreenshot(png, view, ImageResolution=[800, 600])
     print("PARAVIEW_REPORT " + json.dumps(report))
 
