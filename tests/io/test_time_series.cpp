@@ -3,10 +3,13 @@
 // duplicate. The reference is the sequence of rows the test itself appended.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <cstdio>
 #include <vector>
 
+#include "winglbm/io/descriptions.hpp"
+#include "winglbm/io/hdf5.hpp"
 #include "winglbm/io/time_series.hpp"
 
 using namespace winglbm;
@@ -50,5 +53,39 @@ TEST(TimeSeries, ReopenDropsRowsAfterTheCheckpointAndAppends) {
     EXPECT_DOUBLE_EQ(cl[k], 0.1 * double(k));
   }
   EXPECT_THROW(TimeSeriesWriter::reopen(path, {"step", "CD"}, 5.0), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+// Each column explains itself: units and long_name from io/descriptions (a column the table
+// does not know, as a future one, gets "unknown" and its name), `step` an integer dimension
+// scale attached to every other column, and the text attributes at the root.
+TEST(TimeSeries, ColumnsCarryUnitsAndHangOnTheStepScale) {
+  const std::string path = "time_series_described.h5";
+  {
+    TimeSeriesWriter w(path, {"step", "CL", "future_column"}, {{"Re", 100.0}}, {{"case", "demo"}});
+    w.append({1, 0.5, 7});
+    w.append({2, 0.6, 8});
+  }
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(h5::read_attribute_string(f, "case"), "demo");
+  const hid_t step = H5Dopen2(f, "step", H5P_DEFAULT);
+  const hid_t type = H5Dget_type(step);
+  EXPECT_EQ(H5Tget_class(type), H5T_INTEGER);
+  EXPECT_EQ(H5DSis_scale(step), 1);
+  EXPECT_EQ(h5::read_attribute_string(step, "units"), describe_column("step").units);
+  for (const char* name : {"CL", "future_column"}) {
+    const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    EXPECT_EQ(H5DSis_attached(d, step, 0), 1) << name;
+    EXPECT_EQ(h5::read_attribute_string(d, "long_name"), describe_column(name).long_name);
+    H5Dclose(d);
+  }
+  EXPECT_EQ(describe_column("future_column").units, "unknown");
+  EXPECT_EQ(describe_column("future_column").long_name, "future_column");
+  EXPECT_EQ(describe_column("CL").units, "1 (dimensionless)");
+  H5Tclose(type);
+  H5Dclose(step);
+  H5Fclose(f);
+  EXPECT_EQ(read_column(path, "step"), (std::vector<double>{1, 2}));
   std::remove(path.c_str());
 }

@@ -67,6 +67,17 @@ class BadInputs(unittest.TestCase):
                 self.assertIn("default", run.stdout)
 
 
+class Progress(unittest.TestCase):
+    def test_bar_with_counts(self):
+        # tqdm wraps the items (a bar on a terminal, silent in a pipe) and yields them all.
+        import sweep_results
+        from tqdm import tqdm
+        bar = sweep_results.progress([1, 2, 3], "reading runs", "run")
+        self.assertIsInstance(bar, tqdm)
+        self.assertEqual(list(bar), [1, 2, 3])
+        self.assertEqual(bar.total, 3)
+
+
 class Defaults(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.TemporaryDirectory()
