@@ -39,8 +39,9 @@ import coefficients
 import free_flight
 from figure_output import plt, save_figure
 from free_flight import InputError, parse_strokes, strokes_label, strokes_span
+from inputs import HelpFormatter, run
 from sweep_results import (BEST_FLAPPING, BEST_REVOLVING, PAPER_STROKE, close, load_records,
-                           series, stroke_note)
+                           progress, series, stroke_note)
 
 CSV_COLUMNS = ("panel", "name", "model", "Re", "alpha_r_deg", "alpha_m_deg", "theta_m_deg",
                "gamma_deg", "height_L", "period", "CL", "CP", "CT", "CPL", "F_L_mN", "P_mW",
@@ -453,7 +454,7 @@ def fail(message):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                formatter_class=HelpFormatter,
                                 epilog=__doc__.split("\n\n", 1)[1])
     p.add_argument("figure", choices=[*FIGURES, "15", "all"])
     p.add_argument("sweep_dirs", nargs="+", metavar="DIR",
@@ -501,7 +502,7 @@ def main(argv=None):
         return 1
     out_dir = pathlib.Path(a.out or pathlib.Path(a.sweep_dirs[0]) / "figures")
     status = 0
-    for number in FIGURES if a.figure == "all" else [a.figure]:
+    for number in progress(FIGURES if a.figure == "all" else [a.figure], "figures", "figure"):
         written = draw(number, records, out_dir, free)
         if written:
             print(f"figure {number}: " + ", ".join(str(w) for w in written))
@@ -512,4 +513,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))

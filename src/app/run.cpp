@@ -21,6 +21,7 @@
 #include "winglbm/app/plan.hpp"
 #include "winglbm/app/simulation.hpp"
 #include "winglbm/io/checkpoint.hpp"
+#include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/field_file.hpp"
 #include "winglbm/io/progress.hpp"
 #include "winglbm/io/restart_check.hpp"
@@ -160,6 +161,12 @@ void print_periods(const RunPlan& plan, const std::vector<PeriodMean>& periods,
                 f.climb / flight.L, f.max_lift * to_mN, f.max_lift_t_over_T, flight.weight_mN);
 }
 
+std::map<std::string, double> with_model_parameters(std::map<std::string, double> a,
+                                                    const Config& c) {
+  a.merge(model_parameters(c));
+  return a;
+}
+
 // A moving body (free flight, a prescribed translation) adds P_rel and the body state
 // (DESIGN.md section 5).
 std::vector<std::string> force_columns(bool moving) {
@@ -252,8 +259,10 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       series = std::make_unique<TimeSeriesWriter>(
           TimeSeriesWriter::reopen(series_path, columns, double(state.start_step)));
     else
-      series = std::make_unique<TimeSeriesWriter>(series_path, columns, attributes);
+      series = std::make_unique<TimeSeriesWriter>(
+          series_path, columns, with_model_parameters(attributes, c), run_text_attributes(c));
   }
+  if (rank == 0 && restart) write_temporal_xdmf(dir.string(), state.start_step);
   state.energy_start = sim.kinetic_energy_density() * energy_scale;
   if (series && !restart && !sim.has_wings()) series->append({0.0, 0.0, state.energy_start});
 
@@ -269,9 +278,12 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       info.points = sim.body()->at(double(step)).X;
       info.points_part = sim.body()->parts();
     }
+    info.text_attributes = run_text_attributes(c);
+    info.number_attributes = with_model_parameters(attributes, c);
     char name[64];
     std::snprintf(name, sizeof name, "fields_%08lld.h5", step);
     write_field_file<T>((dir / "fields" / name).string(), world, sim.levels(), info);
+    if (rank == 0) write_temporal_xdmf(dir.string(), step);  // fields.xmf: every snapshot so far
   };
   auto checkpoint = [&](long long step) {
     CheckpointState cp;
