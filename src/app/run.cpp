@@ -336,6 +336,10 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       state.stopped = e.what();
       if (rank == 0) std::fprintf(stderr, "winglbm: %s\n", e.what());
       break;
+    } catch (const BodyDiverged& e) {
+      state.diverged = true;
+      if (rank == 0) std::fprintf(stderr, "winglbm: %s\n", e.what());
+      break;
     }
     const long long step = sim.step();
     for (const StepSample& s : sim.samples()) {

@@ -62,6 +62,15 @@ template <class T>
 void Simulation<T>::follow_body() {
   if (!free_ && !prescribed_) return;
   if (prescribed_) move_body(step_);
+  const kinematics::Vec3& v = body_->state().velocity;
+  if (!v.allFinite() || v.norm() >= 1 / std::sqrt(3.0)) {
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  "free flight: at step %lld the body's velocity (%.3g, %.3g, %.3g) exceeds the "
+                  "lattice's speed of sound: the solution has blown up",
+                  step_, v.x(), v.y(), v.z());
+    throw BodyDiverged(what);
+  }
   if (grid_ && follow_) shift_block_to_body();
   // The wings must stay clear of the finest level's edges (an interface layer or a wall)
   // through the coming step.

@@ -40,6 +40,13 @@ class BlockAtWall : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Raised between coarse steps when a free body's velocity is no longer a flow speed (not
+// finite, or beyond the lattice's speed of sound): the coupled solution has blown up.
+class BodyDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // What the moving block cost so far (this rank).
 struct BlockShiftLog {
   long long shifts = 0;
