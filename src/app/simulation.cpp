@@ -43,8 +43,7 @@ void Simulation<T>::restore_body(const kinematics::BodyState& s, const body::For
   body_->set_state(s);
 }
 
-// Between coarse steps: the block follows the body (DESIGN.md section 3, free flight) by whole
-// coarse cells once the body centre is more than one coarse cell from the block centre.
+// The body at fine step `step`: integrated (free flight) or closed form (prescribed).
 template <class T>
 void Simulation<T>::move_body(long long step) {
   if (free_) {
@@ -58,6 +57,8 @@ void Simulation<T>::move_body(long long step) {
   }
 }
 
+// Between coarse steps: the block follows the body (DESIGN.md section 3, free flight) by whole
+// coarse cells once the body centre is more than one coarse cell from the block centre.
 template <class T>
 void Simulation<T>::follow_body() {
   if (!free_ && !prescribed_) return;
