@@ -7,3 +7,5 @@ winglbm_test(test_collision_flows SOURCES test_collision_flows.cpp PROCESSES 1 2
              LABELS verification mpi)
 winglbm_test(test_collision_rank_invariance SOURCES test_collision_rank_invariance.cpp
              PROCESSES 1 2 4 LABELS verification mpi)
+winglbm_test(test_collision_two_level SOURCES test_collision_two_level.cpp PROCESSES 1 2
+             LABELS verification mpi)

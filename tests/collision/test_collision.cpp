@@ -7,8 +7,9 @@
 //    rate (collision/spec.hpp);
 //  * with every rate 1/tau, MRT is BGK, and TRT with tau- = tau is BGK (to round-off);
 //  * TRT is MRT with the even rates at 1/tau and the odd at 1/tau-;
-//  * the interface rescales each moment's non-equilibrium part by tau_k,f / (2 tau_k,c), and
-//    the two directions are inverse; BGK's form is unchanged.
+//  * the interface rescales each moment's non-equilibrium part by tau_k,f / (2 tau_k,c) (the
+//    odd moments by the stress times), and the two directions are inverse; BGK's form is
+//    unchanged.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -199,11 +200,13 @@ TEST(Rescale, EveryMomentScalesByItsOwnTimes) {
   const double tau_f = 0.508, tau_c = 0.5 + (tau_f - 0.5) / 2;
   for (CollisionKind kind : {CollisionKind::trt, CollisionKind::mrt}) {
     const CollisionSpec c = spec_of(kind, 3.0 / 16, 10, 1.2);
-    const RelaxationTimes tf = relaxation_times(c, tau_f), tc = relaxation_times(c, tau_c);
+    RelaxationTimes tf = relaxation_times(c, tau_f), tc = relaxation_times(c, tau_c);
+    tf.odd = tf.shear;  // the odd moments are rescaled as the stress (rescale.hpp)
+    tc.odd = tc.shear;
     for (bool to_coarse : {false, true}) {
       const NonEquilibriumRescale r = to_coarse ? NonEquilibriumRescale::to_coarse(c, tau_f, tau_c)
                                                 : NonEquilibriumRescale::to_fine(c, tau_f, tau_c);
-      EXPECT_TRUE(r.by_moment());
+      EXPECT_EQ(r.by_moment(), kind == CollisionKind::mrt);  // TRT: BGK's single factor
       double f[Q], eq[Q], before[Q];
       random_populations(f, 9);
       const Moments m = moments(f);

@@ -9,19 +9,21 @@
 // this is. Since p and u are the same numbers on both lattices (c = 1 on each), nothing else
 // changes.
 //
-// TRT and MRT relax the moment groups of collision/spec.hpp at their own times tau_k, and the
-// same first-order argument holds moment by moment: the non-equilibrium part of moment k is
-// -tau_k dt (d_t + c.grad) m_k^eq, so it scales by tau_k,f / (2 tau_k,c) (its inverse
-// towards the coarse level), each group with its own times on the two levels:
+// TRT and MRT relax the moment groups of collision/spec.hpp at their own times tau_k. By the
+// same first-order argument the non-equilibrium part of moment k is -tau_k dt (d_t + c.grad)
+// m_k^eq and scales by tau_k,f / (2 tau_k,c) (its inverse towards the coarse level):
 //   stress   tau_f / (2 tau_c), as BGK;
 //   bulk     the same form with tau_e: the ratio (tau_e - 1/2) / (tau - 1/2) is one number on
 //            both levels, so both have the same bulk viscosity;
-//   odd      (q, m_xyz; TRT's antisymmetric half) with tau- = 1/2 + Lambda / (tau - 1/2), one
-//            Lambda on both levels; near tau = 1/2 the factor tends to 1/4, which is also
-//            how their leading part scales: their first-order term nearly cancels (it is
-//            d_t u + grad p), what is left is O(Lambda dx^2);
-//   ghost    epsilon at one rate on both levels: 1/2 (only dx changes).
-// For BGK every factor is the stress one and the formula above is used as it stands.
+//   ghost    epsilon, at one rate on both levels: 1/2 (only dx changes).
+// The odd moments (q, m_xyz: TRT's antisymmetric half) are rescaled as the stress, not by
+// their own tau-: their first-order part is, to linear order, -(7/3) tau- (d_t u + grad p),
+// which the Euler equations cancel, so what reaches the interface is mostly what the
+// interpolation itself leaves in these weakly relaxed modes (tau- = 1/2 + Lambda/(tau - 1/2)
+// is ~19 on the coarse level at tau_f = 0.52), not a Chapman-Enskog part that scales with
+// tau-. Rescaled by tau-_f / (2 tau-_c) (-> 1/4 near tau = 1/2, 4 towards the coarse level)
+// the two-level Taylor-Green error doubled against the stress factor (docs/design/
+// collision-operators.md); with the stress factor TRT's interface is BGK's.
 #pragma once
 
 #include "winglbm/collision/moments.hpp"
@@ -44,8 +46,9 @@ inline void equilibria(const d3q15::Moments& m, double (&eq)[d3q15::Q]) {
 
 struct NonEquilibriumRescale {
   double factor;  // tau_f / (2 tau_c) towards the fine level, its inverse towards the coarse
-  // The other groups' factors less `factor`, over their rows' squared norms: zero for BGK.
-  double bulk = 0, ghost = 0, odd_q = 0, odd_m = 0;
+  // The other groups' factors less `factor`, over their rows' squared norms: zero for BGK
+  // and TRT.
+  double bulk = 0, ghost = 0;
 
   static NonEquilibriumRescale to_fine(double tau_fine, double tau_coarse) {
     return {tau_fine / (2 * tau_coarse)};
@@ -62,7 +65,7 @@ struct NonEquilibriumRescale {
     return by_group(relaxation_times(c, tau_fine), relaxation_times(c, tau_coarse), true);
   }
 
-  bool by_moment() const { return bulk != 0 || ghost != 0 || odd_q != 0 || odd_m != 0; }
+  bool by_moment() const { return bulk != 0 || ghost != 0; }
 
   // f += sum_k (factor_k - factor) P_k neq over the groups other than the stress, P_k the
   // projection on row k of the moment basis: with f = f^eq + factor neq beforehand, f then
@@ -72,11 +75,7 @@ struct NonEquilibriumRescale {
     moment_basis::NonConserved<V> w = moment_basis::non_conserved<double>(neq);
     w.e *= -bulk;
     w.epsilon *= -ghost;
-    w.qx *= -odd_q;
-    w.qy *= -odd_q;
-    w.qz *= -odd_q;
-    w.m *= -odd_m;
-    w.pxx = w.pww = w.pxy = w.pyz = w.pxz = V{};
+    w.qx = w.qy = w.qz = w.m = w.pxx = w.pww = w.pxy = w.pyz = w.pxz = V{};
     moment_basis::subtract_rows<double>(f, w);
   }
 
@@ -98,10 +97,7 @@ struct NonEquilibriumRescale {
     NonEquilibriumRescale r{ratio(fine.shear, coarse.shear)};
     r.bulk = (ratio(fine.bulk, coarse.bulk) - r.factor) / moment_basis::norm_e;
     r.ghost = (ratio(fine.ghost, coarse.ghost) - r.factor) / moment_basis::norm_epsilon;
-    const double odd = ratio(fine.odd, coarse.odd) - r.factor;
-    r.odd_q = odd / moment_basis::norm_q;
-    r.odd_m = odd / moment_basis::norm_m;
-    return r;
+    return r;  // the odd moments as the stress (the header)
   }
 };
 
