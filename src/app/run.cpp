@@ -392,7 +392,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   if (series) series->flush();
   const std::string last_checkpoint = state.diverged ? std::string() : checkpoint(step);
   if (rank == 0) {
-    if (state.diverged) write_summary(dir, plan, step, averager.periods(), state);
+    if (state.diverged) write_summary(dir, plan, step, averager.periods(), state, flight_columns);
     print_periods(plan, averager.periods(), flight_columns);
     if (sim.body_moves() && plan.two_level) {
       const BlockShiftLog& log = sim.block_shifts();
