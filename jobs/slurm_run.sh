@@ -20,7 +20,7 @@ set -euo pipefail
 config=${1:?usage: sbatch jobs/slurm_run.sh CONFIG.toml [--set key=value ...]}
 shift
 root=${WINGLBM_ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
-bin=$root/build/winglbm
+bin=${WINGLBM_BINARY:-$root/build/winglbm}  # slurm_sizing.py --binary sets it
 dir=$("$bin" check "$config" "$@" | sed -n 's/^output dir *//p')
 restart=()
 if ls "$dir"/checkpoints/checkpoint_*.h5 >/dev/null 2>&1; then restart=(--restart latest); fi

@@ -17,6 +17,7 @@ resubmitted jobs from its checkpoints.
 import argparse
 import json
 import math
+import os
 import pathlib
 import shlex
 import subprocess
@@ -26,15 +27,16 @@ REPO = pathlib.Path(__file__).resolve().parents[1]
 CHECK_RATE_MLUPS = 15.0  # the per-rank rate `winglbm check` assumes
 
 
-def winglbm_binary():
-    return REPO / "build" / "winglbm"
+def winglbm_binary(binary=None):
+    """The executable: `binary` if given, else $WINGLBM_BINARY, else the in-tree build/winglbm."""
+    return pathlib.Path(binary or os.environ.get("WINGLBM_BINARY") or REPO / "build" / "winglbm")
 
 
 def check(config, sets=(), ranks=None, binary=None):
     """Runs `winglbm check --json` and returns its plan (every key of check's JSON object:
     mib_per_rank, core_hours, ranks, output_dir, warnings, levels, ...). Raises RuntimeError
     with check's message on failure."""
-    cmd = [str(binary or winglbm_binary()), "check", str(config), "--json"]
+    cmd = [str(winglbm_binary(binary)), "check", str(config), "--json"]
     for s in sets:
         cmd += ["--set", s]
     if ranks:
@@ -91,11 +93,18 @@ def job_script(name, options, body, comment):
     return "\n".join(lines) + "\n"
 
 
-def single_run_script(config, sets, s, path):
+def binary_line(binary):
+    """The job's `export WINGLBM_BINARY=...` line for jobs/slurm_run.sh ("" for the default)."""
+    if not binary:
+        return ""
+    return f"export WINGLBM_BINARY={shlex.quote(str(pathlib.Path(binary).resolve()))}\n"
+
+
+def single_run_script(config, sets, s, path, binary=None):
     config = pathlib.Path(config).resolve()
     path = pathlib.Path(path).resolve()
     args = " ".join(shlex.quote(a) for x in sets for a in ("--set", x))
-    body = (f"root=${{WINGLBM_ROOT:-{shlex.quote(str(REPO))}}}\n"
+    body = (f"root=${{WINGLBM_ROOT:-{shlex.quote(str(REPO))}}}\n{binary_line(binary)}"
             f"export WINGLBM_RESUBMIT={shlex.quote('sbatch ' + shlex.quote(str(path)))}\n"
             f"exec bash \"$root/jobs/slurm_run.sh\" {shlex.quote(str(config))} {args}")
     comment = (f"One winglbm run of {config.name}, sized by winglbm check: about "
@@ -116,15 +125,17 @@ def main(argv=None):
     p.add_argument("--max-hours", type=float, default=24.0, help="the partition's limit")
     p.add_argument("--max-mem-mib", type=float, default=4000.0, help="memory per core")
     p.add_argument("--write", metavar="JOB.sh", help="write a job script for this run")
+    p.add_argument("--binary", help="winglbm executable (default $WINGLBM_BINARY, else "
+                   "build/winglbm of this repository)")
     a = p.parse_args(argv)
     try:
         s = size(a.config, a.set, a.ranks, a.mlups_per_rank, a.target_hours, a.max_hours,
-                 a.max_mem_mib)
+                 a.max_mem_mib, binary=a.binary)
     except RuntimeError as e:
         print(e, file=sys.stderr)
         return 2
     if a.write:
-        pathlib.Path(a.write).write_text(single_run_script(a.config, a.set, s, a.write))
+        pathlib.Path(a.write).write_text(single_run_script(a.config, a.set, s, a.write, a.binary))
         print(f"wrote {a.write}: {' '.join(sbatch_options(s))}")
     else:
         print(" ".join(sbatch_options(s)))

@@ -186,7 +186,7 @@ def run_forwarding_signals(cmd, log):
 
 def cmd_run(a):
     out_dir, manifest = open_sweep(a.sweep, a.dir)
-    binary = pathlib.Path(a.binary or slurm_sizing.winglbm_binary())
+    binary = slurm_sizing.winglbm_binary(a.binary)
     launcher = shlex.split(a.mpirun) + ["-np", str(a.ranks)]
     failed = 0
     for p in selected(manifest, a.only):
@@ -235,6 +235,7 @@ def sweep_scripts(out_dir, manifest, points, sizing, binary=None):
         path = out_dir / "slurm" / f"{manifest['name']}_{g}.sh"
         names = "\n".join(f"  {shlex.quote(p['dir'])}" for p in members)
         body = (f"root=${{WINGLBM_ROOT:-{shlex.quote(str(REPO))}}}\n"
+                f"{slurm_sizing.binary_line(binary)}"
                 f"sweep={shlex.quote(str(out_dir))}\n"
                 f"points=(\n{names}\n)\n"
                 "point=$sweep/${points[$SLURM_ARRAY_TASK_ID]}\n"
@@ -288,7 +289,8 @@ def main(argv=None):
     common.add_argument("--dir", help="sweep folder (default output/sweeps/<name>)")
     common.add_argument("--only", action="append", default=[],
                         help="points whose name contains this (repeatable)")
-    common.add_argument("--binary", help="winglbm executable (default build/winglbm)")
+    common.add_argument("--binary", help="winglbm executable (default $WINGLBM_BINARY, else "
+                        "build/winglbm of this repository)")
     sub.add_parser("expand", parents=[common], help="write the point folders")
     st = sub.add_parser("status", parents=[common], help="one line per point")
     st.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",

@@ -63,7 +63,8 @@ def _fill_coefficients(data, path):
         raise ValueError(f"{path}: no {', '.join(missing)} and no U_ref, L_cells to compute them")
     u, length = attrs["U_ref"], attrs["L_cells"]
     force_scale = 0.5 * u * u * 2 * length * length  # 0.5 rho U^2 (2 L^2), rho = 1
-    sources = {"CL": ("Fy", 1.0 / force_scale), "CT": ("Fx", -1.0 / force_scale),
+    # C_T = F.e_x / (...): F is the force on the model (eq. A.20), x forward (eq. 14, fig. 13)
+    sources = {"CL": ("Fy", 1.0 / force_scale), "CT": ("Fx", 1.0 / force_scale),
                "CP": ("P", 1.0 / (force_scale * u))}
     for name in missing:
         source, factor = sources[name]

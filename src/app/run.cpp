@@ -9,14 +9,18 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "winglbm/analysis/coefficients.hpp"
 #include "winglbm/app/commands.hpp"
+#include "winglbm/app/health.hpp"
 #include "winglbm/app/plan.hpp"
 #include "winglbm/app/simulation.hpp"
 #include "winglbm/io/checkpoint.hpp"
@@ -46,10 +50,36 @@ d3q15::Moments taylor_green(const RunPlan& plan, int x, int y, int z) {
           -u0 * std::cos(kx * x) * std::sin(ky * y) * std::cos(kz * z), 0.0};
 }
 
+// Test hook: WINGLBM_TEST_POISON="STEP:nan" makes one population of one fine node of the
+// last rank non-finite at STEP; "STEP:fast" sets that node's x velocity to 0.3 (local Mach
+// 0.52) at every step from STEP on. The divergence tests know so where and when it starts.
+template <class T>
+void poison_for_test(Simulation<T>& sim, long long before, long long step) {
+  static const char* hook = std::getenv("WINGLBM_TEST_POISON");
+  long long at = 0;
+  char kind[8] = {};
+  if (!hook || std::sscanf(hook, "%lld:%7s", &at, kind) != 2) return;
+  const bool fast = std::strcmp(kind, "fast") == 0;
+  if (!(fast ? step >= at : before < at && at <= step)) return;
+  Level<T>& level = *sim.checkpoint_levels().back().level;
+  const Decomposition& dec = level.decomposition();
+  if (dec.rank != dec.size - 1 || dec.box.empty()) return;
+  Field<T>& f = level.populations();
+  const Index3 n = f.interior();
+  const int x = n[0] / 2, y = n[1] / 2, z = n[2] / 2;
+  if (!fast) {
+    f(0, x, y, z) = std::numeric_limits<T>::quiet_NaN();
+    return;
+  }
+  for (int i = 0; i < d3q15::Q; ++i)
+    if (d3q15::cx[i] == 1 && d3q15::cy[i] == 0 && d3q15::cz[i] == 0)
+      f(i, x, y, z) += T(0.3 - level.moments_at(x, y, z).ux);
+}
+
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   std::ostringstream s;
-  s.precision(10);
+  s.precision(17);  // round-trips a double: summaries compare with restarts to 1e-12
   s << v;
   return s.str();
 }
@@ -60,6 +90,7 @@ struct RunState {
   double energy_start = 0, energy_end = 0;
   bool interrupted = false;
   bool diverged = false;
+  long long diverged_step = -1;  // the step at which non-finite values were found
 };
 
 void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
@@ -76,7 +107,9 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
       << ",\n  \"steps\": " << step
       << ",\n  \"t_over_T\": " << json_number(double(step) / c.time.period_steps)
       << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false")
-      << ",\n  \"diverged\": " << (r.diverged ? "true" : "false")
+      << ",\n  \"diverged\": " << (r.diverged ? "true" : "false");
+  if (r.diverged) out << ",\n  \"diverged_at_step\": " << r.diverged_step;
+  out
       << ",\n  \"ranks\": " << plan.ranks << ",\n  \"wall_seconds\": " << json_number(r.seconds)
       << ",\n  \"mlups\": " << json_number(r.mlups);
   if (c.case_.model == Model::none) {
@@ -137,7 +170,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     read_checkpoint_levels<T>(*restart, world, sim.checkpoint_levels());
     sim.restore_interface();
     sim.set_step(cp.step);
-    averager.restore(cp.periods);
+    averager.restore(cp.periods, cp.open_period);
     state.start_step = cp.step;
     if (rank == 0) std::printf("restarted from %s at step %lld\n", restart->c_str(), cp.step);
   } else if (c.flow.initial == InitialFlow::taylor_green) {
@@ -186,11 +219,15 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     std::snprintf(name, sizeof name, "fields_%08lld.h5", step);
     write_field_file<T>((dir / "fields" / name).string(), world, sim.levels(), info);
   };
+  std::string last_checkpoint;  // and the step it holds: the end writes none if this is it
+  long long last_checkpoint_step = -1;
   auto checkpoint = [&](long long step) {
+    if (step == last_checkpoint_step) return last_checkpoint;
     CheckpointState cp;
     cp.step = step;
     cp.config_toml = to_toml(c);
     cp.periods = averager.periods();
+    cp.open_period = averager.open_sums();
     const auto o = sim.block_origin();
     cp.block_origin = {o[0], o[1], o[2]};
     if (series) series->flush();
@@ -202,7 +239,36 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
       std::printf("checkpoint  %s: %.1f MiB in %.2f s\n", path.c_str(),
                   double(fs::file_size(path)) / (1 << 20), MPI_Wtime() - t0);
     if (rank == 0) write_summary(dir, plan, step, averager.periods(), state);
+    last_checkpoint = path;
+    last_checkpoint_step = step;
     return path;
+  };
+
+  // The flow's health: a non-finite population stops the run, saying where; a local Mach
+  // number above 0.3 is warned of once.
+  Coefficients last{};
+  double energy = state.energy_start;
+  bool mach_warned = false;
+  auto flow_is_sound = [&](long long step) {
+    const FlowHealth h = flow_health<T>(sim.levels(), world);
+    if (!mach_warned && h.finite && h.max_mach() > 0.3) {
+      mach_warned = true;
+      if (rank == 0)
+        std::printf("winglbm: warning: local Mach number %.3f > 0.3 at step %lld (%s): "
+                    "compressibility errors grow and a blow-up often follows; lower U_ref "
+                    "(a longer time.period_steps) or refine\n",
+                    h.max_mach(), step, to_string(h.fastest).c_str());
+    }
+    if (!h.finite && rank == 0)
+      std::fprintf(stderr,
+                   "winglbm: error: the run diverged: a non-finite population at step %lld (%s)"
+                   "%s\n",
+                   step, to_string(h.first_non_finite).c_str(),
+                   std::isfinite(last.CL) ? "" : ", and a non-finite force");
+    else if (!std::isfinite(last.CL) && rank == 0)
+      std::fprintf(stderr, "winglbm: error: the run diverged: a non-finite force at step %lld\n",
+                   step);
+    return h.finite && std::isfinite(last.CL);
   };
 
   // 3. The time loop.
@@ -215,8 +281,6 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
           ? std::max<long long>(1,
                                 std::llround(c.output.fields_every_periods * c.time.period_steps))
           : 0;
-  Coefficients last{};
-  double energy = state.energy_start;
   while (sim.step() < plan.derived.total_steps) {
     const long long before = sim.step();
     sim.advance();
@@ -238,19 +302,32 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
       const long long at = std::llround(t * c.time.period_steps);
       fields_due = fields_due || (before < at && at <= step);
     }
-    if (fields_due) write_fields(step);
     const int every = c.output.checkpoint_every_steps;
-    if (every > 0 && step / every != before / every) checkpoint(step);
-    // Every rank leaves the loop at the same step: agree on signals (and on a blow-up).
-    int local[2] = {stop_requested, std::isfinite(last.CL) && std::isfinite(energy) ? 0 : 1};
-    int any[2] = {0, 0};
-    MPI_Allreduce(local, any, 2, MPI_INT, MPI_MAX, world);
-    if (any[0] || any[1]) {
-      state.interrupted = any[0] != 0;
-      state.diverged = any[1] != 0;
+    const bool checkpoint_due = every > 0 && step / every != before / every;
+    poison_for_test(sim, before, step);
+    // Every rank leaves the loop at the same step: agree on signals, on a non-finite force or
+    // energy, and on whether rank 0's progress line is due.
+    int local[3] = {stop_requested, std::isfinite(last.CL) && std::isfinite(energy) ? 0 : 1,
+                    progress.due() ? 1 : 0};
+    int any[3] = {0, 0, 0};
+    MPI_Allreduce(local, any, 3, MPI_INT, MPI_MAX, world);
+    // The whole flow is checked at every progress line and before anything is written, so
+    // a blow-up stops the run within one progress interval and no file holds its state.
+    const bool last_step = step >= plan.derived.total_steps;
+    if (any[0] || any[1] || any[2] || fields_due || checkpoint_due || last_step)
+      any[1] = !flow_is_sound(step) || any[1];
+    if (any[1]) {
+      state.diverged = true;
+      state.diverged_step = step;
       break;
     }
-    if (progress.due()) {
+    if (fields_due) write_fields(step);
+    if (checkpoint_due) checkpoint(step);
+    if (any[0]) {
+      state.interrupted = true;
+      break;
+    }
+    if (any[2]) {
       char extra[96];
       if (sim.has_wings())
         std::snprintf(extra, sizeof extra, "CL %.4f  CP %.4f", last.CL, last.CP);
@@ -267,12 +344,12 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
 
   // 4. What it writes at the end.
   if (series) series->flush();
-  const std::string last_checkpoint = state.diverged ? std::string() : checkpoint(step);
+  if (!state.diverged) checkpoint(step);
   if (rank == 0) {
-    if (state.diverged) write_summary(dir, plan, step, averager.periods(), state);
+    write_summary(dir, plan, step, averager.periods(), state);
     print_periods(plan, averager.periods());
     std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
-                state.diverged      ? "DIVERGED (non-finite values)"
+                state.diverged      ? "DIVERGED (non-finite values; the checkpoints are of steps before)"
                 : state.interrupted ? "interrupted by a signal, checkpoint written,"
                                     : "finished",
                 step, double(step) / c.time.period_steps, format_duration(state.seconds).c_str(),

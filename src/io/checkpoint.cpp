@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <stdexcept>
@@ -55,6 +57,8 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
   const fs::path temp_path = final_path.string() + ".tmp";
   {
     h5::Handle file = h5::create_parallel(temp_path.string(), comm);
+    h5::write_attribute(file, "format", std::string(checkpoint_format));
+    h5::write_attribute(file, "format_version", double(checkpoint_format_version));
     h5::write_attribute(file, "step", double(s.step));
     h5::write_attribute(file, "config", s.config_toml);
     h5::write_attribute(file, "body_centre",
@@ -69,7 +73,15 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
       periods.insert(periods.end(), {double(p.period), p.CL, p.CT, p.CP, double(p.samples)});
     if (periods.empty()) periods.push_back(-1);  // HDF5 attributes cannot be empty
     h5::write_attribute(file, "periods", periods);
-    for (const CheckpointLevel<T>& l : levels) write_level_populations(file, l.name, *l.level);
+    const PeriodMean& o = s.open_period;
+    h5::write_attribute(file, "open_period", std::vector<double>{o.CL, o.CT, o.CP, double(o.samples)});
+    const char* hook = std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT");
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    for (const CheckpointLevel<T>& l : levels) {
+      write_level_populations(file, l.name, *l.level);
+      if (hook && std::strcmp(hook, "kill") == 0 && rank == size - 1) std::raise(SIGKILL);
+    }
   }
   if (std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT"))
     throw std::runtime_error("checkpoint write aborted by WINGLBM_TEST_ABORT_CHECKPOINT");
@@ -88,6 +100,19 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
 
 CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
   h5::Handle file = h5::open_parallel(path, comm);
+  const auto has = [&](const char* name) { return H5Aexists(file, name) > 0; };
+  if (!has("format"))
+    throw std::runtime_error(has("t_over_T") ? "a field file, not a checkpoint"
+                                             : "an HDF5 file without the attribute `format`, "
+                                               "not written by winglbm");
+  if (h5::read_attribute_string(file, "format") != checkpoint_format)
+    throw std::runtime_error("format `" + h5::read_attribute_string(file, "format") +
+                             "`, not `" + checkpoint_format + "`");
+  const double version = has("format_version") ? h5::read_attribute_double(file, "format_version") : 0;
+  if (version != checkpoint_format_version)
+    throw std::runtime_error("format version " + std::to_string(int(version)) +
+                             ", this winglbm reads version " +
+                             std::to_string(checkpoint_format_version));
   CheckpointState s;
   s.step = static_cast<long long>(h5::read_attribute_double(file, "step"));
   s.config_toml = h5::read_attribute_string(file, "config");
@@ -102,6 +127,12 @@ CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
   const auto p = h5::read_attribute_doubles(file, "periods");
   for (std::size_t k = 0; k + 5 <= p.size(); k += 5)
     s.periods.push_back({int(p[k]), p[k + 1], p[k + 2], p[k + 3], int(p[k + 4])});
+  const auto open = h5::read_attribute_doubles(file, "open_period");
+  if (open.size() != 4) throw std::runtime_error("attribute open_period is not 4 numbers");
+  s.open_period.CL = open[0];
+  s.open_period.CT = open[1];
+  s.open_period.CP = open[2];
+  s.open_period.samples = int(open[3]);
   return s;
 }
 

@@ -1,5 +1,9 @@
 #include "winglbm/io/hdf5.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace winglbm::h5 {
@@ -62,6 +66,47 @@ Handle select_box(hid_t file_space, const NodeLayout& layout, const std::vector<
     H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   }
   return mem_space;
+}
+
+// The descriptions on HDF5's error stack, innermost (the system's or MPI's own words) first.
+herr_t collect_error(unsigned n, const H5E_error2_t* e, void* out) {
+  auto& text = *static_cast<std::string*>(out);
+  if (n < 3 && e->desc && *e->desc) text += (text.empty() ? "" : ": ") + std::string(e->desc);
+  return 0;
+}
+
+// Test hook: WINGLBM_TEST_FAIL_WRITE=TEXT fails, on the last rank, the first dataset write to
+// each file whose name contains TEXT, as a full disk would.
+bool injected_write_failure(const std::string& file) {
+  const char* hook = std::getenv("WINGLBM_TEST_FAIL_WRITE");
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return hook && *hook && rank == size - 1 && file.find(hook) != std::string::npos;
+}
+
+std::string file_name(hid_t loc) {
+  char name[4096] = "";
+  if (H5Fget_name(loc, name, sizeof name) < 0) return "(unknown file)";
+  return name;
+}
+
+// A collective write that fails on one rank (a full disk, a quota) leaves the others waiting
+// in the collective, and closing the file is collective too: so say which file and why,
+// remove the partial file (no half-written file under any name) and end every rank.
+[[noreturn]] void write_failed(const std::string& file, const std::string& dataset,
+                               const std::string& error) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::fprintf(stderr,
+               "winglbm: error: cannot write %s (dataset %s, rank %d): %s; the partial file is "
+               "removed, the run stops with exit status %d\n",
+               file.c_str(), dataset.c_str(), rank, error.empty() ? "unknown error" : error.c_str(),
+               write_failure_status);
+  std::fflush(stderr);
+  std::remove(file.c_str());
+  MPI_Abort(MPI_COMM_WORLD, write_failure_status);
+  std::abort();
 }
 
 Handle transfer_collective() {
@@ -188,8 +233,19 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
                  [&](int c, int x, int y, int z, std::size_t k) { buffer[k] = value(c, x, y, z); });
   Handle mem_space = select_box(file_space, layout, start, count);
   Handle xfer = transfer_collective();
-  check_status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data()),
-               "writing dataset " + name);
+  const std::string file = file_name(parent);
+  if (injected_write_failure(file))
+    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  herr_t status = -1;
+  H5E_BEGIN_TRY {
+    status = H5Dwrite(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data());
+  }
+  H5E_END_TRY;
+  if (status < 0) {
+    std::string error;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &error);
+    write_failed(file, name, error);
+  }
 }
 
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,

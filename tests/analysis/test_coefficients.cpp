@@ -14,7 +14,7 @@ TEST(Coefficients, Definitions) {
   const Coefficients c = coefficients({-0.3, 0.8, 0.1}, 0.02, s);
   const double q = 0.5 * 0.05 * 0.05 * 2 * 20 * 20;  // 0.5 rho U^2 2 L^2
   EXPECT_NEAR(c.CL, 0.8 / q, 1e-14);
-  EXPECT_NEAR(c.CT, 0.3 / q, 1e-14);
+  EXPECT_NEAR(c.CT, -0.3 / q, 1e-14);  // F.e_x: the model is pushed backward
   EXPECT_NEAR(c.CP, 0.02 / (q * 0.05), 1e-14);
 }
 

@@ -248,8 +248,12 @@ class Sweep(unittest.TestCase):
         job = pathlib.Path(self.tmp.name) / "job.sh"
         subprocess.run([sys.executable, str(REPO / "jobs" / "slurm_sizing.py"),
                         str(REPO / "inputs" / "revolving_re100_a45_reduced.toml"), "--ranks",
-                        "2", "--write", str(job)], check=True, capture_output=True)
+                        "2", "--write", str(job), "--binary", BINARY],
+                       check=True, capture_output=True)
         subprocess.run(["bash", "-n", str(job)], check=True)
+        # The job runs the executable it was sized with, wherever the build is.
+        self.assertIn(f"export WINGLBM_BINARY={pathlib.Path(BINARY).resolve()}\n",
+                      job.read_text())
         self.assertIn("#SBATCH --ntasks=2\n", job.read_text())
         self.assertIn(f"WINGLBM_RESUBMIT='sbatch {job}'", job.read_text())
 

@@ -44,7 +44,7 @@ def write_forces(path, last_step=350, with_coefficients=True, with_steps=True, f
     t = step / f["period_steps"]
     cl, cp, ct = forces_signals(t)
     force_scale = 0.5 * f["U_ref"] ** 2 * 2 * f["L_cells"] ** 2
-    columns = {"t_over_T": t, "Fx": -ct * force_scale, "Fy": cl * force_scale,
+    columns = {"t_over_T": t, "Fx": ct * force_scale, "Fy": cl * force_scale,
                "Fz": np.zeros_like(t), "P": cp * force_scale * f["U_ref"]}
     if with_steps:
         columns["step"] = step

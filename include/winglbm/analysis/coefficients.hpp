@@ -20,10 +20,12 @@ struct Coefficients {
   double CL = 0, CT = 0, CP = 0;
 };
 
-// C_L = F.e_y / (...) (eqs. 7, 10), C_T = -F.e_x / (...), C_P = P / (...) (eq. 11).
+// C_L = F.e_y / (...) (eqs. 7, 10), C_T = F.e_x / (...), C_P = P / (...) (eq. 11). F is the
+// force on the model (A.20) and x is forward, so thrust, the forward force (eq. 14, figure 13),
+// is positive when the model is pushed forward.
 inline Coefficients coefficients(const std::array<double, 3>& F, double P,
                                  const CoefficientScales& s) {
-  return {F[1] * s.force(), -F[0] * s.force(), P * s.power()};
+  return {F[1] * s.force(), F[0] * s.force(), P * s.power()};
 }
 
 // Air at 20 C and the wing of Janatella leucodesma, the paper's section 3.1.
@@ -50,8 +52,14 @@ class PeriodAverager {
   // `step`: the fine step the sample belongs to (t = step). Steps must increase by one.
   void add(long long step, const Coefficients& c);
   const std::vector<PeriodMean>& periods() const { return done_; }
-  // Restores the closed periods and the running sums (restart).
-  void restore(const std::vector<PeriodMean>& done) { done_ = done; }
+  // The period still open: sums (not means) of CL, CT, CP over its samples so far.
+  const PeriodMean& open_sums() const { return open_; }
+  // Restores the closed periods and the open period's sums (restart), so a run stopped in
+  // mid-period averages over the whole period once continued.
+  void restore(const std::vector<PeriodMean>& done, const PeriodMean& open_sums) {
+    done_ = done;
+    open_ = open_sums;
+  }
 
  private:
   int period_steps_;

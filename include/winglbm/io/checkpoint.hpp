@@ -1,6 +1,8 @@
 // checkpoints/checkpoint_<step>.h5 (DESIGN.md section 5): every population of every level as
 // global arrays (so a run restarts on any number of ranks), the step, the body state, the
-// fine-block origin, the per-period means so far and the full resolved configuration.
+// fine-block origin, the per-period means so far (the closed periods and the open period's
+// running sums) and the full resolved configuration, under a format name and version that a
+// restart checks before reading anything else.
 //
 // Crash safety: the file is written as checkpoint_<step>.h5.tmp, closed (which flushes it),
 // fsync'ed, and only then renamed; a directory listing ignores *.tmp, so a kill at any moment
@@ -19,12 +21,17 @@
 
 namespace winglbm {
 
+// Written as the attributes `format` and `format_version`; a restart refuses any other.
+inline constexpr const char* checkpoint_format = "winglbm checkpoint";
+inline constexpr int checkpoint_format_version = 2;  // 2: the open period's sums
+
 struct CheckpointState {
   long long step = 0;
   std::string config_toml;  // to_toml of the resolved configuration
   std::array<double, 3> body_centre{0, 0, 0}, body_velocity{0, 0, 0};
   std::array<int, 3> block_origin{0, 0, 0};
   std::vector<PeriodMean> periods;
+  PeriodMean open_period;  // sums of CL, CT, CP and the sample count (PeriodAverager::open_sums)
 };
 
 template <class T>
@@ -36,14 +43,17 @@ struct CheckpointLevel {
 // Writes dir/checkpoints/checkpoint_<step>.h5 (collective) and removes all but the newest
 // `keep` complete checkpoints. Returns the path. Test hook: with the environment variable
 // WINGLBM_TEST_ABORT_CHECKPOINT set, the write stops after the populations (before the
-// rename), as a kill during the write would.
+// rename), as a kill during the write would; set to `kill`, the last rank sends itself
+// SIGKILL after the first level's populations, in the middle of the collective write.
 template <class T>
 std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
                              const std::vector<CheckpointLevel<T>>& levels,
                              const CheckpointState& state, int keep);
 
 // The metadata of a checkpoint, without the populations (before anything is allocated).
-// Throws std::runtime_error for a missing or unreadable file.
+// Throws std::runtime_error saying why for a missing or unreadable file, an HDF5 file that
+// is not a winglbm checkpoint (a field file, a foreign file) or one of another format
+// version.
 CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm);
 
 // Fills the levels' populations from the checkpoint (any rank count). Collective.

@@ -52,7 +52,11 @@ std::string read_attribute_string(hid_t loc, const std::string& name);
 // A dataset of shape (components?, nz, ny, nx) over a level of `global` nodes, C order with
 // x fastest; `components_first` puts the component axis first (populations), otherwise last
 // (vectors, as XDMF wants them). Every rank passes its own `box` (global indices) and the
-// values of its nodes through `value(c, x, y, z)` with local coordinates. Collective.
+// values of its nodes through `value(c, x, y, z)` with local coordinates. Collective. A write
+// that fails (a full disk) prints the file and the error, removes the file and ends every rank
+// with MPI_Abort and exit status write_failure_status: the other ranks could not leave the
+// collective otherwise.
+inline constexpr int write_failure_status = 3;
 struct NodeLayout {
   Index3 global{0, 0, 0};
   Box box;
