@@ -391,7 +391,11 @@ int run_command(const RunOptions& options, MPI_Comm world) {
         throw ConfigError("--restart " + *restart + ": not a readable winglbm checkpoint (" +
                           e.what() + ")");
       }
-      check_restart_compatible(parse_config(cp.config_toml, *restart), config);
+      try {
+        check_restart_compatible(parse_config(cp.config_toml, *restart), config);
+      } catch (const ConfigError& e) {
+        throw ConfigError("--restart " + *restart + ": " + e.what());
+      }
     }
     plan = plan_run(config, size);
   } catch (const ConfigError& e) {

@@ -11,3 +11,15 @@ endforeach()
 # check's memory estimate against the allocation it predicts.
 winglbm_test(test_app_plan_memory SOURCES test_plan_memory.cpp PROCESSES 1 2 LABELS unit mpi)
 target_compile_definitions(test_app_plan_memory PRIVATE WINGLBM_INPUTS="${WINGLBM_INPUTS}")
+
+# Long runs' faults: mid-period restarts, killed ranks, full disks, divergence, corrupt or
+# foreign restart files (long_runs.sh says what each checks). full_tmpfs needs mount.
+foreach(t period_means kill_midrun kill_checkpoint full_checkpoint full_fields full_tmpfs
+          diverge mach corrupt)
+  add_test(NAME app_long_runs_${t}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/long_runs.sh $<TARGET_FILE:winglbm>
+                   ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/long_runs_${t} ${t})
+  set_tests_properties(app_long_runs_${t} PROPERTIES PROCESSORS 2 LABELS "mpi;verification"
+                                                     TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
