@@ -50,6 +50,18 @@ expect_status() {
   cat "$log"
   [ "$status" -eq "$want" ] || fail "exit status $status, expected $want"
 }
+# wait_released DIR: mpirun may return before every rank of a killed job is gone; a restart
+# while the lock's process still lives is (rightly) refused.
+wait_released() {
+  local pid
+  pid=$(sed -n 's/^pid=//p' "$1/run.lock" 2>/dev/null || true)
+  [ -n "$pid" ] || return 0
+  for _ in $(seq 100); do
+    kill -0 "$pid" 2>/dev/null || return 0
+    sleep 0.1
+  done
+  fail "process $pid of the killed run still lives after 10 s"
+}
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -82,6 +94,7 @@ kill_midrun)
   [ "$status" -ne 0 ] || fail "the run finished before the kill (status 0)"
   grep -q "^finished" log && fail "the run finished before the kill"
   ls kill_midrun/checkpoints/
+  wait_released kill_midrun
   run 2 --out kill_midrun "${opts[@]}" --restart latest | tee log
   grep -q "restarted from" log || fail "no restart"
   $py "$here/compare_runs.py" straight kill_midrun 0
@@ -98,6 +111,7 @@ kill_checkpoint)
   ls kill_cp/checkpoints/
   [ -e kill_cp/checkpoints/checkpoint_200.h5.tmp ] || fail "no half-written checkpoint_200"
   [ -e kill_cp/checkpoints/checkpoint_200.h5 ] && fail "a half-written checkpoint_200.h5"
+  wait_released kill_cp
   run 2 --out kill_cp "${opts[@]}" --restart latest | tee log
   grep -q "restarted from .*checkpoint_100.h5" log || fail "not restarted from checkpoint_100"
   $py "$here/compare_runs.py" straight kill_cp 0
@@ -158,7 +172,8 @@ EOF
   run 2 --out sparse --set time.periods=0.5 --restart latest | grep "restarted from"
   ;;
 mach)
-  WINGLBM_TEST_POISON=120:fast run 2 --out mach --set time.periods=0.5 \
+  # T = 600: the wing itself stays below Mach 0.3 (at T = 300 its tip passes it).
+  WINGLBM_TEST_POISON=120:fast run 2 --out mach --set time.periods=0.5 --set time.period_steps=600 \
     --set output.progress_seconds=1e-6 >log 2>&1 || true
   grep "warning: local Mach" log || true
   [ "$(grep -c "warning: local Mach number" log)" -eq 1 ] || fail "not warned exactly once"
