@@ -237,12 +237,15 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
   if (injected_write_failure(file))
     write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
   herr_t status = -1;
+  errno = 0;
   H5E_BEGIN_TRY {
     status = H5Dwrite(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data());
   }
   H5E_END_TRY;
   if (status < 0) {
-    std::string error;
+    // The system's reason (ENOSPC, EDQUOT, EFBIG) first: MPI-IO's own message is generic.
+    const int system_error = errno;
+    std::string error = system_error ? std::strerror(system_error) : "";
     H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &error);
     write_failed(file, name, error);
   }

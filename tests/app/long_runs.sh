@@ -144,10 +144,11 @@ full_tmpfs)
   trap 'umount "$work/disk"' EXIT
   expect_status 3 log run 2 --out disk/run --set time.periods=1 \
     --set output.checkpoint_every_steps=100
-  grep -q "winglbm: error: cannot write .*checkpoint_200.h5.tmp" log ||
-    fail "no message naming checkpoint_200.h5.tmp"
+  grep -q "winglbm: error: cannot write .*checkpoint_200.h5.tmp.*No space left on device" log ||
+    fail "no message naming checkpoint_200.h5.tmp and the error"
   ls disk/run/checkpoints/
   [ "$(ls disk/run/checkpoints/)" = checkpoint_100.h5 ] || fail "not only checkpoint_100.h5 left"
+  wait_released disk/run
   cp -r disk/run copy
   run 2 --out copy --restart latest --set time.periods=0.5 | tee log
   grep -q "restarted from .*checkpoint_100.h5" log || fail "not restarted from checkpoint_100"
@@ -158,16 +159,18 @@ diverge)
     --set output.checkpoint_every_steps=100 --set output.progress_seconds=1e-6
   grep -q "diverged: a non-finite population at step 150 (fine level, node (" log ||
     fail "the divergence is not reported at step 150 naming level and node"
-  # Checked at checkpoints only: found at step 200, whose checkpoint is not written.
+  # Checked at checkpoints (and the force at every step) only: found by step 200 at the
+  # latest, whose checkpoint is not written.
   WINGLBM_TEST_POISON=150:nan expect_status 1 log run 2 --out sparse --set time.periods=1 \
     --set output.checkpoint_every_steps=100
-  grep -q "diverged: a non-finite population at step 200" log || fail "not found at step 200"
+  at=$(sed -n 's/.*diverged: a non-finite population at step \([0-9]*\) (.*/\1/p' log)
+  [ -n "$at" ] && [ "$at" -ge 150 ] && [ "$at" -le 200 ] || fail "not found in steps 150-200"
   [ "$(ls sparse/checkpoints/)" = checkpoint_100.h5 ] || fail "not only checkpoint_100.h5 kept"
   $py - <<'EOF'
 import json
-for d, at in (("every", 150), ("sparse", 200)):
+for d, first, last in (("every", 150, 150), ("sparse", 150, 200)):
     s = json.load(open(f"{d}/summary.json"))
-    assert s["diverged"] is True and s["diverged_at_step"] == at, (d, s)
+    assert s["diverged"] is True and first <= s["diverged_at_step"] <= last, (d, s)
 EOF
   run 2 --out sparse --set time.periods=0.5 --restart latest | grep "restarted from"
   ;;
