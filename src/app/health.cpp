@@ -24,8 +24,8 @@ NodePlace share(const std::vector<LevelView<T>>& levels, int owner, int level, c
 double FlowHealth::max_mach() const { return max_speed * std::sqrt(3.0); }  // c_s = 1/sqrt(3)
 
 std::string to_string(const NodePlace& p) {
-  return p.level + " level, node (" + std::to_string(p.node[0]) + ", " +
-         std::to_string(p.node[1]) + ", " + std::to_string(p.node[2]) + ")";
+  return p.level + " level, node (" + std::to_string(p.node[0]) + ", " + std::to_string(p.node[1]) +
+         ", " + std::to_string(p.node[2]) + ")";
 }
 
 template <class T>

@@ -109,8 +109,7 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
       << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false")
       << ",\n  \"diverged\": " << (r.diverged ? "true" : "false");
   if (r.diverged) out << ",\n  \"diverged_at_step\": " << r.diverged_step;
-  out
-      << ",\n  \"ranks\": " << plan.ranks << ",\n  \"wall_seconds\": " << json_number(r.seconds)
+  out << ",\n  \"ranks\": " << plan.ranks << ",\n  \"wall_seconds\": " << json_number(r.seconds)
       << ",\n  \"mlups\": " << json_number(r.mlups);
   if (c.case_.model == Model::none) {
     out << ",\n  \"kinetic_energy_start\": " << json_number(r.energy_start)
@@ -254,10 +253,11 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     if (!mach_warned && h.finite && h.max_mach() > 0.3) {
       mach_warned = true;
       if (rank == 0)
-        std::printf("winglbm: warning: local Mach number %.3f > 0.3 at step %lld (%s): "
-                    "compressibility errors grow and a blow-up often follows; lower U_ref "
-                    "(a longer time.period_steps) or refine\n",
-                    h.max_mach(), step, to_string(h.fastest).c_str());
+        std::printf(
+            "winglbm: warning: local Mach number %.3f > 0.3 at step %lld (%s): "
+            "compressibility errors grow and a blow-up often follows; lower U_ref "
+            "(a longer time.period_steps) or refine\n",
+            h.max_mach(), step, to_string(h.fastest).c_str());
     }
     if (!h.finite && rank == 0)
       std::fprintf(stderr,
@@ -349,7 +349,7 @@ int run_with(const RunPlan& plan, const std::optional<std::string>& restart, MPI
     write_summary(dir, plan, step, averager.periods(), state);
     print_periods(plan, averager.periods());
     std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
-                state.diverged      ? "DIVERGED (non-finite values; the checkpoints are of steps before)"
+                state.diverged ? "DIVERGED (non-finite values; the checkpoints are of steps before)"
                 : state.interrupted ? "interrupted by a signal, checkpoint written,"
                                     : "finished",
                 step, double(step) / c.time.period_steps, format_duration(state.seconds).c_str(),

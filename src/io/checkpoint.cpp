@@ -74,7 +74,8 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
     if (periods.empty()) periods.push_back(-1);  // HDF5 attributes cannot be empty
     h5::write_attribute(file, "periods", periods);
     const PeriodMean& o = s.open_period;
-    h5::write_attribute(file, "open_period", std::vector<double>{o.CL, o.CT, o.CP, double(o.samples)});
+    h5::write_attribute(file, "open_period",
+                        std::vector<double>{o.CL, o.CT, o.CP, double(o.samples)});
     const char* hook = std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT");
     int size = 1;
     MPI_Comm_size(comm, &size);
@@ -106,9 +107,10 @@ CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
                                              : "an HDF5 file without the attribute `format`, "
                                                "not written by winglbm");
   if (h5::read_attribute_string(file, "format") != checkpoint_format)
-    throw std::runtime_error("format `" + h5::read_attribute_string(file, "format") +
-                             "`, not `" + checkpoint_format + "`");
-  const double version = has("format_version") ? h5::read_attribute_double(file, "format_version") : 0;
+    throw std::runtime_error("format `" + h5::read_attribute_string(file, "format") + "`, not `" +
+                             checkpoint_format + "`");
+  const double version =
+      has("format_version") ? h5::read_attribute_double(file, "format_version") : 0;
   if (version != checkpoint_format_version)
     throw std::runtime_error("format version " + std::to_string(int(version)) +
                              ", this winglbm reads version " +

@@ -15,7 +15,7 @@ target_compile_definitions(test_app_plan_memory PRIVATE WINGLBM_INPUTS="${WINGLB
 # Long runs' faults: mid-period restarts, killed ranks, full disks, divergence, corrupt or
 # foreign restart files (long_runs.sh says what each checks). full_tmpfs needs mount.
 foreach(t period_means kill_midrun kill_checkpoint full_checkpoint full_fields full_tmpfs
-          diverge mach corrupt)
+          diverge mach checkpoint_once corrupt)
   add_test(NAME app_long_runs_${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/long_runs.sh $<TARGET_FILE:winglbm>
                    ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml

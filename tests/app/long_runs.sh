@@ -16,6 +16,7 @@
 #                    naming level, node and step, exit status 1, summary.json says diverged,
 #                    no checkpoint of the diverged state, the last good one kept.
 #   mach             a local Mach number above 0.3 is warned of once, naming where.
+#   checkpoint_once  a run whose last step is a checkpoint step writes that checkpoint once.
 #   corrupt          --restart of a truncated file, another format version, another case, a
 #                    field file and a foreign HDF5 file: exit status 2 naming the file and why,
 #                    nothing in the output folder changed.
@@ -182,6 +183,11 @@ mach)
   [ "$(grep -c "warning: local Mach number" log)" -eq 1 ] || fail "not warned exactly once"
   grep -q "warning: local Mach number 0\.5.* at step 120 (fine level, node (" log ||
     fail "the warning does not say where and when"
+  ;;
+checkpoint_once)
+  run 1 --out once --set time.periods=0.33333334 --set output.checkpoint_every_steps=50 | tee log
+  [ "$(grep -c "^checkpoint .*checkpoint_50.h5" log)" -eq 1 ] || fail "checkpoint_50 not once"
+  [ "$(grep -c "^checkpoint .*checkpoint_100.h5" log)" -eq 1 ] || fail "checkpoint_100 not once"
   ;;
 corrupt)
   run 1 --out good --set time.periods=0.05 >/dev/null

@@ -14,7 +14,7 @@
 namespace winglbm {
 
 struct NodePlace {
-  std::string level;  // "coarse", "fine"
+  std::string level;     // "coarse", "fine"
   Index3 node{0, 0, 0};  // global node index on that level
 };
 
