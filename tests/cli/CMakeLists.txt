@@ -61,3 +61,10 @@ set_tests_properties(cli_run_refuses_locked_dir PROPERTIES LABELS unit
 add_test(NAME cli_check_json COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_check_json.py
                                      $<TARGET_FILE:winglbm>)
 set_tests_properties(cli_check_json PROPERTIES LABELS unit)
+
+# Malformed inputs generated from inputs/*.toml (tests/cli/fuzz_inputs.py): the fast subset;
+# jobs/fuzz_sanitizers.sh runs the whole set under AddressSanitizer and UBSan.
+add_test(NAME cli_fuzz_inputs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs.py
+                 $<TARGET_FILE:winglbm> ${WINGLBM_INPUTS} --fast)
+set_tests_properties(cli_fuzz_inputs PROPERTIES LABELS unit TIMEOUT 300)
