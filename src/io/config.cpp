@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -520,7 +521,25 @@ void apply_override(const std::string& text, Value& root, Checker& checker) {
 
 // ---- the whole tree -----------------------------------------------------------------------
 
+// toml11 saturates an integer literal beyond 64 bits to the nearest limit instead of refusing
+// it as TOML requires, so a value at a limit is taken for one that was out of range.
+void check_integer_range(const Value& v, const std::string& dotted, Checker& checker) {
+  if (v.is_integer() && (v.as_integer() == std::numeric_limits<std::int64_t>::max() ||
+                         v.as_integer() == std::numeric_limits<std::int64_t>::min())) {
+    checker.fail_value(
+        dotted, v.as_integer() > 0 ? "9223372036854775807 or more" : "-9223372036854775808 or less",
+        "an integer beyond the 64 bits of a TOML integer, [-9223372036854775808, "
+        "9223372036854775807]");
+  } else if (v.is_array()) {
+    for (const auto& x : v.as_array()) check_integer_range(x, dotted, checker);
+  } else if (v.is_table()) {
+    for (const auto& kv : v.as_table())
+      check_integer_range(kv.second, dotted + "." + kv.first, checker);
+  }
+}
+
 void check_tree(const Value& root, Checker& checker, Config& config) {
+  for (const auto& kv : root.as_table()) check_integer_range(kv.second, kv.first, checker);
   // Unknown sections first (sorted), then the known ones in the order of the documentation.
   for (const auto& kv : root.as_table()) {
     if (find_section(kv.first) != nullptr) continue;
@@ -620,6 +639,18 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) throw ConfigError(path + ": error while reading the configuration file");
+  // Every key has a default, but a file without any is a mistake (a wrong or truncated file).
+  std::istringstream lines(text.str());
+  bool has_content = false;
+  for (std::string line; !has_content && std::getline(lines, line);) {
+    const std::string t = trim(line);
+    has_content = !t.empty() && t[0] != '#';
+  }
+  if (!has_content) {
+    throw ConfigError(path +
+                      ": the configuration file is empty (no section, no key): an input says at "
+                      "least what the run is, [case] model; see inputs/*.toml");
+  }
   return parse_config(text.str(), path, overrides);
 }
 

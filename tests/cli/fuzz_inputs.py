@@ -123,8 +123,9 @@ def generate(inputs_dir):
         stem = path.stem
         for fraction in (0.3, 0.71):
             cut = int(len(raw) * fraction)
+            # What is left may be refused by a check across keys, which names its keys.
             cases.append(Case(f"truncate_{fraction}:{stem}", raw[:cut], must_fail=False,
-                              cls="truncate"))
+                              names=[f"{s}.{k}" for s, k, _ in key_lines(text)], cls="truncate"))
         garbage = bytes((i * 151 + 7 * len(stem)) % 256 for i in range(400))
         cases.append(Case(f"garbage:{stem}", garbage))
         name_line = next(i for s, k, i in key_lines(text) if s == "case" and k == "name")
@@ -153,7 +154,7 @@ def generate(inputs_dir):
                      ("time.periods=-1", ["time.periods"]), ("time.periods=nan", ["time.periods"]),
                      (f"grid.L_cells={HUGE}", ["grid.L_cells"]),
                      ("parallel.ranks=[1,1]", ["parallel.ranks"]),
-                     ("output.dir=5", ["output.dir"]), ("ib.body_points=1", ["ib.body_points"]),
+                     ("output.dir=", ["output.dir"]), ("ib.body_points=1", ["ib.body_points"]),
                      ("flow.Re=1e400", ["flow.Re"]), ("flow.Re=100 # c", []),
                      ("flow..Re=1", ["flow..Re"]), ("flow.Re.x=1", ["flow.Re"])):
         must = s != "flow.Re=100 # c"

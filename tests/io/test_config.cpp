@@ -525,6 +525,34 @@ TEST(LoadConfig, ReadsFileAndAppliesOverrides) {
   std::remove(path.c_str());
 }
 
+TEST(LoadConfig, EmptyFileIsConfigError) {
+  // Every key has a default, but a file with none (empty, blank, comments only) is a mistake.
+  const std::string path = ::testing::TempDir() + "winglbm_test_io_config_empty.toml";
+  for (const char* text : {"", "\n  \n", "# only a comment\n"}) {
+    std::ofstream(path) << text;
+    try {
+      load_config(path);
+      ADD_FAILURE() << "no ConfigError for '" << text << "'";
+    } catch (const ConfigError& e) {
+      EXPECT_TRUE(Contains(e.what(), path + ": the configuration file is empty")) << e.what();
+    }
+  }
+  std::remove(path.c_str());
+}
+
+// toml11 saturates integers beyond 64 bits instead of refusing them: such a value is refused.
+TEST(ParseConfig, IntegerBeyondSixtyFourBitsIsRefused) {
+  const std::string msg =
+      error_of("[output]\nfields_every_periods = 1000000000000000000000000000000\n");
+  EXPECT_TRUE(Contains(msg,
+                       "output.fields_every_periods = 9223372036854775807 or more: an "
+                       "integer beyond the 64 bits of a TOML integer"))
+      << msg;
+  EXPECT_TRUE(Contains(error_of("[flow]\nRe = -99999999999999999999\n"), "flow.Re = "));
+  EXPECT_TRUE(Contains(error_of("[parallel]\nranks = [1, 1, 99999999999999999999]\n"),
+                       "parallel.ranks = 9223372036854775807 or more"));
+}
+
 TEST(LoadConfig, MissingFileIsConfigError) {
   try {
     load_config("/nonexistent/winglbm.toml");
