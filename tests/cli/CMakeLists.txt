@@ -66,5 +66,5 @@ set_tests_properties(cli_check_json PROPERTIES LABELS unit)
 # jobs/fuzz_sanitizers.sh runs the whole set under AddressSanitizer and UBSan.
 add_test(NAME cli_fuzz_inputs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs.py
-                 $<TARGET_FILE:winglbm> ${WINGLBM_INPUTS} --fast)
+                 $<TARGET_FILE:winglbm> ${WINGLBM_INPUTS} --fast --jobs 4)
 set_tests_properties(cli_fuzz_inputs PROPERTIES LABELS unit TIMEOUT 300)

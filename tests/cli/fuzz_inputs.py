@@ -11,12 +11,13 @@ signal or a sanitizer report, and without writing a file. Some mutations can lea
 input (a deleted key with a default, a 0 where 0 means "off", a truncation at a line's end):
 those may also pass `check` (exit 0), and are then not run.
 
-    fuzz_inputs.py WINGLBM INPUTS_DIR [--fast] [--list]
+    fuzz_inputs.py WINGLBM INPUTS_DIR [--fast] [--list] [--jobs N] [--timeout S]
 
 --fast runs a fixed subset (the first case of each class and one in 20 of the rest: 49 of
 520); the whole set is for jobs/fuzz_sanitizers.sh."""
 
 import argparse
+import concurrent.futures
 import os
 import pathlib
 import re
@@ -215,6 +216,7 @@ def main():
     p.add_argument("inputs")
     p.add_argument("--fast", action="store_true", help="the ctest subset")
     p.add_argument("--list", action="store_true", help="list the cases only")
+    p.add_argument("--jobs", type=int, default=1, help="cases run at once (default 1)")
     p.add_argument("--timeout", type=float, default=TIMEOUT_S,
                    help=f"seconds per command (default {TIMEOUT_S}; more under sanitizers)")
     a = p.parse_args()
@@ -232,19 +234,25 @@ def main():
     env_note = os.environ.get("ASAN_OPTIONS", "")
     print(f"{len(cases)} cases{' under ASAN_OPTIONS=' + env_note if env_note else ''}")
     failures, counts = [], {}
+
+    def one(case):
+        ok, what, status = run_case(a.binary, case, "check", workdir, a.timeout)
+        results = [("check", ok, what)]
+        if ok and status == 2:  # run must refuse the same input before allocating
+            results.append(("run",) + run_case(a.binary, case, "run", workdir, a.timeout)[:2])
+        return case, status, results
+
     with tempfile.TemporaryDirectory() as workdir:
-        for case in cases:
-            c = counts.setdefault(case.cls, {"cases": 0, "refused": 0, "valid": 0, "failed": 0})
-            c["cases"] += 1
-            ok, what, status = run_case(a.binary, case, "check", workdir, a.timeout)
-            results = [("check", ok, what)]
-            if ok and status == 2:  # run must refuse the same input before allocating
-                results.append(("run",) + run_case(a.binary, case, "run", workdir, a.timeout)[:2])
-            good = all(r[1] for r in results)
-            c["failed" if not good else ("refused" if status == 2 else "valid")] += 1
-            for command, ok, what in results:
-                if not ok:
-                    failures.append(f"{case.name} [{command}]: {what}")
+        # Each command spends most of its time waiting for MPI's start-up: --jobs overlaps them.
+        with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+            for case, status, results in pool.map(one, cases):
+                c = counts.setdefault(case.cls, {"cases": 0, "refused": 0, "valid": 0, "failed": 0})
+                c["cases"] += 1
+                good = all(r[1] for r in results)
+                c["failed" if not good else ("refused" if status == 2 else "valid")] += 1
+                for command, ok, what in results:
+                    if not ok:
+                        failures.append(f"{case.name} [{command}]: {what}")
     print(f"{'class':24} {'cases':>6} {'refused':>8} {'valid':>6} {'failed':>7}")
     for cls, c in sorted(counts.items()):
         print(f"{cls:24} {c['cases']:>6} {c['refused']:>8} {c['valid']:>6} {c['failed']:>7}")
