@@ -25,6 +25,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import tomllib
 
@@ -235,11 +236,26 @@ def main():
     print(f"{len(cases)} cases{' under ASAN_OPTIONS=' + env_note if env_note else ''}")
     failures, counts = [], {}
 
+    alone = threading.Lock()
+    retried = []
+
+    def command(case, name):
+        # A timeout on a loaded machine is tried once more with nothing else running: a real
+        # hang hangs again.
+        result = run_case(a.binary, case, name, workdir, a.timeout)
+        if result[2] is None:
+            with alone:
+                retried.append(f"{case.name} [{name}]")
+                result = run_case(a.binary, case, name, workdir, a.timeout)
+        return result
+
     def one(case):
-        ok, what, status = run_case(a.binary, case, "check", workdir, a.timeout)
+        with alone:  # held only while a retry runs
+            pass
+        ok, what, status = command(case, "check")
         results = [("check", ok, what)]
         if ok and status == 2:  # run must refuse the same input before allocating
-            results.append(("run",) + run_case(a.binary, case, "run", workdir, a.timeout)[:2])
+            results.append(("run",) + command(case, "run")[:2])
         return case, status, results
 
     with tempfile.TemporaryDirectory() as workdir:
@@ -259,6 +275,8 @@ def main():
     total = sum(c["cases"] for c in counts.values())
     print(f"{'all':24} {total:>6} {sum(c['refused'] for c in counts.values()):>8} "
           f"{sum(c['valid'] for c in counts.values()):>6} {len(failures):>7}")
+    for r in retried:
+        print("retried after a timeout:", r)
     for f in failures:
         print("FAIL", f)
     return 1 if failures else 0
