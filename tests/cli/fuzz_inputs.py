@@ -239,7 +239,7 @@ def main():
     alone = threading.Lock()
     retried = []
 
-    def command(case, name):
+    def checked(case, name):
         # A timeout on a loaded machine is tried once more with nothing else running: a real
         # hang hangs again.
         result = run_case(a.binary, case, name, workdir, a.timeout)
@@ -252,10 +252,10 @@ def main():
     def one(case):
         with alone:  # held only while a retry runs
             pass
-        ok, what, status = command(case, "check")
+        ok, what, status = checked(case, "check")
         results = [("check", ok, what)]
         if ok and status == 2:  # run must refuse the same input before allocating
-            results.append(("run",) + command(case, "run")[:2])
+            results.append(("run",) + checked(case, "run")[:2])
         return case, status, results
 
     with tempfile.TemporaryDirectory() as workdir:
