@@ -132,6 +132,7 @@ full_checkpoint | full_fields)
   ls -R full
   [ -z "$(find full -name '*_200.h5*' -o -name 'fields_*.h5')" ] || fail "a partial file is left"
   [ "$(md5sum full/checkpoints/checkpoint_100.h5)" = "$sum" ] || fail "checkpoint_100 changed"
+  wait_released full
   run 2 --out full --restart latest --set time.periods=0.66666667 | tee log
   grep -q "restarted from .*checkpoint_100.h5" log || fail "not restarted from checkpoint_100"
   ;;
