@@ -257,13 +257,15 @@ std::string describe_collision(const CollisionSpec& c, const Derived& d, bool tw
   const RelaxationTimes f = relaxation_times(c, d.tau_fine), k = relaxation_times(c, d.tau_coarse);
   s << "collision   " << to_string(c.kind);
   if (c.kind == CollisionKind::bgk) return s.str() + " (the paper's, eq. A.3)\n";
-  s << ", Lambda = " << c.trt_magic << ": tau- (odd moments) = " << f.odd;
-  if (two_level) s << " fine, " << k.odd << " coarse";
-  if (c.kind == CollisionKind::mrt) {
-    s << "\n            bulk viscosity zeta = " << 2.0 / 9.0 * (f.bulk - 0.5) << " = "
-      << c.bulk_viscosity_ratio << " x BGK's 2 nu / 3; tau_e = " << f.bulk;
+  if (c.kind == CollisionKind::trt) {
+    s << ", Lambda = " << c.trt_magic << ": tau- (odd moments) = " << f.flux;
+    if (two_level) s << " fine, " << k.flux << " coarse";
+  } else {
+    s << ": bulk viscosity zeta = " << 2.0 / 9.0 * (f.bulk - 0.5) << " = " << c.bulk_viscosity_ratio
+      << " x BGK's 2 nu / 3; tau_e = " << f.bulk;
     if (two_level) s << " fine, " << k.bulk << " coarse";
-    s << "; ghost rate " << c.ghost_rate;
+    s << "; rates: ghost (epsilon, m_xyz) " << c.ghost_rate << ", energy flux (q) "
+      << c.energy_flux_rate;
   }
   return s.str() + "\n";
 }
@@ -367,6 +369,7 @@ std::string describe_json(const RunPlan& p) {
     << ",\n  \"trt_magic\": " << c.lattice.collision.trt_magic
     << ",\n  \"bulk_viscosity_ratio\": " << c.lattice.collision.bulk_viscosity_ratio
     << ",\n  \"ghost_rate\": " << c.lattice.collision.ghost_rate
+    << ",\n  \"energy_flux_rate\": " << c.lattice.collision.energy_flux_rate
     << ",\n  \"period_steps\": " << c.time.period_steps << ",\n  \"periods\": " << c.time.periods
     << ",\n  \"total_steps\": " << d.total_steps
     << ",\n  \"two_level\": " << (p.two_level ? "true" : "false") << ",\n  \"levels\": [";

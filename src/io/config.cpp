@@ -445,7 +445,7 @@ const std::vector<SectionSpec>& schema() {
         {"collision", true,
          [](Checker& k, Config& c) { k.word(kCollisions, c.lattice.collision.kind); },
          [](C c) { return quote(to_string(c.lattice.collision.kind)); }},
-        // Lambda = (tau+ - 1/2)(tau- - 1/2) of TRT and of MRT's odd moments.
+        // TRT: Lambda = (tau+ - 1/2)(tau- - 1/2) of the odd moments.
         {"trt_magic", false,
          [](Checker& k, Config& c) { k.number(above(0), c.lattice.collision.trt_magic); },
          [](C c) { return toml_number(c.lattice.collision.trt_magic); }},
@@ -455,10 +455,14 @@ const std::vector<SectionSpec>& schema() {
            k.number(above(0), c.lattice.collision.bulk_viscosity_ratio);
          },
          [](C c) { return toml_number(c.lattice.collision.bulk_viscosity_ratio); }},
-        // MRT: the relaxation rate of the ghost moment epsilon; a rate of 2 or more is unstable.
+        // MRT: the rates of the ghost moments (epsilon, m_xyz) and of the energy fluxes (q);
+        // a rate of 2 or more is unstable.
         {"ghost_rate", false,
          [](Checker& k, Config& c) { k.number(open(0, 2), c.lattice.collision.ghost_rate); },
-         [](C c) { return toml_number(c.lattice.collision.ghost_rate); }}}},
+         [](C c) { return toml_number(c.lattice.collision.ghost_rate); }},
+        {"energy_flux_rate", false,
+         [](Checker& k, Config& c) { k.number(open(0, 2), c.lattice.collision.energy_flux_rate); },
+         [](C c) { return toml_number(c.lattice.collision.energy_flux_rate); }}}},
   };
   return sections;
 }

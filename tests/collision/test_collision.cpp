@@ -24,7 +24,7 @@ using namespace winglbm::d3q15;
 namespace {
 
 // Row k of the basis, evaluated from its polynomial, and the group of the row.
-enum Group { conserved, shear, bulk, ghost, odd };
+enum Group { conserved, shear, bulk, ghost, flux, xyz };
 struct Row {
   double v[Q];
   Group group;
@@ -46,15 +46,15 @@ std::vector<Row> basis() {
   add(conserved, [](double x, double, double, double) { return x; });
   add(conserved, [](double, double y, double, double) { return y; });
   add(conserved, [](double, double, double z, double) { return z; });
-  add(odd, [](double x, double, double, double c2) { return (5 * c2 - 13) * x / 2; });
-  add(odd, [](double, double y, double, double c2) { return (5 * c2 - 13) * y / 2; });
-  add(odd, [](double, double, double z, double c2) { return (5 * c2 - 13) * z / 2; });
+  add(flux, [](double x, double, double, double c2) { return (5 * c2 - 13) * x / 2; });
+  add(flux, [](double, double y, double, double c2) { return (5 * c2 - 13) * y / 2; });
+  add(flux, [](double, double, double z, double c2) { return (5 * c2 - 13) * z / 2; });
   add(shear, [](double x, double, double, double c2) { return 3 * x * x - c2; });
   add(shear, [](double, double y, double z, double) { return y * y - z * z; });
   add(shear, [](double x, double y, double, double) { return x * y; });
   add(shear, [](double, double y, double z, double) { return y * z; });
   add(shear, [](double x, double, double z, double) { return x * z; });
-  add(odd, [](double x, double y, double z, double) { return x * y * z; });
+  add(xyz, [](double x, double y, double z, double) { return x * y * z; });
   return rows;
 }
 
@@ -80,8 +80,10 @@ double rate(const RelaxationTimes& t, Group g) {
       return 1 / t.bulk;
     case ghost:
       return 1 / t.ghost;
-    case odd:
-      return 1 / t.odd;
+    case flux:
+      return 1 / t.flux;
+    case xyz:
+      return 1 / t.xyz;
     default:
       return 0;
   }
@@ -92,8 +94,10 @@ void apply(const Op& op, double (&f)[Q]) {
   op.apply(f);
 }
 
-CollisionSpec spec_of(CollisionKind kind, double magic, double bulk_ratio, double ghost_rate) {
+CollisionSpec spec_of(CollisionKind kind, double magic, double bulk_ratio, double ghost_rate,
+                      double flux_rate = 1.6) {
   CollisionSpec c;
+  c.energy_flux_rate = flux_rate;
   c.kind = kind;
   c.trt_magic = magic;
   c.bulk_viscosity_ratio = bulk_ratio;
@@ -148,16 +152,18 @@ TEST(Collision, MrtRelaxesEveryMomentAtItsRate) {
 
 TEST(Collision, MrtWithAllRatesAtOneOverTauIsBgk) {
   for (double tau : {0.5005, 0.52, 0.8}) {
-    // bulk ratio 1: tau_e = tau; ghost rate 1/tau; Lambda = (tau - 1/2)^2: tau- = tau.
-    const CollisionSpec c = spec_of(CollisionKind::mrt, (tau - 0.5) * (tau - 0.5), 1, 1 / tau);
+    // bulk ratio 1: tau_e = tau; ghost and flux rates 1/tau; TRT: Lambda = (tau - 1/2)^2.
+    const CollisionSpec c = spec_of(CollisionKind::mrt, 0, 1, 1 / tau, 1 / tau);
     const RelaxationTimes t = relaxation_times(c, tau);
-    EXPECT_NEAR(t.odd, tau, 1e-14);
+    const RelaxationTimes trt =
+        relaxation_times(spec_of(CollisionKind::trt, (tau - 0.5) * (tau - 0.5), 1, 1), tau);
+    EXPECT_NEAR(trt.flux, tau, 1e-14);
     double a[Q], b[Q], tr[Q];
     random_populations(a, 11);
     for (int i = 0; i < Q; ++i) tr[i] = b[i] = a[i];
     MRT<double>(t).apply(a);
     BGK<double>(tau).apply(b);
-    TRT<double>(tau, t.odd).apply(tr);
+    TRT<double>(tau, trt.flux).apply(tr);
     for (int i = 0; i < Q; ++i) {
       EXPECT_NEAR(a[i], b[i], 1e-16) << "MRT, i " << i << " tau " << tau;
       EXPECT_NEAR(tr[i], b[i], 1e-16) << "TRT, i " << i << " tau " << tau;
@@ -166,14 +172,16 @@ TEST(Collision, MrtWithAllRatesAtOneOverTauIsBgk) {
 }
 
 TEST(Collision, TrtIsMrtWithEvenRatesAtOneOverTau) {
-  const double tau = 0.512;
+  const double tau = 0.512, tau_minus = 0.5 + 3.0 / 16 / (tau - 0.5);
   const CollisionSpec trt = spec_of(CollisionKind::trt, 3.0 / 16, 10, 1);
-  const CollisionSpec mrt = spec_of(CollisionKind::mrt, 3.0 / 16, 1, 1 / tau);
+  // MRT's ghost rate is epsilon's and m_xyz's: equal to 1/tau and 1/tau- at once only if
+  // tau = tau-, so m_xyz is set here through a TRT-like MRT of two rates.
+  RelaxationTimes t{tau, tau, tau, tau_minus, tau_minus};
   double a[Q], b[Q];
   random_populations(a, 5);
   for (int i = 0; i < Q; ++i) b[i] = a[i];
   std::visit([&](const auto& o) { apply(o, a); }, make_collision<double>(trt, tau));
-  std::visit([&](const auto& o) { apply(o, b); }, make_collision<double>(mrt, tau));
+  MRT<double>(t).apply(b);
   for (int i = 0; i < Q; ++i) EXPECT_NEAR(a[i], b[i], 1e-16) << i;
 }
 
@@ -182,8 +190,12 @@ TEST(Collision, RelaxationTimesOfTheTwoLevels) {
   const double tau_f = 0.51, tau_c = 0.5 + (tau_f - 0.5) / 2;
   const CollisionSpec c = spec_of(CollisionKind::mrt, 3.0 / 16, 10, 1.1);
   const RelaxationTimes f = relaxation_times(c, tau_f), k = relaxation_times(c, tau_c);
-  EXPECT_NEAR((f.shear - 0.5) * (f.odd - 0.5), 3.0 / 16, 1e-15);
-  EXPECT_NEAR((k.shear - 0.5) * (k.odd - 0.5), 3.0 / 16, 1e-15);
+  const RelaxationTimes ft = relaxation_times(spec_of(CollisionKind::trt, 3.0 / 16, 1, 1), tau_f),
+                        kt = relaxation_times(spec_of(CollisionKind::trt, 3.0 / 16, 1, 1), tau_c);
+  EXPECT_NEAR((ft.shear - 0.5) * (ft.flux - 0.5), 3.0 / 16, 1e-15);
+  EXPECT_NEAR((kt.shear - 0.5) * (kt.xyz - 0.5), 3.0 / 16, 1e-15);
+  EXPECT_EQ(f.flux, 1 / 1.6);
+  EXPECT_EQ(f.xyz, 1 / 1.1);
   // zeta = (2/9)(tau_e - 1/2) dx: the same physical bulk viscosity (dx_c = 2).
   EXPECT_NEAR(2.0 / 9 * (f.bulk - 0.5), 2 * 2.0 / 9 * (k.bulk - 0.5), 1e-15);
   EXPECT_NEAR(2.0 / 9 * (f.bulk - 0.5), 10 * 2.0 / 3 * (tau_f - 0.5) / 3, 1e-15);
@@ -192,7 +204,8 @@ TEST(Collision, RelaxationTimesOfTheTwoLevels) {
   const RelaxationTimes b = relaxation_times(CollisionSpec{}, tau_f);
   EXPECT_EQ(b.shear, tau_f);
   EXPECT_EQ(b.bulk, tau_f);
-  EXPECT_EQ(b.odd, tau_f);
+  EXPECT_EQ(b.flux, tau_f);
+  EXPECT_EQ(b.xyz, tau_f);
 }
 
 TEST(Rescale, EveryMomentScalesByItsOwnTimes) {
@@ -201,8 +214,8 @@ TEST(Rescale, EveryMomentScalesByItsOwnTimes) {
   for (CollisionKind kind : {CollisionKind::trt, CollisionKind::mrt}) {
     const CollisionSpec c = spec_of(kind, 3.0 / 16, 10, 1.2);
     RelaxationTimes tf = relaxation_times(c, tau_f), tc = relaxation_times(c, tau_c);
-    tf.odd = tf.shear;  // the odd moments are rescaled as the stress (rescale.hpp)
-    tc.odd = tc.shear;
+    tf.flux = tf.xyz = tf.shear;  // the odd moments are rescaled as the stress (rescale.hpp)
+    tc.flux = tc.xyz = tc.shear;
     for (bool to_coarse : {false, true}) {
       const NonEquilibriumRescale r = to_coarse ? NonEquilibriumRescale::to_coarse(c, tau_f, tau_c)
                                                 : NonEquilibriumRescale::to_fine(c, tau_f, tau_c);
@@ -220,7 +233,8 @@ TEST(Rescale, EveryMomentScalesByItsOwnTimes) {
           return row.group == shear   ? t.shear
                  : row.group == bulk  ? t.bulk
                  : row.group == ghost ? t.ghost
-                                      : t.odd;
+                 : row.group == flux  ? t.flux
+                                      : t.xyz;
         };
         const double factor = row.group == conserved ? 1
                               : to_coarse            ? 2 * times(tc) / times(tf)

@@ -27,18 +27,20 @@ TEST(CollisionConfig, DefaultsAreThePapersBgk) {
   EXPECT_EQ(c.lattice.collision.kind, CollisionKind::bgk);
   EXPECT_EQ(c.lattice.collision.trt_magic, 3.0 / 16);
   EXPECT_EQ(c.lattice.collision.bulk_viscosity_ratio, 10.0);
-  EXPECT_EQ(c.lattice.collision.ghost_rate, 1.0);
+  EXPECT_EQ(c.lattice.collision.ghost_rate, 1.2);
+  EXPECT_EQ(c.lattice.collision.energy_flux_rate, 1.6);
 }
 
 TEST(CollisionConfig, ReadAndWrittenBack) {
   const Config c = parse_config(
       "[lattice]\ncollision = \"mrt\"\ntrt_magic = 0.25\nbulk_viscosity_ratio = 30\n"
-      "ghost_rate = 1.2\n",
+      "ghost_rate = 1.1\nenergy_flux_rate = 1.5\n",
       "test.toml");
   EXPECT_EQ(c.lattice.collision.kind, CollisionKind::mrt);
   EXPECT_EQ(c.lattice.collision.trt_magic, 0.25);
   EXPECT_EQ(c.lattice.collision.bulk_viscosity_ratio, 30.0);
-  EXPECT_EQ(c.lattice.collision.ghost_rate, 1.2);
+  EXPECT_EQ(c.lattice.collision.ghost_rate, 1.1);
+  EXPECT_EQ(c.lattice.collision.energy_flux_rate, 1.5);
   const Config back = parse_config(to_toml(c), "back.toml");
   EXPECT_TRUE(back.lattice.collision == c.lattice.collision);
   const Config t = parse_config("", "test.toml", {"lattice.collision=trt"});
@@ -60,5 +62,8 @@ TEST(CollisionConfig, ErrorsNameTheKeyAndTheAllowedValues) {
             std::string::npos);
   EXPECT_NE(error_of("[lattice]\nghost_rate = 2.0\n")
                 .find("lattice.ghost_rate = 2.0: must be a number in (0, 2)"),
+            std::string::npos);
+  EXPECT_NE(error_of("[lattice]\nenergy_flux_rate = 0\n")
+                .find("lattice.energy_flux_rate = 0: must be a number in (0, 2)"),
             std::string::npos);
 }

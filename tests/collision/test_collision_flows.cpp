@@ -2,7 +2,7 @@
 //  * Taylor-Green vortex (tests/verification/test_taylor_green.cpp): at Re = U/(nu k) = 0.5
 //    the kinetic energy decays as exp(-2 nu |k|^2 t) (Taylor & Green 1937); the measured rate
 //    within 1 %, as BGK's.
-//  * MRT with the bulk, ghost and odd rates at 1/tau is BGK: the same vortex at Re ~ 12 for
+//  * MRT with the bulk, ghost and energy-flux rates at 1/tau is BGK: the same vortex at Re ~ 12 for
 //    200 steps, fields equal to 1e-13 (an independent check of the moment basis: every
 //    row and norm of collision/moments.hpp enters).
 //  * Sound: a standing plane wave p' = A cos kx decays as exp(-Gamma t) with the
@@ -131,7 +131,7 @@ TEST(CollisionFlows, MrtWithEveryRateAtOneOverTauIsBgk) {
   CollisionSpec mrt = collision(CollisionKind::mrt);
   mrt.bulk_viscosity_ratio = 1;
   mrt.ghost_rate = 1 / tau;
-  mrt.trt_magic = (tau - 0.5) * (tau - 0.5);
+  mrt.energy_flux_rate = 1 / tau;
   Level<double> a(MPI_COMM_WORLD, box_spec({n, n, n}, tau, mrt));
   Level<double> b(MPI_COMM_WORLD, box_spec({n, n, n}, tau, collision(CollisionKind::bgk)));
   set_taylor_green(a, n, u0);

@@ -117,11 +117,14 @@ TEST(CollisionPoiseuille, TrtMagicPutsHalfwayBounceBackWallsExactlyMidway) {
   // (slowest near tau = 1/2, where tau- is large); 4 of them bring it to round-off.
   for (double tau : {0.6, 0.8, 1.5}) {
     const double e = halfway_error(16, tau, collision(CollisionKind::trt), 4.0);
-    const double e_mrt = halfway_error(16, tau, collision(CollisionKind::mrt), 4.0);
+    // MRT with its energy-flux rate 1/tau- and m_xyz's at 1/tau- is TRT's odd half.
+    CollisionSpec mrt = collision(CollisionKind::mrt);
+    mrt.energy_flux_rate = mrt.ghost_rate = 1 / (0.5 + 3.0 / 16 / (tau - 0.5));
+    const double e_mrt = halfway_error(16, tau, mrt, 4.0);
     const double e_quarter = halfway_error(16, tau, collision(CollisionKind::trt, 0.25), 1.0);
     std::printf(
         "tau %.2f: half-way bounce-back, relative L2 error: TRT Lambda 3/16 %.2e, "
-        "MRT %.2e, TRT Lambda 1/4 %.2e\n",
+        "MRT with TRT's odd rates %.2e, TRT Lambda 1/4 %.2e\n",
         tau, e, e_mrt, e_quarter);
     EXPECT_LT(e, 1e-12) << "tau " << tau;
     EXPECT_LT(e_mrt, 1e-12) << "tau " << tau;

@@ -103,9 +103,9 @@ TEST(StreamCollide, LineKernelEqualsNodeKernelTrtAndMrt) {
   CollisionSpec mrt;
   mrt.kind = CollisionKind::mrt;
   const RelaxationTimes t = relaxation_times(mrt, 0.507);
-  compare_kernels<double>({13, 7, 5}, 1e-15, TRT<double>(t.shear, t.odd));
+  compare_kernels<double>({13, 7, 5}, 1e-15, TRT<double>(t.shear, t.flux));
   compare_kernels<double>({13, 7, 5}, 1e-15, MRT<double>(t));
-  compare_kernels<float>({13, 7, 5}, 1e-7, TRT<float>(t.shear, t.odd));
+  compare_kernels<float>({13, 7, 5}, 1e-7, TRT<float>(t.shear, t.flux));
   compare_kernels<float>({14, 3, 3}, 1e-7, MRT<float>(t));
 }
 

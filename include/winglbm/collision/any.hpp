@@ -22,7 +22,7 @@ AnyCollision<T> make_collision(const CollisionSpec& c, double tau) {
   const RelaxationTimes t = relaxation_times(c, tau);
   switch (c.kind) {
     case CollisionKind::trt:
-      return TRT<T>(t.shear, t.odd);
+      return TRT<T>(t.shear, t.flux);
     case CollisionKind::mrt:
       return MRT<T>(t);
     case CollisionKind::bgk:

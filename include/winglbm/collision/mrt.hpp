@@ -5,7 +5,7 @@
 // those of f^eq itself (e^eq = -3p + u.u, epsilon^eq = 3p - 5 u.u, q^eq = -7/3 u, p^eq = u u
 // parts), so the operator keeps the paper's equilibrium and differs from BGK only in the rates:
 // the stress moments at 1/tau (nu, A.7), the energy e at 1/tau_e (bulk viscosity), epsilon
-// at the ghost rate, q and m_xyz at TRT's odd rate 1/tau- (spec.hpp). M^-1 = M^T D^-1 with
+// and m_xyz at the ghost rate, q at the energy-flux rate (spec.hpp). M^-1 = M^T D^-1 with
 // D the squared row norms; rho and j are conserved (their non-equilibrium moments vanish), so
 // only the 11 other rows enter. With every rate 1/tau this is BGK.
 #pragma once
@@ -24,11 +24,11 @@ struct MRT {
   explicit MRT(const RelaxationTimes& t)
       : e(T(1 / (t.bulk * moment_basis::norm_e))),
         epsilon(T(1 / (t.ghost * moment_basis::norm_epsilon))),
-        q(T(1 / (t.odd * moment_basis::norm_q))),
+        q(T(1 / (t.flux * moment_basis::norm_q))),
         pxx(T(1 / (t.shear * moment_basis::norm_pxx))),
         pww(T(1 / (t.shear * moment_basis::norm_pww))),
         p(T(1 / (t.shear * moment_basis::norm_pxy))),
-        m(T(1 / (t.odd * moment_basis::norm_m))) {}
+        m(T(1 / (t.xyz * moment_basis::norm_m))) {}
 
   template <class V>
   void apply(V (&f)[d3q15::Q]) const {

@@ -91,8 +91,8 @@ struct BoundarySection {
 };
 
 // collision: "bgk" (the paper's), "trt" or "mrt", with the parameters of collision/spec.hpp
-// (trt_magic, bulk_viscosity_ratio, ghost_rate); keys the chosen operator does not use are
-// kept but have no effect.
+// (trt_magic, bulk_viscosity_ratio, ghost_rate, energy_flux_rate); keys the chosen operator
+// does not use are kept but have no effect.
 struct LatticeSection {
   Precision precision = Precision::double_;
   CollisionSpec collision;
