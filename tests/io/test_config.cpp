@@ -74,6 +74,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.parallel.ranks, b.parallel.ranks);
   EXPECT_EQ(a.boundary.kind, b.boundary.kind);
   EXPECT_EQ(a.lattice.precision, b.lattice.precision);
+  EXPECT_TRUE(a.lattice.collision == b.lattice.collision);
 }
 
 // Every member away from its default, with doubles that need all 17 digits.
@@ -202,6 +203,11 @@ z = "wall"
 
 [lattice]
 precision = "double"
+collision = "bgk"
+trt_magic = 0.1875
+bulk_viscosity_ratio = 10.0
+ghost_rate = 1.2
+energy_flux_rate = 1.6
 )");
 }
 
