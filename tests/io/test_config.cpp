@@ -166,6 +166,7 @@ L_cells = 20
 domain_L = 12.0
 fine_L = 3.0
 height_L = 6.0
+follow_body = true
 
 [time]
 period_steps = 1000
@@ -185,6 +186,7 @@ N_M = 10.0
 gravity = true
 Fr = 0.0
 release_periods = 0.0
+velocity = [0.0, 0.0, 0.0]
 
 [ib]
 iterations = 5
@@ -317,7 +319,7 @@ TEST(ConfigErrors, UnknownSection) {
 TEST(ConfigErrors, UnknownKey) {
   EXPECT_EQ(error_of("[grid]\nL_cels = 20\n"),
             "inputs/x.toml: grid.L_cels: unknown key in section [grid] (known keys: L_cells, "
-            "domain_L, fine_L, height_L)");
+            "domain_L, fine_L, height_L, follow_body)");
   EXPECT_TRUE(Contains(error_of("[flow.extra]\na = 1\n"), "flow.extra: unknown key"));
 }
 
