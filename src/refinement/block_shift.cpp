@@ -26,7 +26,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
                                         const BlockGeometry& to, const Decomposition& coarse_dec,
                                         const Field<T>& coarse, const Decomposition& fine_dec,
                                         const Field<T>& now, Field<T>& next, double tau_fine,
-                                        double tau_coarse) {
+                                        double tau_coarse, const CollisionSpec& collision) {
   if (!same_shape(from, to))
     throw std::invalid_argument("block shift: the shifted block must keep its shape");
   constexpr int Q = d3q15::Q;
@@ -102,7 +102,8 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
         move.received().data() + (move.first_node_from(r) + moved.index_in(r, moved_from[k])) * Q;
     for (int i = 0; i < Q; ++i) next.component(0)[i * stride_next + moved_to[k]] = f[i];
   }
-  const NonEquilibriumRescale rescale = NonEquilibriumRescale::to_fine(tau_fine, tau_coarse);
+  const NonEquilibriumRescale rescale =
+      NonEquilibriumRescale::to_fine(collision, tau_fine, tau_coarse);
   const T* in = fetch.received().data();
   for (std::size_t n = 0; n < filled_to.size(); ++n) {
     double f[Q] = {};
@@ -134,11 +135,11 @@ template BlockShiftCounts shift_fine_populations(MPI_Comm, const BlockGeometry&,
                                                  const BlockGeometry&, const Decomposition&,
                                                  const Field<double>&, const Decomposition&,
                                                  const Field<double>&, Field<double>&, double,
-                                                 double);
+                                                 double, const CollisionSpec&);
 template BlockShiftCounts shift_fine_populations(MPI_Comm, const BlockGeometry&,
                                                  const BlockGeometry&, const Decomposition&,
                                                  const Field<float>&, const Decomposition&,
-                                                 const Field<float>&, Field<float>&, double,
-                                                 double);
+                                                 const Field<float>&, Field<float>&, double, double,
+                                                 const CollisionSpec&);
 
 }  // namespace winglbm

@@ -133,9 +133,9 @@ BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
   restrict_all();  // the coarse nodes the block uncovers get the fine solution
   BlockShiftCounts counts;
   fine_.replace_populations([&](const Field<T>& now, Field<T>& next) {
-    counts =
-        shift_fine_populations(comm_, from, to, coarse_.decomposition(), coarse_.populations(),
-                               fine_.decomposition(), now, next, spec_.tau_fine, spec_.tau_coarse);
+    counts = shift_fine_populations(comm_, from, to, coarse_.decomposition(), coarse_.populations(),
+                                    fine_.decomposition(), now, next, spec_.tau_fine,
+                                    spec_.tau_coarse, spec_.fine.collision);
   });
   spec_.block = to;
   rebuild_interface();

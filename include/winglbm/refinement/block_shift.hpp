@@ -9,7 +9,8 @@
 //    is: cubic 4-point Lagrange interpolation of the coarse populations along each axis on
 //    which it lies between coarse nodes (tensor product, up to 4 x 4 x 4 coarse nodes,
 //    one-sided next to a wall, wrapped on a periodic axis: lagrange.hpp), then the change of
-//    lattice f = f^eq + tau_f / (2 tau_c) (f_I - f^eq) (rescale.hpp). Error O(dx^4) in space;
+//    lattice f = f^eq + tau_f / (2 tau_c) (f_I - f^eq) (rescale.hpp; per moment group for
+//    MRT, as the interface does). Error O(dx^4) in space;
 //    no time interpolation, since both levels are at the same time between coarse steps.
 // The caller restricts the whole old block to the coarse level first (the coarse nodes it
 // uncovers then hold the fine solution) and rebuilds the interface plans afterwards.
@@ -20,6 +21,7 @@
 #include <array>
 #include <cstdint>
 
+#include "winglbm/collision/spec.hpp"
 #include "winglbm/grid/field.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/refinement/block_geometry.hpp"
@@ -42,7 +44,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
                                         const BlockGeometry& to, const Decomposition& coarse_dec,
                                         const Field<T>& coarse, const Decomposition& fine_dec,
                                         const Field<T>& now, Field<T>& next, double tau_fine,
-                                        double tau_coarse);
+                                        double tau_coarse, const CollisionSpec& collision = {});
 
 // The shift (fine cells per axis, even) that brings the block of `block` back around
 // `centre` (domain fine positions): zero on an axis where the centre is within one coarse
