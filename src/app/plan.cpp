@@ -109,7 +109,8 @@ void check_wings_fit(const Config& config, const RunPlan& plan) {
         << ": the wings' delta support spans " << axis[0] << " = [" << bounds[0][a] << ", "
         << bounds[1][a] << "] fine cells over a period, which leaves the "
         << (plan.two_level ? "fine block" : "domain") << " (nodes " << lo[a] + 1 << " .. "
-        << hi[a] - 2 << " usable" << (lag ? ", 3 fewer on each side for a block that follows a moving body" : "")
+        << hi[a] - 2 << " usable"
+        << (lag ? ", 3 fewer on each side for a block that follows a moving body" : "")
         << "); enlarge it or move the body (grid.height_L)";
     throw ConfigError(msg.str());
   }
@@ -219,6 +220,33 @@ FreeFlightPlan plan_free_flight(const Config& c, const RunPlan& plan) {
   return f;
 }
 
+// The falling sphere (case.model = "sphere"): the rigid-body approximation of its internal
+// fluid (body/free_body.hpp) integrates (rho_p - rho_f) V_p dV/dt = F_IB + (rho_p - rho_f) V_p g,
+// the free body with M = (rho_p/rho_f - 1) V_p (rho_f = 1) and G = g.
+FreeFlightPlan plan_falling_sphere(const Config& c, const RunPlan& plan) {
+  const SphereSection& s = c.sphere;
+  const double d = s.diameter_cells, pi = 3.14159265358979323846;
+  FreeFlightPlan f;
+  f.N_M = s.density_ratio;
+  f.mass = (s.density_ratio - 1) * pi * d * d * d / 6;
+  f.gravity = s.gravity_lattice;
+  // The fluid one step's direct forcing accelerates is a shell about a cell thick (the
+  // explicit coupling goes unstable for D = 8, rho_p/rho_f = 1.5 below m_v = pi D^2 / 2); twice
+  // that keeps the step stable at any density ratio, since both scale with D^2.
+  f.virtual_mass = 2 * pi * d * d;
+  for (int a = 0; a < 3; ++a) {
+    if (c.boundary.kind[a] == BoundaryKind::periodic) {
+      f.travel_lo[a] = f.travel_hi[a] = -1;
+      continue;
+    }
+    // The delta support, 2 cells beyond the points, stays off the wall nodes.
+    const double reach = d / 2 - s.retraction_cells + 3;
+    f.travel_lo[a] = std::max(0.0, s.start_D[a] * d - reach);
+    f.travel_hi[a] = std::max(0.0, plan.domain_nodes[a] - 1 - s.start_D[a] * d - reach);
+  }
+  return f;
+}
+
 }  // namespace
 
 RunPlan plan_run(const Config& config, int ranks) {
@@ -245,9 +273,12 @@ RunPlan plan_run(const Config& config, int ranks) {
     throw ConfigError("grid.domain_L = " + num(config.grid.domain_L) + ": the domain would be " +
                       std::to_string(w_cells) + " cells wide; allowed 2 .. 100000");
   for (int a = 0; a < 3; ++a) {
+    // The sphere's box is sphere.box_D diameters per axis (checked whole in io/config.cpp).
+    const int cells = config.case_.model == Model::sphere
+                          ? int(std::lround(config.sphere.box_D[a] * config.sphere.diameter_cells))
+                          : int(w_cells);
     // Walls lie on the outermost nodes, so a walled axis has one node more than cells.
-    plan.domain_nodes[a] =
-        int(w_cells) + (config.boundary.kind[a] == BoundaryKind::periodic ? 0 : 1);
+    plan.domain_nodes[a] = cells + (config.boundary.kind[a] == BoundaryKind::periodic ? 0 : 1);
   }
   const std::size_t real =
       config.lattice.precision == Precision::double_ ? sizeof(double) : sizeof(float);
@@ -300,6 +331,7 @@ RunPlan plan_run(const Config& config, int ranks) {
   if (config.case_.model == Model::revolving || config.case_.model == Model::flapping)
     check_wings_fit(config, plan);
   if (config.body.free) plan.free_flight = plan_free_flight(config, plan);
+  if (config.case_.model == Model::sphere) plan.free_flight = plan_falling_sphere(config, plan);
   return plan;
 }
 
@@ -323,6 +355,21 @@ std::string describe_collision(const CollisionSpec& c, const Derived& d, bool tw
   return s.str() + "\n";
 }
 
+// How far the body may travel along each axis, in units `unit` of `length` fine cells.
+std::string travel(const FreeFlightPlan& f, double length, const char* unit) {
+  std::ostringstream s;
+  const char* axis = "xyz";
+  for (int a = 0; a < 3; ++a) {
+    s << (a ? "," : "") << " " << axis[a];
+    if (f.travel_lo[a] < 0)
+      s << " without limit (periodic)";
+    else
+      s << " -" << f.travel_lo[a] / length << " " << unit << " .. +" << f.travel_hi[a] / length
+        << " " << unit;
+  }
+  return s.str();
+}
+
 }  // namespace
 
 // The per-rank rate check's time estimates assume: lattice updates per second measured for a
@@ -336,7 +383,9 @@ std::string describe(const RunPlan& p) {
   std::ostringstream s;
   s.precision(6);
   s << "case        " << c.case_.name << " (model " << to_string(c.case_.model) << ")\n"
-    << "flow        Re = " << c.flow.Re << ", U_ref = " << d.U_ref << " (lattice units)"
+    << "flow        " << (c.case_.model == Model::sphere ? "Ga" : "Re") << " = "
+    << (c.case_.model == Model::sphere ? c.sphere.galileo : c.flow.Re) << ", U_ref = " << d.U_ref
+    << " (lattice units)"
     << ", nu = " << d.nu << ", Mach = U_ref*sqrt(3) = " << d.mach << "\n"
     << "relaxation  tau_fine = " << d.tau_fine << ", tau_coarse = " << d.tau_coarse << "\n"
     << describe_collision(c.lattice.collision, d, p.two_level.has_value())
@@ -361,21 +410,23 @@ std::string describe(const RunPlan& p) {
       << v.rank_grid[2] << " over " << p.ranks << " ranks, " << l.min_cells_per_rank << " .. "
       << l.max_cells_per_rank << " nodes per rank\n";
   }
-  if (p.free_flight) {
+  if (p.free_flight && c.case_.model == Model::sphere) {
+    const FreeFlightPlan& f = *p.free_flight;
+    const SphereSection& sp = c.sphere;
+    s << "sphere      D = " << sp.diameter_cells << " cells (points at D - 2 x "
+      << sp.retraction_cells << "), rho_p/rho_f = " << sp.density_ratio << ", Ga = " << sp.galileo
+      << ", g = " << sp.gravity_lattice << ", U_g = sqrt((rho_p/rho_f - 1) g D) = " << d.U_ref
+      << "\n            M - m_f = " << f.mass << " (rigid internal fluid), start (" << sp.start_D[0]
+      << ", " << sp.start_D[1] << ", " << sp.start_D[2] << ") D; it may travel"
+      << travel(f, sp.diameter_cells, "D") << " before its delta support reaches a wall\n";
+  } else if (p.free_flight) {
     const FreeFlightPlan& f = *p.free_flight;
     const double L = c.grid.L_cells;
     s << "free flight N_M = " << f.N_M << ", Fr = " << f.Fr
       << (f.Fr_derived ? " (air, L = 18.1 mm, at this Re)" : "") << ": M = " << f.mass
       << ", G = " << f.gravity << " (lattice units), weight M G = " << f.weight_mN
-      << " mN; released at step " << f.release_step << "\n            the body may travel";
-    const char* axis = "xyz";
-    for (int a = 0; a < 3; ++a) {
-      s << (a ? "," : "") << " " << axis[a];
-      if (f.travel_lo[a] < 0)
-        s << " without limit (periodic)";
-      else
-        s << " -" << f.travel_lo[a] / L << " L .. +" << f.travel_hi[a] / L << " L";
-    }
+      << " mN; released at step " << f.release_step << "\n            the body may travel"
+      << travel(f, L, "L");
     s << (p.two_level ? " before the fine block reaches a wall\n"
                       : " before the wings reach a wall\n");
   }

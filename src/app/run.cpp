@@ -229,6 +229,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       h.now = Eigen::Vector3d(cp->body_forces.data());
       h.prev = Eigen::Vector3d(cp->body_forces.data() + 3);
       h.known = cp->body_forces_known;
+      h.dv = Eigen::Vector3d(cp->body_velocity_change.data());
       sim.restore_body(b, h);
       flight.restore(cp->flight);
     }
@@ -300,6 +301,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
         cp.body_velocity[a] = s.velocity[a];
         cp.body_forces[a] = h.now[a];
         cp.body_forces[3 + a] = h.prev[a];
+        cp.body_velocity_change[a] = h.dv[a];
       }
       cp.body_forces_known = h.known;
       cp.flight = flight.save();

@@ -15,7 +15,8 @@ Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan) {
   } else {
     single_ = std::make_unique<Level<T>>(comm, plan.level);
   }
-  if (plan.config.case_.model == Model::revolving || plan.config.case_.model == Model::flapping) {
+  const Model model = plan.config.case_.model;
+  if (model == Model::revolving || model == Model::flapping || model == Model::sphere) {
     body_ = std::make_unique<WingBody>(plan.config);
     Level<T>& finest = grid_ ? grid_->fine() : *single_;
     ib_ = std::make_unique<ib::MultiDirectForcing<T>>(finest.decomposition(),
@@ -30,8 +31,9 @@ Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan) {
   follow_ = plan.config.grid.follow_body;
   if (plan.free_flight) {
     const FreeFlightPlan& f = *plan.free_flight;
-    free_ = std::make_unique<body::FreeBody>(body::FreeBodyParams{f.mass, f.gravity},
-                                             body_->state(), body::FreeBody::at_rest());
+    free_ =
+        std::make_unique<body::FreeBody>(body::FreeBodyParams{f.mass, f.gravity, f.virtual_mass},
+                                         body_->state(), body::FreeBody::at_rest());
     release_step_ = f.release_step;
   }
 }

@@ -11,6 +11,16 @@ WingBody::WingBody(const Config& c)
     : kinematics_(kinematics::make_wing_kinematics(c)),
       L_(c.grid.L_cells),
       period_(c.time.period_steps) {
+  if (c.case_.model == Model::sphere) {
+    // The points on the sphere of diameter D - 2 r, which the delta's spreading makes
+    // hydrodynamically the sphere of diameter D (tests/verification/sphere_flows.hpp).
+    const SphereSection& s = c.sphere;
+    const double d = s.diameter_cells;
+    body_.centre = kinematics::Vec3(s.start_D[0], s.start_D[1], s.start_D[2]) * d;
+    points_ = ib::make_sphere_points(d - 2 * s.retraction_cells, 1.0);
+    points_.update(*kinematics_, 0.0, body_);
+    return;
+  }
   const double w = c.grid.domain_L * c.grid.L_cells;
   body_.centre = kinematics::Vec3(w / 2, c.grid.height_L * c.grid.L_cells, w / 2);
   points_ = ib::make_wing_body_points(*kinematics_, L_, 1.0, c.ib.body_points, 0.0, body_);

@@ -71,6 +71,7 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
     h5::write_attribute(file, "periods", periods);
     std::vector<double> forces(s.body_forces.begin(), s.body_forces.end());
     forces.push_back(s.body_forces_known);
+    forces.insert(forces.end(), s.body_velocity_change.begin(), s.body_velocity_change.end());
     h5::write_attribute(file, "body_forces", forces);
     if (!s.flight.empty()) h5::write_attribute(file, "flight", s.flight);
     for (const CheckpointLevel<T>& l : levels) write_level_populations(file, l.name, *l.level);
@@ -107,6 +108,7 @@ CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
     const auto f = h5::read_attribute_doubles(file, "body_forces");
     for (int k = 0; k < 6; ++k) s.body_forces[k] = f.at(k);
     s.body_forces_known = int(f.at(6));
+    for (int k = 0; k < 3 && f.size() >= 10; ++k) s.body_velocity_change[k] = f[7 + k];
   }
   if (H5Aexists(file, "flight") > 0) s.flight = h5::read_attribute_doubles(file, "flight");
   const auto p = h5::read_attribute_doubles(file, "periods");

@@ -37,6 +37,7 @@ struct Word {
 constexpr Word<Model> kModels[] = {{"revolving", Model::revolving},
                                    {"flapping", Model::flapping},
                                    {"translating", Model::translating},
+                                   {"sphere", Model::sphere},
                                    {"none", Model::none}};
 constexpr Word<BoundaryKind> kBoundaries[] = {{"periodic", BoundaryKind::periodic},
                                               {"wall", BoundaryKind::wall}};
@@ -412,6 +413,29 @@ const std::vector<SectionSpec>& schema() {
          [](C c) { return toml_number(c.body.release_periods); }},
         {"velocity", false, [](Checker& k, Config& c) { k.numbers3(c.body.velocity); },
          [](C c) { return toml_numbers3(c.body.velocity); }}}},
+      {"sphere",
+       {{"diameter_cells", false,
+         [](Checker& k, Config& c) { k.number(closed(4, 1024), c.sphere.diameter_cells); },
+         [](C c) { return toml_number(c.sphere.diameter_cells); }},
+        // The rigid-body approximation of the internal fluid (body/free_body.hpp) is stable
+        // only above about 1.2 (Uhlmann 2005).
+        {"density_ratio", false,
+         [](Checker& k, Config& c) { k.number(closed(1.2, 1e6), c.sphere.density_ratio); },
+         [](C c) { return toml_number(c.sphere.density_ratio); }},
+        // Checked against diameter_cells in check_cross_keys.
+        {"retraction_cells", false,
+         [](Checker& k, Config& c) { k.number(at_least(0), c.sphere.retraction_cells); },
+         [](C c) { return toml_number(c.sphere.retraction_cells); }},
+        {"galileo", false,
+         [](Checker& k, Config& c) { k.number(left_open(0, 1e5), c.sphere.galileo); },
+         [](C c) { return toml_number(c.sphere.galileo); }},
+        {"gravity_lattice", false,
+         [](Checker& k, Config& c) { k.number(left_open(0, 0.01), c.sphere.gravity_lattice); },
+         [](C c) { return toml_number(c.sphere.gravity_lattice); }},
+        {"box_D", false, [](Checker& k, Config& c) { k.numbers3(c.sphere.box_D); },
+         [](C c) { return toml_numbers3(c.sphere.box_D); }},
+        {"start_D", false, [](Checker& k, Config& c) { k.numbers3(c.sphere.start_D); },
+         [](C c) { return toml_numbers3(c.sphere.start_D); }}}},
       {"ib",
        {{"iterations", false, [](Checker& k, Config& c) { k.integer(0, 100, c.ib.iterations); },
          [](C c) { return toml_integer(c.ib.iterations); }},
@@ -582,6 +606,51 @@ void check_tree(const Value& root, Checker& checker, Config& config) {
   }
 }
 
+// The falling sphere: its points inside it, its box at least 2 D wide, and its start inside
+// the box with the delta support (2 cells) clear of a wall.
+void check_sphere(const Config& c, Checker& checker) {
+  const SphereSection& s = c.sphere;
+  const std::string d = format_double(s.diameter_cells, false);
+  if (checker.ok("sphere.retraction_cells") && checker.ok("sphere.diameter_cells") &&
+      !(s.retraction_cells < s.diameter_cells / 4))
+    checker.fail_value("sphere.retraction_cells", format_double(s.retraction_cells, false),
+                       "must be a number in [0, sphere.diameter_cells / 4) = [0, " +
+                           format_double(s.diameter_cells / 4, false) + ")");
+  if (c.case_.model != Model::sphere) return;
+  if (checker.ok("grid.fine_L") && c.grid.fine_L != 0)
+    checker.fail_value("grid.fine_L", format_double(c.grid.fine_L, false),
+                       "must be 0 with case.model = \"sphere\" (the falling sphere runs on one "
+                       "uniform level)");
+  if (!checker.ok("sphere.box_D") || !checker.ok("sphere.diameter_cells")) return;
+  const char* axis = "xyz";
+  for (int a = 0; a < 3; ++a) {
+    const double cells = s.box_D[a] * s.diameter_cells;
+    if (!(s.box_D[a] >= 2) || !(cells <= 4096) || std::abs(cells - std::round(cells)) > 1e-9) {
+      checker.fail_value("sphere.box_D", toml_numbers3(s.box_D),
+                         std::string("each component must be >= 2 and make box_D * "
+                                     "diameter_cells a whole number of cells (at most 4096); ") +
+                             axis[a] + " gives " + format_double(cells, false) +
+                             " cells with sphere.diameter_cells = " + d);
+      return;
+    }
+  }
+  if (!checker.ok("sphere.start_D")) return;
+  for (int a = 0; a < 3; ++a) {
+    // On a walled axis the delta support (2 cells beyond the points) must stay inside.
+    const double margin = c.boundary.kind[a] == BoundaryKind::wall ? 0.5 + 3 / s.diameter_cells : 0;
+    if (!(s.start_D[a] >= margin && s.start_D[a] <= s.box_D[a] - margin)) {
+      checker.fail_value("sphere.start_D", toml_numbers3(s.start_D),
+                         std::string("component ") + axis[a] + " must lie in [" +
+                             format_double(margin, false) + ", " +
+                             format_double(s.box_D[a] - margin, false) +
+                             "] (units of D: the sphere and its delta support inside the box "
+                             "sphere.box_D = " +
+                             toml_numbers3(s.box_D) + ")");
+      return;
+    }
+  }
+}
+
 void check_cross_keys(const Config& c, Checker& checker) {
   const std::string domain = format_double(c.grid.domain_L, false);
   if (checker.ok("grid.domain_L") && checker.ok("grid.fine_L") && c.grid.fine_L > c.grid.domain_L) {
@@ -611,6 +680,7 @@ void check_cross_keys(const Config& c, Checker& checker) {
                        "needs case.model = \"flapping\" (the paper's free-flying model); the "
                        "revolving wing hovers with its body fixed");
   }
+  check_sphere(c, checker);
   // Taylor-Green vortices are periodic in every direction; walls would contradict them.
   const char* axes[] = {"boundary.x", "boundary.y", "boundary.z"};
   if (c.flow.initial == InitialFlow::taylor_green && checker.ok("flow.initial")) {

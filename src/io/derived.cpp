@@ -51,16 +51,43 @@ Derived derive(const Config& config) {
   Derived d;
   d.U_ref = speed_factor(config) * L / T;
   d.nu = d.U_ref * L / config.flow.Re;
+  if (config.case_.model == Model::sphere) {
+    // The falling sphere's scale is the gravitational velocity U_g = sqrt((rho_p/rho_f - 1) g D)
+    // and its Reynolds number the Galileo number Ga = U_g D / nu.
+    const SphereSection& s = config.sphere;
+    d.U_ref = std::sqrt((s.density_ratio - 1) * s.gravity_lattice * s.diameter_cells);
+    d.nu = d.U_ref * s.diameter_cells / s.galileo;
+  }
   d.tau_fine = 0.5 + 3.0 * d.nu;                  // eq. (A.7), dx = dt = 1
   d.tau_coarse = 0.5 + (d.tau_fine - 0.5) / 2.0;  // eq. (A.7), dx = dt = 2
   d.mach = d.U_ref * std::sqrt(3.0);              // c_s = 1/sqrt(3)
-  const std::string T_with_L = "time.period_steps = " + std::to_string(config.time.period_steps) +
-                               " with grid.L_cells = " + std::to_string(config.grid.L_cells) +
-                               " (" + to_string(config.case_.model) + ")";
+  const std::string T_with_L =
+      config.case_.model == Model::sphere
+          ? "sphere.galileo = " + fmt(config.sphere.galileo) +
+                " with sphere.gravity_lattice = " + fmt(config.sphere.gravity_lattice) +
+                ", sphere.density_ratio = " + fmt(config.sphere.density_ratio) +
+                " and sphere.diameter_cells = " + fmt(config.sphere.diameter_cells)
+          : "time.period_steps = " + std::to_string(config.time.period_steps) +
+                " with grid.L_cells = " + std::to_string(config.grid.L_cells) + " (" +
+                to_string(config.case_.model) + ")";
 
   std::vector<std::string> errors;
   // Written as !(a > b) so that a NaN from a hand-built Config is refused too.
-  if (!(d.tau_fine > 0.5 + 1e-12)) {
+  const bool sphere = config.case_.model == Model::sphere;
+  if (sphere && !(d.tau_fine > 0.5 + 1e-12)) {
+    errors.push_back(T_with_L + " give tau_fine = " + fmt(d.tau_fine, 12) +
+                     ", which must be above 0.5: raise sphere.gravity_lattice or lower "
+                     "sphere.galileo");
+  } else if (sphere && !(d.mach <= kMachLimit)) {
+    errors.push_back(T_with_L + " give U_g = " + fmt(d.U_ref, 4) + " and Mach number " +
+                     fmt(d.mach, 4) +
+                     ", above the limit 0.3 of the incompressible model: lower "
+                     "sphere.gravity_lattice");
+  } else if (sphere) {
+    if (d.mach > kMachWarning)
+      d.warnings.push_back(T_with_L + " give Mach number " + fmt(d.mach, 4) +
+                           ", above 0.15: lower sphere.gravity_lattice");
+  } else if (!(d.tau_fine > 0.5 + 1e-12)) {
     errors.push_back("flow.Re = " + fmt(config.flow.Re) + " and " + T_with_L +
                      " give tau_fine = " + fmt(d.tau_fine, 12) +
                      ", which must be above 0.5 (no viscosity left): lower flow.Re or "

@@ -5,6 +5,7 @@
 
 #include "winglbm/kinematics/flapping.hpp"
 #include "winglbm/kinematics/revolving.hpp"
+#include "winglbm/kinematics/translating.hpp"
 
 namespace winglbm::kinematics {
 
@@ -16,6 +17,8 @@ std::unique_ptr<Kinematics> make_wing_kinematics(const Config& config) {
     case Model::flapping:
       return std::make_unique<FlappingKinematics>(FlappingParams{
           config.flapping.alpha_m_deg, config.flapping.theta_m_deg, config.flapping.gamma_deg, T});
+    case Model::sphere:  // moves with the body state alone (free fall)
+      return std::make_unique<TranslatingKinematics>(Vec3::Zero(), Vec3::Zero());
     case Model::translating:
     case Model::none:
       break;

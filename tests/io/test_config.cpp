@@ -64,6 +64,13 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.body.release_periods, b.body.release_periods);
   EXPECT_EQ(a.body.N_M, b.body.N_M);
   EXPECT_EQ(a.body.gravity, b.body.gravity);
+  EXPECT_EQ(a.sphere.diameter_cells, b.sphere.diameter_cells);
+  EXPECT_EQ(a.sphere.density_ratio, b.sphere.density_ratio);
+  EXPECT_EQ(a.sphere.retraction_cells, b.sphere.retraction_cells);
+  EXPECT_EQ(a.sphere.galileo, b.sphere.galileo);
+  EXPECT_EQ(a.sphere.gravity_lattice, b.sphere.gravity_lattice);
+  EXPECT_EQ(a.sphere.box_D, b.sphere.box_D);
+  EXPECT_EQ(a.sphere.start_D, b.sphere.start_D);
   EXPECT_EQ(a.ib.iterations, b.ib.iterations);
   EXPECT_EQ(a.ib.body_points, b.ib.body_points);
   EXPECT_EQ(a.output.dir, b.output.dir);
@@ -101,6 +108,13 @@ Config unusual_config() {
   c.body.gravity = false;
   c.body.Fr = 1.0 / 7.0;
   c.body.release_periods = 0.3;
+  c.sphere.diameter_cells = 10.5;
+  c.sphere.density_ratio = 1.0 / 0.7;
+  c.sphere.retraction_cells = 0.645;
+  c.sphere.galileo = 28.54;
+  c.sphere.gravity_lattice = 5.43e-4 / 3.0;
+  c.sphere.box_D = {8, 16.0 / 3.0 * 3.0, 8};
+  c.sphere.start_D = {4.0208333333333333, 14, 3.9875};
   c.ib.iterations = 0;
   c.ib.body_points = false;
   c.output.dir = "runs/ü/out";
@@ -165,6 +179,7 @@ L_cells = 20
 domain_L = 12.0
 fine_L = 3.0
 height_L = 6.0
+follow_body = true
 
 [time]
 period_steps = 1000
@@ -184,6 +199,16 @@ N_M = 10.0
 gravity = true
 Fr = 0.0
 release_periods = 0.0
+velocity = [0.0, 0.0, 0.0]
+
+[sphere]
+diameter_cells = 12.0
+density_ratio = 2.0
+retraction_cells = 0.0
+galileo = 30.0
+gravity_lattice = 0.0001
+box_D = [6.0, 12.0, 6.0]
+start_D = [3.0, 9.0, 3.0]
 
 [ib]
 iterations = 5
@@ -208,6 +233,10 @@ z = "wall"
 
 [lattice]
 precision = "double"
+collision = "bgk"
+trt_magic = 0.1875
+bulk_viscosity_ratio = 10.0
+ghost_rate = 1.0
 )");
 }
 
@@ -311,7 +340,7 @@ TEST(ConfigErrors, UnknownSection) {
 TEST(ConfigErrors, UnknownKey) {
   EXPECT_EQ(error_of("[grid]\nL_cels = 20\n"),
             "inputs/x.toml: grid.L_cels: unknown key in section [grid] (known keys: L_cells, "
-            "domain_L, fine_L, height_L)");
+            "domain_L, fine_L, height_L, follow_body)");
   EXPECT_TRUE(Contains(error_of("[flow.extra]\na = 1\n"), "flow.extra: unknown key"));
 }
 
@@ -407,7 +436,7 @@ checkpoint_every_steps = 0
 TEST(ConfigErrors, BadEnumWord) {
   EXPECT_EQ(error_of("[case]\nmodel = \"bird\"\n"),
             "inputs/x.toml: case.model = \"bird\": must be one of revolving, flapping, "
-            "translating, none");
+            "translating, sphere, none");
   EXPECT_TRUE(Contains(error_of("[flow]\ninitial = \"still\"\n"),
                        "flow.initial = \"still\": must be one of rest, taylor_green"));
   EXPECT_TRUE(Contains(error_of("[boundary]\ny = \"Wall\"\n"),
@@ -673,6 +702,66 @@ TEST(Derive, TooFewStepsIsRefused) {
   EXPECT_TRUE(Contains(derive_error_of(c), "time.periods = 0.0001"));
   c.time.periods = 6e-4;  // 0.6 steps round to one
   EXPECT_EQ(derive(c).total_steps, 1);
+}
+
+// ---- the falling sphere ---------------------------------------------------------------------
+
+TEST(ConfigSphere, KeysAreReadAndCheckedAgainstEachOther) {
+  const Config c = parse_config(R"(
+[case]
+model = "sphere"
+[grid]
+fine_L = 0
+[sphere]
+diameter_cells = 8
+density_ratio = 1.5
+retraction_cells = 0.75
+galileo = 28.5
+gravity_lattice = 4e-4
+box_D = [5, 8, 5.5]
+start_D = [2.5, 6, 2.75]
+)",
+                                kSource);
+  EXPECT_EQ(c.case_.model, Model::sphere);
+  EXPECT_EQ(c.sphere.box_D, (std::array<double, 3>{5, 8, 5.5}));
+  EXPECT_EQ(c.sphere.retraction_cells, 0.75);
+  const std::string sphere = "[case]\nmodel = \"sphere\"\n[grid]\nfine_L = 0\n";
+  EXPECT_TRUE(Contains(error_of(sphere + "[sphere]\ndensity_ratio = 1.1\n"),
+                       "sphere.density_ratio = 1.1: must be a number in [1.2, 1000000]"));
+  EXPECT_TRUE(Contains(error_of(sphere + "[sphere]\ndiameter_cells = 8\nretraction_cells = 2\n"),
+                       "sphere.retraction_cells = 2: must be a number in [0, "
+                       "sphere.diameter_cells / 4) = [0, 2)"));
+  EXPECT_TRUE(Contains(error_of(sphere + "[sphere]\ngalileo = 0\n"),
+                       "sphere.galileo = 0: must be a number in (0, 100000]"));
+  EXPECT_TRUE(Contains(error_of(sphere + "[sphere]\ngravity_lattice = 0.1\n"),
+                       "sphere.gravity_lattice = 0.1: must be a number in (0, 0.01]"));
+  EXPECT_TRUE(Contains(error_of(sphere + "[sphere]\ndiameter_cells = 8\nbox_D = [5, 8.01, 5]\n"),
+                       "sphere.box_D = [5.0, 8.01, 5.0]: each component must be >= 2 and make "
+                       "box_D * diameter_cells a whole number of cells"));
+  EXPECT_TRUE(Contains(error_of(sphere + "[sphere]\nbox_D = [6, 12, 6]\nstart_D = [3, 11.9, 3]\n"),
+                       "sphere.start_D = [3.0, 11.9, 3.0]: component y must lie in [0.75, 11.25]"));
+  // A periodic axis lets the sphere start anywhere along it.
+  EXPECT_NO_THROW(parse_config(
+      sphere + "[sphere]\nstart_D = [0, 9, 3]\n[boundary]\nx = \"periodic\"\n", kSource));
+  EXPECT_TRUE(Contains(error_of("[case]\nmodel = \"sphere\"\n"),
+                       "grid.fine_L = 3: must be 0 with case.model = \"sphere\""));
+}
+
+TEST(Derive, SphereViscosityFromTheGalileoNumber) {
+  Config c;
+  c.case_.model = Model::sphere;
+  c.grid.fine_L = 0;
+  c.sphere.diameter_cells = 12;
+  c.sphere.density_ratio = 1.5;
+  c.sphere.galileo = 28.54;
+  c.sphere.gravity_lattice = 5.43e-4;
+  const Derived d = derive(c);
+  const double u_g = std::sqrt(0.5 * 5.43e-4 * 12);  // U_g = sqrt((rho_p/rho_f - 1) g D)
+  EXPECT_DOUBLE_EQ(d.U_ref, u_g);
+  EXPECT_DOUBLE_EQ(d.nu, u_g * 12 / 28.54);
+  c.sphere.gravity_lattice = 1e-2;
+  c.sphere.density_ratio = 1000;
+  EXPECT_TRUE(Contains(derive_error_of(c), "lower sphere.gravity_lattice"));
 }
 
 }  // namespace

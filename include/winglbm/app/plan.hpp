@@ -34,6 +34,7 @@ struct FreeFlightPlan {
   bool Fr_derived = false;  // body.Fr = 0: from Re for air and L = 18.1 mm
   double mass = 0;          // M = N_M L^3 (rho = 1)
   double gravity = 0;       // G = U_ref^2 / (Fr^2 L), 0 with body.gravity = false
+  double virtual_mass = 0;  // the falling sphere's stabilising virtual mass (free_body.hpp)
   long long release_step = 0;
   double weight_mN = 0;  // M G for air and L = 18.1 mm
   // Fine cells the body centre may travel down/up each axis before the block (or, on one

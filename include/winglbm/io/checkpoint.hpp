@@ -29,6 +29,8 @@ struct CheckpointState {
   // of them are known, and the per-stroke flight statistics (FlightAverager::save).
   std::array<double, 6> body_forces{0, 0, 0, 0, 0, 0};
   int body_forces_known = 0;
+  // The last step's velocity change, which the virtual-mass term of a body with volume needs.
+  std::array<double, 3> body_velocity_change{0, 0, 0};
   std::vector<double> flight;
 };
 

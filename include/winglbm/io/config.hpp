@@ -19,7 +19,7 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Model { revolving, flapping, translating, none };
+enum class Model { revolving, flapping, translating, sphere, none };
 enum class BoundaryKind { periodic, wall };
 enum class Precision { double_, float_ };
 enum class InitialFlow { rest, taylor_green };
@@ -38,10 +38,10 @@ struct FlowSection {
 };
 
 struct GridSection {
-  int L_cells = 20;        // wing side L in fine cells
-  double domain_L = 12.0;  // W / L
-  double fine_L = 3.0;     // D / L (0: no fine block, one uniform level)
-  double height_L = 6.0;   // H / L, body-centre height above the bottom wall
+  int L_cells = 20;         // wing side L in fine cells
+  double domain_L = 12.0;   // W / L
+  double fine_L = 3.0;      // D / L (0: no fine block, one uniform level)
+  double height_L = 6.0;    // H / L, body-centre height above the bottom wall
   bool follow_body = true;  // a moving body takes the fine block with it
 };
 
@@ -72,6 +72,21 @@ struct BodySection {
   // A body that is not free may translate at this constant velocity (units of U_ref): forward
   // flight at a prescribed speed, and the test of a block that follows a moving body.
   std::array<double, 3> velocity{0.0, 0.0, 0.0};
+};
+
+// A rigid sphere falling freely under gravity (case.model = "sphere"), the verification of
+// free flight against the standard drag curve (body/free_body.hpp has its equation). Lengths in
+// units of the diameter D; the viscosity follows from the Galileo number
+//   Ga = U_g D / nu,   U_g = sqrt((rho_p / rho_f - 1) g D),
+// and g in lattice units, which sets the velocity scale U_g (and so the Mach number).
+struct SphereSection {
+  double diameter_cells = 12.0;                  // D, fine cells (the hydrodynamic diameter)
+  double density_ratio = 2.0;                    // rho_p / rho_f
+  double retraction_cells = 0.0;                 // the points lie on the sphere of diameter D - 2 r
+  double galileo = 30.0;                         // Ga
+  double gravity_lattice = 1e-4;                 // g, fine cells per fine step squared, along -y
+  std::array<double, 3> box_D{6.0, 12.0, 6.0};   // the domain's cells per axis over D
+  std::array<double, 3> start_D{3.0, 9.0, 3.0};  // the centre at t = 0, from node 0, over D
 };
 
 struct IbSection {
@@ -115,6 +130,7 @@ struct Config {
   RevolvingSection revolving;
   FlappingSection flapping;
   BodySection body;
+  SphereSection sphere;
   IbSection ib;
   OutputSection output;
   ParallelSection parallel;
