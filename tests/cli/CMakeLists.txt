@@ -61,3 +61,12 @@ set_tests_properties(cli_run_refuses_locked_dir PROPERTIES LABELS unit
 add_test(NAME cli_check_json COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_check_json.py
                                      $<TARGET_FILE:winglbm>)
 set_tests_properties(cli_check_json PROPERTIES LABELS unit)
+
+# The falling sphere: its validation inputs pass check (box, Ga, tau, how far it may fall), and
+# a start outside the box is refused naming sphere.start_D.
+winglbm_cli_test(cli_check_falling_sphere EXPECT_RC 0
+                 EXPECT_REGEX "Ga = 28.54.*tau_fine = 0.571999.*96 x 193 x 96.*M - m_f = 452.389.*y -13.3038 D.*: ok"
+                 LABELS unit ARGS check ${WINGLBM_INPUTS}/falling_sphere_re20.toml)
+winglbm_cli_test(cli_error_sphere_start EXPECT_RC 2 EXPECT_REGEX "sphere\\.start_D.*component y"
+                 LABELS unit
+                 ARGS check ${WINGLBM_INPUTS}/falling_sphere_re20.toml --set sphere.start_D=[4,16,4])

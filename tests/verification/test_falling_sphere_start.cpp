@@ -9,13 +9,17 @@
 // supplies; the Basset history term then slows the sphere by a fifth within 200 steps here,
 // which the test resolves. Creeping flow: Re = V D / nu stays below 0.1.
 //
-// Tolerance 5 %, from the physics the reference leaves out: the lattice fluid is weakly
-// compressible, so the added mass builds up over a few acoustic times D / c_s (14 steps) and
-// sound reflected by the box's walls shakes the force (both average out in V, not in dV/dt);
-// the box (5 D, walls) raises the added mass by about 1 % (Ginsberg's (D/W)^3 scaling), and the
-// viscous layer, sqrt(nu t) = 2.6 cells at the end, stays well clear of the walls; the
-// retraction calibrated in Stokes flow makes the IB sphere's size right to about 0.05 cells,
-// 2 % in the added mass's volume.
+// Tolerance 8 %, from what the reference leaves out. Largest: the Stokes layer, sqrt(nu t) =
+// 1.3 to 2.6 cells over the window, is no thicker than the delta's spreading (2 cells each
+// side), so the Basset force, a good half of the sphere's lag behind a t here, is that of a
+// diffuse surface rather than of the sharp sphere of the Stokes-calibrated size: 0.3 cells of
+// effective diameter in it move V by about 4 %. Then the virtual mass's lag of m_v / M = 1.5
+// steps (1.5 % of V at t = 100), and the lattice fluid's compressibility: the added mass builds
+// up over a few acoustic times D / c_s (14 steps), and sound reflected by the box's walls (5 D)
+// shakes the force. The confinement of the added mass (about 1 %) and of the viscous layer (it
+// stays 14 cells clear of the walls) is smaller. The mistakes this test is for are far larger:
+// without the internal-fluid correction a = (rho_p - rho_f) g / (rho_p + 3/2 rho_f), 29 % low
+// here; without buoyancy a doubles.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -104,7 +108,7 @@ z = "wall"
           v, ref, 100 * (v / ref - 1), a0 * t, v * d / nu);
     EXPECT_LT(v * d / nu, 0.1) << "no longer creeping flow";
     if (t >= 100) {
-      EXPECT_NEAR(v / ref, 1.0, 0.05) << "t = " << t;
+      EXPECT_NEAR(v / ref, 1.0, 0.08) << "t = " << t;
       checked = true;
     }
   }
