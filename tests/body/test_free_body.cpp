@@ -89,4 +89,34 @@ TEST(FreeBody, RestoredBodyContinuesBitwise) {
   EXPECT_EQ(a.state().velocity, b.state().velocity);
 }
 
+// The virtual mass of a body with volume (the falling sphere): at terminal velocity, the force
+// balancing the weight, the body moves on exactly as without it; under a constant net force
+// the acceleration reaches F / M - G geometrically, by the factor m_v / (M + m_v) per step.
+TEST(FreeBody, VirtualMassLeavesTerminalVelocityAndSteadyAccelerationExact) {
+  const double M = 2.0, G = 1e-4, mv = 6.0;
+  BodyState s0;
+  s0.velocity = Vec3(0, -0.04, 0);
+  const Vec3 weight(0, M * G, 0);
+  FreeBody steady(FreeBodyParams{M, G, mv}, s0, {weight, weight, 2, Vec3::Zero()});
+  for (int n = 1; n <= 100; ++n) {
+    steady.record_force(weight);
+    steady.advance();
+  }
+  EXPECT_EQ(steady.state().velocity, s0.velocity);
+
+  const Vec3 F(3e-4, 0, 0);
+  FreeBody pushed(FreeBodyParams{M, G, mv}, BodyState{}, FreeBody::at_rest());
+  const double r = mv / (M + mv);
+  for (int n = 1; n <= 200; ++n) {
+    pushed.record_force(F);
+    pushed.advance();
+    // From the second step on the AB2 force is F; the first is Euler on F^0 = 0 (at rest).
+    if (n >= 2) {
+      const Vec3 a = F / M - Vec3(0, G, 0);
+      const Vec3 dv = pushed.history().dv;
+      ASSERT_NEAR((dv - a).norm(), 0.0, 2 * std::pow(r, n - 1) * a.norm() + 1e-15) << n;
+    }
+  }
+}
+
 }  // namespace
