@@ -78,6 +78,7 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
                         std::vector<double>{o.CL, o.CT, o.CP, double(o.samples)});
     std::vector<double> forces(s.body_forces.begin(), s.body_forces.end());
     forces.push_back(s.body_forces_known);
+    forces.insert(forces.end(), s.body_velocity_change.begin(), s.body_velocity_change.end());
     h5::write_attribute(file, "body_forces", forces);
     if (!s.flight.empty()) h5::write_attribute(file, "flight", s.flight);
     const char* hook = std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT");
@@ -134,6 +135,7 @@ CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
     const auto f = h5::read_attribute_doubles(file, "body_forces");
     for (int k = 0; k < 6; ++k) s.body_forces[k] = f.at(k);
     s.body_forces_known = int(f.at(6));
+    for (int k = 0; k < 3 && f.size() >= 10; ++k) s.body_velocity_change[k] = f[7 + k];
   }
   if (H5Aexists(file, "flight") > 0) s.flight = h5::read_attribute_doubles(file, "flight");
   const auto p = h5::read_attribute_doubles(file, "periods");
