@@ -47,10 +47,20 @@ fine_hi = fine["origin"] + (np.array(fine["nodes"]) - 1) * fine["spacing"]
 inner = [v for a in range(3) for v in (fine["origin"][a] + 2, fine_hi[a] - 2)]
 
 probe = os.path.join(os.path.dirname(os.path.abspath(__file__)), "paraview_probe.py")
-cmd = ["xvfb-run", "-a", "pvpython", probe, os.path.join(run_dir, "fields.xmf"), png,
-       repr(q_level)] + [repr(v) for v in inner]
-out = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-lines = [ln for ln in out.stdout.splitlines() if ln.startswith("PARAVIEW_REPORT ")]
+# A 24-bit screen (xvfb-run's default is 8-bit) for the OpenGL window. Once, under a loaded
+# suite, the render window's creation aborted in the X server's start-up (SIGABRT in
+# vtkXOpenGLRenderWindow::CreateAWindow, before any of our code ran); a second try then passed.
+# So a pvpython killed by a signal before it printed its report is tried once more, and the
+# first failure is shown; a wrong report is never retried.
+cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "pvpython", probe,
+       os.path.join(run_dir, "fields.xmf"), png, repr(q_level)] + [repr(v) for v in inner]
+for attempt in (1, 2):
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    lines = [ln for ln in out.stdout.splitlines() if ln.startswith("PARAVIEW_REPORT ")]
+    if lines or attempt == 2 or "Loguru caught a signal" not in out.stdout + out.stderr:
+        break
+    print("pvpython died by a signal before its report; trying once more:",
+          (out.stdout + out.stderr)[-1500:])
 if not lines:
     print(out.stdout[-3000:], out.stderr[-3000:])
     sys.exit("pvpython printed no report (is Debian's paraview, python3-paraview, xvfb installed?)")
