@@ -27,14 +27,6 @@ CollisionSpec collision(CollisionKind kind) {
   return c;
 }
 
-double max_difference(const test::GlobalState& a, const test::GlobalState& b) {
-  double d = 0;
-  for (std::size_t g = 0; g < a.ux.size(); ++g)
-    d = std::max({d, std::abs(a.p[g] - b.p[g]), std::abs(a.ux[g] - b.ux[g]),
-                  std::abs(a.uy[g] - b.uy[g]), std::abs(a.uz[g] - b.uz[g])});
-  return d;
-}
-
 double max_speed(const test::GlobalState& s) {
   double m = 0;
   for (double u : s.ux) m = std::max(m, std::abs(u));
@@ -104,7 +96,7 @@ TEST(CollisionRankInvariance, UniformWalledBox) {
     for_each_rank_grid([&](const Index3& g) {
       const auto state = run_uniform(MPI_COMM_WORLD, g, collision(kind));
       if (rank != 0) return;
-      const double d = max_difference(state, reference);
+      const double d = test::max_difference(state, reference);
       std::printf("%s uniform, rank grid %d x %d x %d: max difference to 1 rank %.3e\n",
                   kind == CollisionKind::trt ? "TRT" : "MRT", g[0], g[1], g[2], d);
       EXPECT_GT(max_speed(reference), 1e-3);
@@ -122,8 +114,8 @@ TEST(CollisionRankInvariance, TwoLevelGrid) {
     for_each_rank_grid([&](const Index3& g) {
       const Fields f = run_two_level(MPI_COMM_WORLD, g, collision(kind));
       if (rank != 0) return;
-      const double dc = max_difference(f.coarse, reference.coarse);
-      const double df = max_difference(f.fine, reference.fine);
+      const double dc = test::max_difference(f.coarse, reference.coarse);
+      const double df = test::max_difference(f.fine, reference.fine);
       std::printf(
           "%s two-level, rank grid %d x %d x %d: max difference to 1 rank: coarse %.3e, "
           "fine %.3e\n",

@@ -192,14 +192,6 @@ Fields shifted_run(MPI_Comm comm, const Index3& requested) {
   return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
 }
 
-double max_difference(const test::GlobalState& a, const test::GlobalState& b) {
-  double d = 0;
-  for (std::size_t g = 0; g < a.ux.size(); ++g)
-    d = std::max({d, std::abs(a.p[g] - b.p[g]), std::abs(a.ux[g] - b.ux[g]),
-                  std::abs(a.uy[g] - b.uy[g]), std::abs(a.uz[g] - b.uz[g])});
-  return d;
-}
-
 }  // namespace
 
 TEST(BlockShift, SameFieldsOnEveryRankGridThroughShifts) {
@@ -212,8 +204,8 @@ TEST(BlockShift, SameFieldsOnEveryRankGridThroughShifts) {
       const Index3 g{px, py, size / (px * py)};
       const Fields f = shifted_run(MPI_COMM_WORLD, g);
       if (rank != 0) continue;
-      const double dc = max_difference(f.coarse, reference.coarse);
-      const double df = max_difference(f.fine, reference.fine);
+      const double dc = test::max_difference(f.coarse, reference.coarse);
+      const double df = test::max_difference(f.fine, reference.fine);
       std::printf("rank grid %d x %d x %d through 4 shifts: coarse %.3e, fine %.3e\n", g[0], g[1],
                   g[2], dc, df);
       EXPECT_LE(dc, 1e-12);

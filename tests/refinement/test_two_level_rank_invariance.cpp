@@ -42,14 +42,6 @@ Fields run(MPI_Comm comm, const Index3& requested, int steps) {
   return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
 }
 
-double max_difference(const test::GlobalState& a, const test::GlobalState& b) {
-  double d = 0;
-  for (std::size_t g = 0; g < a.ux.size(); ++g)
-    d = std::max({d, std::abs(a.p[g] - b.p[g]), std::abs(a.ux[g] - b.ux[g]),
-                  std::abs(a.uy[g] - b.uy[g]), std::abs(a.uz[g] - b.uz[g])});
-  return d;
-}
-
 }  // namespace
 
 TEST(TwoLevelRankInvariance, SameFieldsOnEveryRankGrid) {
@@ -66,8 +58,8 @@ TEST(TwoLevelRankInvariance, SameFieldsOnEveryRankGrid) {
       const Index3 grid{px, py, size / (px * py)};
       const Fields f = run(MPI_COMM_WORLD, grid, steps);
       if (rank != 0) continue;
-      const double dc = max_difference(f.coarse, reference.coarse);
-      const double df = max_difference(f.fine, reference.fine);
+      const double dc = test::max_difference(f.coarse, reference.coarse);
+      const double df = test::max_difference(f.fine, reference.fine);
       double max_u = 0;
       for (double u : reference.fine.ux) max_u = std::max(max_u, std::abs(u));
       std::printf("rank grid %d x %d x %d: max difference to 1 rank: coarse %.3e, fine %.3e\n",

@@ -5,6 +5,8 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "winglbm/lbm/level.hpp"
@@ -57,6 +59,15 @@ GlobalState gather_state(const Level<T>& level) {
     s.uz[g] = all[k + 4];
   }
   return s;
+}
+
+// The largest difference of p, u_x, u_y, u_z between two gathered states (rank 0's copies).
+inline double max_difference(const GlobalState& a, const GlobalState& b) {
+  double d = 0;
+  for (std::size_t g = 0; g < a.ux.size(); ++g)
+    d = std::max({d, std::abs(a.p[g] - b.p[g]), std::abs(a.ux[g] - b.ux[g]),
+                  std::abs(a.uy[g] - b.uy[g]), std::abs(a.uz[g] - b.uz[g])});
+  return d;
 }
 
 }  // namespace winglbm::test
