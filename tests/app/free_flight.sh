@@ -20,7 +20,7 @@ run() {  # run NP ARGS...
   shift
   mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$np" "$bin" run "$input" \
     --set grid.L_cells=8 --set grid.fine_L=4 --set time.period_steps=400 --set flow.Re=200 \
-    --set body.Fr=0.6 --set output.fields_every_periods=0 --set output.checkpoint_every_steps=0 \
+    --set body.Fr=0.6 --set grid.height_L=6 --set output.fields_every_periods=0 --set output.checkpoint_every_steps=0 \
     --set output.progress_seconds=1000 --set lattice.collision=bgk "$@"
 }
 here=$(cd "$(dirname "$0")" && pwd)
