@@ -351,8 +351,11 @@ std::string describe_collision(const CollisionSpec& c, const Derived& d, bool tw
     s << ": bulk viscosity zeta = " << 2.0 / 9.0 * (f.bulk - 0.5) << " = " << c.bulk_viscosity_ratio
       << " x BGK's 2 nu / 3; tau_e = " << f.bulk;
     if (two_level) s << " fine, " << k.bulk << " coarse";
-    s << "; rates: ghost (epsilon, m_xyz) " << c.ghost_rate << ", energy flux (q) "
-      << c.energy_flux_rate;
+    if (c.kind == CollisionKind::bgk_bulk)
+      s << "; every other moment at BGK's tau (the paper's shear)";
+    else
+      s << "; rates: ghost (epsilon, m_xyz) " << c.ghost_rate << ", energy flux (q) "
+        << c.energy_flux_rate;
   }
   return s.str() + "\n";
 }

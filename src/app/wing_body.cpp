@@ -23,7 +23,8 @@ WingBody::WingBody(const Config& c)
   }
   const double w = c.grid.domain_L * c.grid.L_cells;
   body_.centre = kinematics::Vec3(w / 2, c.grid.height_L * c.grid.L_cells, w / 2);
-  points_ = ib::make_wing_body_points(*kinematics_, L_, 1.0, c.ib.body_points, 0.0, body_);
+  points_ = ib::make_wing_body_points(*kinematics_, L_, 1.0, c.ib.body_points, 0.0, body_,
+                                      c.ib.retraction_cells);
 }
 
 const ib::LagrangianPoints& WingBody::at(double t) {

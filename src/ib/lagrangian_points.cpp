@@ -48,9 +48,14 @@ int points_per_side(double L, double dx) {
 }
 
 LagrangianPoints make_wing_body_points(double L, double dx, const Eigen::Vector3d& rod_axis,
-                                       bool rod_points) {
+                                       bool rod_points, double retraction) {
   const int n = points_per_side(L, dx);
   const double h = L / n;
+  if (!(retraction >= 0.0) || !(retraction < L / 4))
+    throw std::invalid_argument("wing retraction r = " + std::to_string(retraction) +
+                                " must be in [0, L/4) for L = " + std::to_string(L));
+  const double h_xi = (L - 2 * retraction) / n;  // chordwise, both free edges pulled in
+  const double h_eta = (L - retraction) / n;     // spanwise, the tip pulled in
   const Eigen::Index per_wing = Eigen::Index(n) * n;
   const Eigen::Index total = 2 * per_wing + (rod_points ? n : 0);
 
@@ -62,8 +67,8 @@ LagrangianPoints make_wing_body_points(double L, double dx, const Eigen::Vector3
   for (Part wing : {Part::wing0, Part::wing1}) {
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i, ++k) {
-        pts.local.col(k) = Vec3(-0.5 * L + (i + 0.5) * h, 0.0, (j + 0.5) * h);
-        pts.dV[k] = h * h * dx;  // (S/N) dx, section A.3
+        pts.local.col(k) = Vec3(-0.5 * L + retraction + (i + 0.5) * h_xi, 0.0, (j + 0.5) * h_eta);
+        pts.dV[k] = h_xi * h_eta * dx;  // (S/N) dx, section A.3
         pts.part[static_cast<std::size_t>(k)] = wing;
       }
     }
@@ -82,9 +87,9 @@ LagrangianPoints make_wing_body_points(double L, double dx, const Eigen::Vector3
 }
 
 LagrangianPoints make_wing_body_points(const kinematics::Kinematics& kin, double L, double dx,
-                                       bool rod_points, double t,
-                                       const kinematics::BodyState& body) {
-  LagrangianPoints pts = make_wing_body_points(L, dx, kin.rod_axis(), rod_points);
+                                       bool rod_points, double t, const kinematics::BodyState& body,
+                                       double retraction) {
+  LagrangianPoints pts = make_wing_body_points(L, dx, kin.rod_axis(), rod_points, retraction);
   pts.update(kin, t, body);
   return pts;
 }

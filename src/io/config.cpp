@@ -44,8 +44,10 @@ constexpr Word<BoundaryKind> kBoundaries[] = {{"periodic", BoundaryKind::periodi
                                               {"wall", BoundaryKind::wall}};
 constexpr Word<Precision> kPrecisions[] = {{"double", Precision::double_},
                                            {"float", Precision::float_}};
-constexpr Word<CollisionKind> kCollisions[] = {
-    {"bgk", CollisionKind::bgk}, {"trt", CollisionKind::trt}, {"mrt", CollisionKind::mrt}};
+constexpr Word<CollisionKind> kCollisions[] = {{"bgk", CollisionKind::bgk},
+                                               {"trt", CollisionKind::trt},
+                                               {"mrt", CollisionKind::mrt},
+                                               {"bgk_bulk", CollisionKind::bgk_bulk}};
 constexpr Word<InitialFlow> kInitialFlows[] = {{"rest", InitialFlow::rest},
                                                {"taylor_green", InitialFlow::taylor_green}};
 
@@ -441,7 +443,10 @@ const std::vector<SectionSpec>& schema() {
        {{"iterations", false, [](Checker& k, Config& c) { k.integer(0, 100, c.ib.iterations); },
          [](C c) { return toml_integer(c.ib.iterations); }},
         {"body_points", false, [](Checker& k, Config& c) { k.boolean(c.ib.body_points); },
-         [](C c) { return toml_bool(c.ib.body_points); }}}},
+         [](C c) { return toml_bool(c.ib.body_points); }},
+        {"retraction_cells", false,
+         [](Checker& k, Config& c) { k.number(at_least(0), c.ib.retraction_cells); },
+         [](C c) { return toml_number(c.ib.retraction_cells); }}}},
       {"output",
        {{"dir", true, [](Checker& k, Config& c) { k.text(true, c.output.dir); },
          [](C c) { return quote(c.output.dir); }},
@@ -483,7 +488,7 @@ const std::vector<SectionSpec>& schema() {
         {"trt_magic", false,
          [](Checker& k, Config& c) { k.number(above(0), c.lattice.collision.trt_magic); },
          [](C c) { return toml_number(c.lattice.collision.trt_magic); }},
-        // MRT: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2).
+        // MRT and BGK_BULK: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2).
         {"bulk_viscosity_ratio", false,
          [](Checker& k, Config& c) {
            k.number(above(0), c.lattice.collision.bulk_viscosity_ratio);
@@ -629,6 +634,15 @@ void check_tree(const Value& root, Checker& checker, Config& config) {
   }
 }
 
+// The wing's retracted points still cover half of it.
+void check_ib(const Config& c, Checker& checker) {
+  if (checker.ok("ib.retraction_cells") && checker.ok("grid.L_cells") &&
+      !(c.ib.retraction_cells < c.grid.L_cells / 4.0))
+    checker.fail_value("ib.retraction_cells", format_double(c.ib.retraction_cells, false),
+                       "must be a number in [0, grid.L_cells / 4) = [0, " +
+                           format_double(c.grid.L_cells / 4.0, false) + ")");
+}
+
 // The falling sphere: its points inside it, its box at least 2 D wide, and its start inside
 // the box with the delta support (2 cells) clear of a wall.
 void check_sphere(const Config& c, Checker& checker) {
@@ -704,6 +718,7 @@ void check_cross_keys(const Config& c, Checker& checker) {
                        "revolving wing hovers with its body fixed");
   }
   check_sphere(c, checker);
+  check_ib(c, checker);
   // Taylor-Green vortices are periodic in every direction; walls would contradict them.
   const char* axes[] = {"boundary.x", "boundary.y", "boundary.z"};
   if (c.flow.initial == InitialFlow::taylor_green && checker.ok("flow.initial")) {

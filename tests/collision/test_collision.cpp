@@ -171,6 +171,26 @@ TEST(Collision, MrtWithAllRatesAtOneOverTauIsBgk) {
   }
 }
 
+TEST(Collision, BgkBulkRelaxesOnlyTheEnergyApartFromBgk) {
+  // BGK_BULK: every moment at BGK's tau but the energy e at tau_e = 1/2 + ratio (tau - 1/2).
+  // At ratio 1 it is BGK (the independent scalar kernel of bgk.hpp); at ratio 10 only e differs.
+  for (double tau : {0.5005, 0.52, 0.8}) {
+    const RelaxationTimes ten = relaxation_times(spec_of(CollisionKind::bgk_bulk, 0, 10, 1), tau);
+    EXPECT_EQ(ten.shear, tau);
+    EXPECT_EQ(ten.ghost, tau);
+    EXPECT_EQ(ten.flux, tau);
+    EXPECT_EQ(ten.xyz, tau);
+    EXPECT_NEAR(ten.bulk, 0.5 + 10 * (tau - 0.5), 1e-15);
+    double a[Q], b[Q];
+    random_populations(a, 13);
+    for (int i = 0; i < Q; ++i) b[i] = a[i];
+    std::visit([&](const auto& o) { apply(o, a); },
+               make_collision<double>(spec_of(CollisionKind::bgk_bulk, 0, 1, 1), tau));
+    BGK<double>(tau).apply(b);
+    for (int i = 0; i < Q; ++i) EXPECT_NEAR(a[i], b[i], 1e-16) << "i " << i << " tau " << tau;
+  }
+}
+
 TEST(Collision, TrtIsMrtWithEvenRatesAtOneOverTau) {
   const double tau = 0.512, tau_minus = 0.5 + 3.0 / 16 / (tau - 0.5);
   const CollisionSpec trt = spec_of(CollisionKind::trt, 3.0 / 16, 10, 1);

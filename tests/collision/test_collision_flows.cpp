@@ -26,7 +26,17 @@ using namespace winglbm;
 namespace {
 
 const char* name(CollisionKind kind) {
-  return kind == CollisionKind::bgk ? "BGK" : kind == CollisionKind::trt ? "TRT" : "MRT";
+  switch (kind) {
+    case CollisionKind::bgk:
+      return "BGK";
+    case CollisionKind::trt:
+      return "TRT";
+    case CollisionKind::mrt:
+      return "MRT";
+    case CollisionKind::bgk_bulk:
+      return "BGK_BULK";
+  }
+  return "?";
 }
 
 CollisionSpec collision(CollisionKind kind) {
@@ -116,7 +126,7 @@ Sound sound_decay(const CollisionSpec& c, double tau) {
 }  // namespace
 
 TEST(CollisionFlows, TaylorGreenDecaysAtTheViscousRate) {
-  for (CollisionKind kind : {CollisionKind::trt, CollisionKind::mrt}) {
+  for (CollisionKind kind : {CollisionKind::trt, CollisionKind::mrt, CollisionKind::bgk_bulk}) {
     const double err = decay_rate_error(collision(kind));
     if (test::world_rank() == 0)
       std::printf("%s: relative error of the Taylor-Green energy decay rate %.3e\n", name(kind),
@@ -157,9 +167,10 @@ TEST(CollisionFlows, MrtWithEveryRateAtOneOverTauIsBgk) {
 
 TEST(CollisionFlows, SoundDecaysAtTheAnalyticRateAndFasterWithMrtBulkViscosity) {
   const double tau = 0.55;
-  Sound r[3];
-  const CollisionKind kinds[3] = {CollisionKind::bgk, CollisionKind::trt, CollisionKind::mrt};
-  for (int k = 0; k < 3; ++k) {
+  Sound r[4];
+  const CollisionKind kinds[4] = {CollisionKind::bgk, CollisionKind::trt, CollisionKind::mrt,
+                                  CollisionKind::bgk_bulk};
+  for (int k = 0; k < 4; ++k) {
     r[k] = sound_decay(collision(kinds[k]), tau);
     if (test::world_rank() == 0)
       std::printf(
@@ -168,6 +179,8 @@ TEST(CollisionFlows, SoundDecaysAtTheAnalyticRateAndFasterWithMrtBulkViscosity) 
           100 * (r[k].measured / r[k].analytic - 1));
     EXPECT_NEAR(r[k].measured / r[k].analytic, 1.0, 0.03) << name(kinds[k]);
   }
-  // bulk_viscosity_ratio 10: Gamma = nu k^2 (2 + 10) / 3 = 4 nu k^2.
+  // bulk_viscosity_ratio 10: Gamma = nu k^2 (2 + 10) / 3 = 4 nu k^2, for MRT and for BGK with
+  // only its bulk viscosity raised.
   EXPECT_NEAR(r[2].measured / r[0].measured, 4.0, 0.12);
+  EXPECT_NEAR(r[3].measured / r[0].measured, 4.0, 0.12);
 }

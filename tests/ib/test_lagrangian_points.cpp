@@ -62,6 +62,41 @@ TEST(LagrangianPoints, VolumeElementsAreAreaPerPointTimesDx) {
   EXPECT_NEAR(total(odd.dV), 2 * 12.6 * 12.6, 1e-10);
 }
 
+TEST(LagrangianPoints, RetractionPullsTheFreeEdgesInAndKeepsTheRoot) {
+  // ib.retraction_cells = r: the points partition [-L/2 + r, L/2 - r] x [0, L - r] in the
+  // wing frame (xi, eta), n x n cell centres of that rectangle; Delta V its area per point
+  // times dx. The reference is the rectangle written out here, not the code's formula.
+  const double L = 12.0, r = 0.75;
+  const int n = 12;
+  auto pts = make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, r);
+  auto flat = make_wing_body_points(L, 1.0, Vector3d::UnitY(), false);
+  ASSERT_EQ(pts.size(), flat.size());
+  const double hx = (L - 2 * r) / n, he = (L - r) / n;
+  double xi_min = 1e9, xi_max = -1e9, eta_min = 1e9, eta_max = -1e9, area = 0;
+  for (Eigen::Index k = 0; k < pts.size(); ++k) {
+    if (pts.part[k] != Part::wing0) continue;
+    xi_min = std::min(xi_min, pts.local(0, k));
+    xi_max = std::max(xi_max, pts.local(0, k));
+    eta_min = std::min(eta_min, pts.local(2, k));
+    eta_max = std::max(eta_max, pts.local(2, k));
+    EXPECT_EQ(pts.local(1, k), 0.0);
+    area += pts.dV[k];
+  }
+  EXPECT_NEAR(xi_min, -L / 2 + r + hx / 2, 1e-12);  // leading/trailing edges pulled in
+  EXPECT_NEAR(xi_max, L / 2 - r - hx / 2, 1e-12);
+  EXPECT_NEAR(eta_min, he / 2, 1e-12);          // the root stays at the rod
+  EXPECT_NEAR(eta_max, L - r - he / 2, 1e-12);  // the tip pulled in
+  EXPECT_NEAR(area, (L - 2 * r) * (L - r), 1e-10);
+  // r = 0 is the paper's point set, bit for bit.
+  auto zero = make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, 0.0);
+  EXPECT_EQ((zero.local - flat.local).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((zero.dV - flat.dV).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_THROW(make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, L / 4),
+               std::invalid_argument);
+  EXPECT_THROW(make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, -0.1),
+               std::invalid_argument);
+}
+
 TEST(LagrangianPoints, EachWingIsAPlanarLByLSquareFromTheBodyCentre) {
   // Revolving wings at an arbitrary time and pitch: each wing's points must be an n x n
   // grid of spacing h = L/n in one plane, its cells tiling an L x L square whose root edge

@@ -73,6 +73,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.sphere.start_D, b.sphere.start_D);
   EXPECT_EQ(a.ib.iterations, b.ib.iterations);
   EXPECT_EQ(a.ib.body_points, b.ib.body_points);
+  EXPECT_EQ(a.ib.retraction_cells, b.ib.retraction_cells);
   EXPECT_EQ(a.output.dir, b.output.dir);
   EXPECT_EQ(a.output.forces_every_steps, b.output.forces_every_steps);
   EXPECT_EQ(a.output.fields_every_periods, b.output.fields_every_periods);
@@ -118,6 +119,7 @@ Config unusual_config() {
   c.sphere.start_D = {4.0208333333333333, 14, 3.9875};
   c.ib.iterations = 0;
   c.ib.body_points = false;
+  c.ib.retraction_cells = 0.35;
   c.output.dir = "runs/ü/out";
   c.output.forces_every_steps = 7;
   c.output.fields_every_periods = 0.0;
@@ -214,6 +216,7 @@ start_D = [3.0, 9.0, 3.0]
 [ib]
 iterations = 5
 body_points = true
+retraction_cells = 0.0
 
 [output]
 dir = "output"
@@ -393,6 +396,9 @@ TEST(ConfigErrors, OutOfRange) {
       {"[body]\nN_M = -2\n", "body.N_M = -2: must be a number > 0"},
       {"[ib]\niterations = 101\n", "ib.iterations = 101: must be an integer in [0, 100]"},
       {"[ib]\niterations = -1\n", "ib.iterations = -1: must be an integer in [0, 100]"},
+      {"[ib]\nretraction_cells = -0.5\n", "ib.retraction_cells = -0.5: must be a number >= 0"},
+      {"[grid]\nL_cells = 12\n[ib]\nretraction_cells = 3\n",
+       "ib.retraction_cells = 3: must be a number in [0, grid.L_cells / 4) = [0, 3)"},
       {"[output]\ndir = \"\"\n", "output.dir = \"\": must be a non-empty string"},
       {"[output]\nforces_every_steps = 0\n",
        "output.forces_every_steps = 0: must be an integer >= 1"},

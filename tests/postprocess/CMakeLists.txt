@@ -1,6 +1,7 @@
 # The Python post-processing (postprocess/*.py) on small synthetic files, run by Debian's
 # Python (it has numpy, h5py, matplotlib, skimage); no test needs the C++ build.
-foreach(script coefficients plot_history fields qcriterion figures figures_free_flight inputs)
+foreach(script coefficients plot_history fields qcriterion figures figures_free_flight inputs
+               convergence_noise)
   add_test(NAME postprocess_${script}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
   set_tests_properties(postprocess_${script} PROPERTIES LABELS unit TIMEOUT 120

@@ -24,6 +24,7 @@ AnyCollision<T> make_collision(const CollisionSpec& c, double tau) {
     case CollisionKind::trt:
       return TRT<T>(t.shear, t.flux);
     case CollisionKind::mrt:
+    case CollisionKind::bgk_bulk:  // MRT's kernel with BGK's rates but the bulk one
       return MRT<T>(t);
     case CollisionKind::bgk:
       break;

@@ -16,18 +16,22 @@
 // BGK's and relaxes the ghost and flux moments at fixed rates, d'Humieres et al.'s D3Q15
 // values by default (s_epsilon = s_xyz = 1.2, s_q = 1.6): with TRT's odd rates instead
 // (1/tau- -> 0 as tau -> 1/2) MRT blew up near tau = 1/2 where BGK did not (docs/stability-map.md).
+// BGK_BULK is BGK with only the bulk viscosity raised: every moment at BGK's tau but the
+// energy e, at MRT's tau_e. It damps sound (Gamma = k^2 (2 nu/3 + zeta/2), Dellar 2001)
+// without touching the shear or the kinetic modes, so the incompressible flow is BGK's; it
+// is the remedy for the acoustic noise of the force histories (docs/force-noise.md).
 #pragma once
 
 namespace winglbm {
 
-enum class CollisionKind { bgk, trt, mrt };
+enum class CollisionKind { bgk, trt, mrt, bgk_bulk };
 
 struct CollisionSpec {
   CollisionKind kind = CollisionKind::bgk;  // BGK: the paper's (A.3)
   // TRT: Lambda = (tau+ - 1/2)(tau- - 1/2) of the odd moments.
   double trt_magic = 3.0 / 16;
-  // MRT: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2), with zeta_BGK = 2 nu / 3 the bulk
-  // viscosity BGK has; a ratio, not a rate, so that both levels have the same zeta.
+  // MRT and BGK_BULK: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2), with zeta_BGK = 2 nu / 3 the
+  // bulk viscosity BGK has; a ratio, not a rate, so that both levels have the same zeta.
   double bulk_viscosity_ratio = 10.0;
   // MRT: the relaxation rates of the ghost moments epsilon and m_xyz and of the energy fluxes
   // q, the same on both levels (kinetic modes; in (0, 2)).
@@ -54,6 +58,8 @@ inline RelaxationTimes relaxation_times(const CollisionSpec& c, double tau) {
     case CollisionKind::mrt:
       return {tau, 0.5 + c.bulk_viscosity_ratio * (tau - 0.5), 1.0 / c.ghost_rate,
               1.0 / c.energy_flux_rate, 1.0 / c.ghost_rate};
+    case CollisionKind::bgk_bulk:
+      return {tau, 0.5 + c.bulk_viscosity_ratio * (tau - 0.5), tau, tau, tau};
     case CollisionKind::bgk:
       break;
   }

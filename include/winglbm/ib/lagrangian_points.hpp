@@ -40,14 +40,21 @@ int points_per_side(double L, double dx);
 //   the area per point S/N times dx.
 // - The rod (unless rod_points is false): n points at -L/2 + (i + 1/2) h along the axis,
 //   Delta V = h dx^2, which is dx^3 when L is a whole number of cells, as for the paper.
+// - retraction r (cells, default 0: the paper's points): the wing's points partition the
+//   square pulled in by r at its three free edges (leading, trailing edge and tip; the root,
+//   at the rod, stays): xi in [-L/2 + r, L/2 - r], eta in [0, L - r], still n x n points,
+//   Delta V = (L - 2r)(L - r) dx / n^2, the area per point of the square they cover. The
+//   delta function's spreading makes an immersed body about 0.7 cell larger than its points
+//   at these tau (the sphere validation, tests/verification/sphere_flows.hpp); r moves the
+//   effective edge back toward the wing's.
 // X and U are zero until update().
 LagrangianPoints make_wing_body_points(double L, double dx, const Eigen::Vector3d& rod_axis,
-                                       bool rod_points = true);
+                                       bool rod_points = true, double retraction = 0.0);
 
 // Convenience: the rod axis of the given kinematics, and the points updated at time t.
 LagrangianPoints make_wing_body_points(const kinematics::Kinematics& kin, double L, double dx,
-                                       bool rod_points, double t,
-                                       const kinematics::BodyState& body);
+                                       bool rod_points, double t, const kinematics::BodyState& body,
+                                       double retraction = 0.0);
 
 // A sphere of diameter D for the translating verification case: N = round(pi D^2 / h^2)
 // points (h the target spacing, dx by default) on a golden-angle (Fibonacci) spiral, which

@@ -92,6 +92,9 @@ struct SphereSection {
 struct IbSection {
   int iterations = 5;
   bool body_points = true;
+  // Cells the wing's free edges (leading, trailing, tip) are pulled in: the points partition
+  // the smaller square (ib/lagrangian_points.hpp); 0, the paper's, by default.
+  double retraction_cells = 0.0;
 };
 
 struct OutputSection {
@@ -114,7 +117,8 @@ struct BoundarySection {
   std::array<BoundaryKind, 3> kind{BoundaryKind::periodic, BoundaryKind::wall, BoundaryKind::wall};
 };
 
-// collision: "bgk" (the paper's), "trt" or "mrt", with the parameters of collision/spec.hpp
+// collision: "bgk" (the paper's), "trt", "mrt" or "bgk_bulk" (BGK with a raised bulk viscosity),
+// with the parameters of collision/spec.hpp
 // (trt_magic, bulk_viscosity_ratio, ghost_rate, energy_flux_rate); keys the chosen operator
 // does not use are kept but have no effect.
 struct LatticeSection {
