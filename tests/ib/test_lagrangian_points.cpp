@@ -89,8 +89,8 @@ TEST(LagrangianPoints, RetractionPullsTheFreeEdgesInAndKeepsTheRoot) {
   EXPECT_NEAR(area, (L - 2 * r) * (L - r), 1e-10);
   // r = 0 is the paper's point set, bit for bit.
   auto zero = make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, 0.0);
-  EXPECT_EQ((zero.local - flat.local).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ((zero.dV - flat.dV).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE((zero.local.array() == flat.local.array()).all());
+  EXPECT_TRUE((zero.dV.array() == flat.dV.array()).all());
   EXPECT_THROW(make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, L / 4),
                std::invalid_argument);
   EXPECT_THROW(make_wing_body_points(L, 1.0, Vector3d::UnitY(), false, -0.1),
