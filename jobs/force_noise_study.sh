@@ -9,8 +9,9 @@
 #   D6          the fine block twice as large (D = 6 L): moves the fine/coarse interface
 #   mrt10       D3Q15 MRT, bulk viscosity 10 x BGK's (ghost and flux moments at fixed rates)
 #   bgk_bulk10  BGK with only its bulk viscosity raised 10 x (collision = "bgk_bulk")
-#   bgk_bulk30  the same, 30 x
-# Results of 2026-12-16: docs/force-noise.md. About 25 minutes on one core (RANKS=1).
+#   mrt30       MRT, bulk viscosity 30 x (L = 20 only: the remedy that meets the target)
+#   bgk_bulk30  BGK with its bulk viscosity 30 x (diverged at step 412)
+# Results of 2026-12-16: docs/force-noise.md. About 30 minutes on one core (RANKS=1).
 # Usage: jobs/force_noise_study.sh [OUT] [L12|L20|all]   (default output/force_noise_study all)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -44,6 +45,7 @@ fi
 if [ "$which" = L20 ] || [ "$which" = all ]; then
   run_case bgk 20 3000 3
   run_case mrt10 20 3000 3 --set 'lattice.collision="mrt"'
+  run_case mrt30 20 3000 3 --set 'lattice.collision="mrt"' --set lattice.bulk_viscosity_ratio=30
   run_case bgk_bulk10 20 3000 3 --set 'lattice.collision="bgk_bulk"'
   run_case bgk_bulk30 20 3000 3 --set 'lattice.collision="bgk_bulk"' \
     --set lattice.bulk_viscosity_ratio=30
