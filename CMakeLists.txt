@@ -53,10 +53,47 @@ if(WINGLBM_NATIVE)
   target_compile_options(winglbm_flags INTERFACE -march=native)
 endif()
 
-# ---- the library and the executable ------------------------------------------------------
-file(GLOB_RECURSE WINGLBM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM WINGLBM_SOURCES ${PROJECT_SOURCE_DIR}/src/main.cpp)
-add_library(winglbm_core STATIC ${WINGLBM_SOURCES})
+# ---- the modules, one library each, in layer order (docs/design/architecture.md) -----------
+# A module sees its own headers and those of the modules it declares, nothing else: each gets
+# an include folder of its own, layers/<module>/winglbm/<module> -> include/winglbm/<module>,
+# passed on to the modules that depend on it. An include of an undeclared (higher) module
+# fails to compile (tests/layers).
+function(winglbm_module name)
+  cmake_parse_arguments(M "" "" "DEPENDS;EXTERNAL" ${ARGN})
+  set(tree ${PROJECT_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${tree}/winglbm)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/winglbm/${name} ${tree}/winglbm/${name} SYMBOLIC)
+  list(TRANSFORM M_DEPENDS PREPEND winglbm_)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(sources)
+    add_library(winglbm_${name} STATIC ${sources})
+    target_include_directories(winglbm_${name} PUBLIC ${tree})
+    target_link_libraries(winglbm_${name} PUBLIC ${M_DEPENDS} ${M_EXTERNAL} PRIVATE winglbm_flags)
+  else()  # header-only
+    add_library(winglbm_${name} INTERFACE)
+    target_include_directories(winglbm_${name} INTERFACE ${tree})
+    target_link_libraries(winglbm_${name} INTERFACE ${M_DEPENDS} ${M_EXTERNAL})
+  endif()
+endfunction()
+
+winglbm_module(common)
+winglbm_module(lattice)
+winglbm_module(grid)
+winglbm_module(collision DEPENDS lattice)
+winglbm_module(kinematics EXTERNAL Eigen3::Eigen)
+winglbm_module(body DEPENDS kinematics)
+winglbm_module(analysis DEPENDS grid)
+winglbm_module(parallel DEPENDS common lattice grid EXTERNAL MPI::MPI_CXX)
+winglbm_module(boundary DEPENDS parallel)
+winglbm_module(lbm DEPENDS collision boundary parallel)
+winglbm_module(refinement DEPENDS lbm)
+winglbm_module(ib DEPENDS kinematics parallel)
+winglbm_module(io DEPENDS common analysis lbm
+               EXTERNAL ${HDF5_C_LIBRARIES} ${HDF5_HL_LIBRARIES} Eigen3::Eigen toml11::toml11)
+winglbm_module(app DEPENDS body refinement ib io EXTERNAL CLI11::CLI11)
+
+target_include_directories(winglbm_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(winglbm_io PUBLIC ${HDF5_DEFINITIONS})
 # The code version written into every output file: git describe, refreshed at each build.
 set(WINGLBM_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/winglbm_version.hpp)
 add_custom_target(winglbm_version
@@ -64,17 +101,15 @@ add_custom_target(winglbm_version
           -DFALLBACK=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${WINGLBM_VERSION_HEADER}
   COMMENT "winglbm code version")
-add_dependencies(winglbm_core winglbm_version)
-target_include_directories(winglbm_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_include_directories(winglbm_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(winglbm_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(winglbm_core PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(winglbm_core PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${HDF5_HL_LIBRARIES} Eigen3::Eigen
-                                          toml11::toml11 CLI11::CLI11
-                                   PRIVATE winglbm_flags)
+add_dependencies(winglbm_io winglbm_version)
+target_include_directories(winglbm_io PRIVATE ${PROJECT_BINARY_DIR}/generated)
+
+# Everything below the executable, for the tests.
+add_library(winglbm_core INTERFACE)
+target_link_libraries(winglbm_core INTERFACE winglbm_app)
 
 add_executable(winglbm src/main.cpp)
-target_link_libraries(winglbm PRIVATE winglbm_core winglbm_flags)
+target_link_libraries(winglbm PRIVATE winglbm_app winglbm_flags)
 
 # ---- tests -------------------------------------------------------------------------------
 if(WINGLBM_TESTS)

@@ -2,14 +2,8 @@
 
 namespace winglbm {
 
-Field<double> q_criterion(Field<double>& u, const FaceExchange& faces, double h) {
-  faces.exchange(u);
+Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghost, double h) {
   const Index3 n = u.interior();
-  std::array<std::array<bool, 2>, 3> ghost{};
-  for (int a = 0; a < 3; ++a) {
-    ghost[a][0] = faces.has_neighbour(a, -1);
-    ghost[a][1] = faces.has_neighbour(a, +1);
-  }
   Field<double> q(1, n);
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const Index3 p{x, y, z};

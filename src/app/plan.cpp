@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,71 +17,6 @@ std::string num(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
-}
-
-std::size_t field_bytes(const Index3& n, std::size_t real_size) {
-  const std::size_t per_line = 64 / real_size;
-  const std::size_t row = (std::size_t(n[0]) + 2 + per_line - 1) / per_line * per_line;
-  return row * (n[1] + 2) * (n[2] + 2) * d3q15::Q * real_size;
-}
-
-// The box of the rank at Cartesian coordinates c (as Decomposition::box_of).
-Box box_of(const LevelSpec& s, const Index3& c) {
-  Box b;
-  for (int a = 0; a < 3; ++a) {
-    b.lo[a] = split_lo(s.nodes[a], s.rank_grid[a], c[a]);
-    b.hi[a] = split_lo(s.nodes[a], s.rank_grid[a], c[a] + 1);
-  }
-  return b;
-}
-
-// MPI_Cart_create without reordering numbers ranks row-major (last coordinate fastest).
-Index3 cart_coords(const Index3& dims, int rank) {
-  return {rank / (dims[1] * dims[2]), (rank / dims[2]) % dims[1], rank % dims[2]};
-}
-
-// Along one axis, how many of [lo, hi) satisfy `keep`.
-template <class Keep>
-std::int64_t count_axis(int lo, int hi, Keep keep) {
-  std::int64_t n = 0;
-  for (int i = lo; i < hi; ++i) n += keep(i);
-  return n;
-}
-
-// Fine interface nodes and restricted coarse nodes in the given boxes (interface memory).
-std::int64_t interface_nodes_in(const BlockGeometry& g, const Box& fine) {
-  const Index3 n = g.fine_nodes();
-  std::int64_t inner = 1;
-  for (int a = 0; a < 3; ++a)
-    inner *= count_axis(fine.lo[a], fine.hi[a], [&](int q) {
-      return !(g.faces[a][0] == FaceKind::interface && q == 0) &&
-             !(g.faces[a][1] == FaceKind::interface && q == n[a] - 1);
-    });
-  return fine.cells() - inner;
-}
-
-// Restricted coarse nodes in the box, and (deep = true) those of them whose neighbours are all
-// restricted too (or beyond a wall): both sets are tensor products of per-axis sets.
-std::int64_t restricted_nodes_in(const BlockGeometry& g, const Box& coarse, bool deep = false) {
-  const Index3 n = g.fine_nodes(), nc = g.coarse_nodes();
-  std::int64_t r = 1;
-  for (int a = 0; a < 3; ++a) {
-    auto restricted = [&](int c) {
-      if (g.periodic[a]) c = (c + nc[a]) % nc[a];
-      if (c < 0 || c >= nc[a]) return deep;  // beyond a wall: no neighbour to stream to
-      const int q = g.fine_index(a, 2 * c);
-      return q >= 0 && !(g.faces[a][0] == FaceKind::interface && q == 0) &&
-             !(g.faces[a][1] == FaceKind::interface && q == n[a] - 1);
-    };
-    r *= count_axis(coarse.lo[a], coarse.hi[a], [&](int c) {
-      return restricted(c) && (!deep || (restricted(c - 1) && restricted(c + 1)));
-    });
-  }
-  return r;
-}
-
-const char* face_name(FaceKind k) {
-  return k == FaceKind::periodic ? "periodic" : k == FaceKind::wall ? "wall" : "interface";
 }
 
 // The wings' delta supports over one period must stay inside the finest level, one node clear
@@ -169,7 +103,8 @@ LevelPlan summarise(const std::string& name, const LevelSpec& spec, int spacing,
   p.cells = std::int64_t(spec.nodes[0]) * spec.nodes[1] * spec.nodes[2];
   p.min_cells_per_rank = p.cells;
   for (int r = 0; r < ranks; ++r) {
-    const std::int64_t c = box_of(spec, cart_coords(spec.rank_grid, r)).cells();
+    const std::int64_t c =
+        box_of(spec.nodes, spec.rank_grid, cart_coords(spec.rank_grid, r)).cells();
     p.min_cells_per_rank = std::min(p.min_cells_per_rank, c);
     p.max_cells_per_rank = std::max(p.max_cells_per_rank, c);
   }
@@ -289,25 +224,13 @@ RunPlan plan_run(const Config& config, int ranks) {
     plan.levels.push_back(summarise("coarse", t.coarse, 2, {0, 0, 0}, ranks));
     plan.levels.push_back(summarise("fine", t.fine, 1, t.block.origin, ranks));
     plan.updates_per_fine_step = (double(t.block.coarse_cells()) + 2.0 * t.block.fine_cells()) / 2;
-    // The most loaded rank: both levels' boxes of that rank (they cover different regions),
-    // two copies of the populations each, and the interface buffers: per fine interface node
-    // three time levels of 15 doubles, up to 16 stencil entries and as many received coarse
-    // nodes; per restricted coarse node one received fine node; per border node the 27
-    // filter shares (partial sum and weight) of its stencil's ~12 fine nodes (offset and
-    // share range each), its partial sum accumulated in double and sent and received, 16
-    // values each (padded for SIMD).
+    // The most loaded rank: both levels' boxes of that rank (they cover different regions).
     for (int r = 0; r < ranks; ++r) {
-      const Box bc = box_of(t.coarse, cart_coords(t.coarse.rank_grid, r));
-      const Box bf = box_of(t.fine, cart_coords(t.fine.rank_grid, r));
-      const Index3 nc{bc.size(0), bc.size(1), bc.size(2)}, nf{bf.size(0), bf.size(1), bf.size(2)};
-      const std::int64_t restricted = restricted_nodes_in(t.block, bc);
-      const std::int64_t border = restricted - restricted_nodes_in(t.block, bc, true);
-      const std::size_t interface =
-          std::size_t(interface_nodes_in(t.block, bf)) * (3 * 15 * 8 + 16 * 16 + 16 * 15 * real) +
-          std::size_t(restricted) * (15 * real + 8) * 2 +
-          std::size_t(border) * (27 * 16 + 12 * 16 + 16 * 8 + 16 * real * 2);
-      plan.bytes_per_rank = std::max(
-          plan.bytes_per_rank, 2 * field_bytes(nc, real) + 2 * field_bytes(nf, real) + interface);
+      const Box bc = box_of(t.coarse.nodes, t.coarse.rank_grid, cart_coords(t.coarse.rank_grid, r));
+      const Box bf = box_of(t.fine.nodes, t.fine.rank_grid, cart_coords(t.fine.rank_grid, r));
+      const std::size_t bytes = real == sizeof(double) ? TwoLevelGrid<double>::bytes_for(t, bc, bf)
+                                                       : TwoLevelGrid<float>::bytes_for(t, bc, bf);
+      plan.bytes_per_rank = std::max(plan.bytes_per_rank, bytes);
       plan.max_cells_per_rank = std::max(plan.max_cells_per_rank, bc.cells() + bf.cells());
     }
   } else {
@@ -321,11 +244,13 @@ RunPlan plan_run(const Config& config, int ranks) {
     level.rank_grid = choose_rank_grid(ranks, level.nodes, config.parallel.ranks);
     plan.levels.push_back(summarise("fine", level, 1, {0, 0, 0}, ranks));
     plan.updates_per_fine_step = double(plan.levels[0].cells);
-    Index3 largest{0, 0, 0};  // split_lo gives parts of floor or ceil(n / p) nodes
+    // The most loaded rank: split_lo gives parts of floor or ceil(n / p) nodes.
+    Box largest;
     for (int a = 0; a < 3; ++a)
-      largest[a] = (level.nodes[a] + level.rank_grid[a] - 1) / level.rank_grid[a];
-    plan.max_cells_per_rank = std::int64_t(largest[0]) * largest[1] * largest[2];
-    plan.bytes_per_rank = 2 * field_bytes(largest, real);
+      largest.hi[a] = (level.nodes[a] + level.rank_grid[a] - 1) / level.rank_grid[a];
+    plan.max_cells_per_rank = largest.cells();
+    plan.bytes_per_rank = real == sizeof(double) ? Level<double>::bytes_for(level, largest)
+                                                 : Level<float>::bytes_for(level, largest);
   }
   for (const LevelPlan& l : plan.levels) plan.cells += l.cells;
   if (config.case_.model == Model::revolving || config.case_.model == Model::flapping)
@@ -333,192 +258,6 @@ RunPlan plan_run(const Config& config, int ranks) {
   if (config.body.free) plan.free_flight = plan_free_flight(config, plan);
   if (config.case_.model == Model::sphere) plan.free_flight = plan_falling_sphere(config, plan);
   return plan;
-}
-
-namespace {
-
-// The collision operator and the relaxation times of its moment groups on each level.
-std::string describe_collision(const CollisionSpec& c, const Derived& d, bool two_level) {
-  std::ostringstream s;
-  s.precision(6);
-  const RelaxationTimes f = relaxation_times(c, d.tau_fine), k = relaxation_times(c, d.tau_coarse);
-  s << "collision   " << to_string(c.kind);
-  if (c.kind == CollisionKind::bgk) return s.str() + " (the paper's, eq. A.3)\n";
-  if (c.kind == CollisionKind::trt) {
-    s << ", Lambda = " << c.trt_magic << ": tau- (odd moments) = " << f.flux;
-    if (two_level) s << " fine, " << k.flux << " coarse";
-  } else {
-    s << ": bulk viscosity zeta = " << 2.0 / 9.0 * (f.bulk - 0.5) << " = " << c.bulk_viscosity_ratio
-      << " x BGK's 2 nu / 3; tau_e = " << f.bulk;
-    if (two_level) s << " fine, " << k.bulk << " coarse";
-    s << "; rates: ghost (epsilon, m_xyz) " << c.ghost_rate << ", energy flux (q) "
-      << c.energy_flux_rate;
-  }
-  return s.str() + "\n";
-}
-
-// How far the body may travel along each axis, in units `unit` of `length` fine cells.
-std::string travel(const FreeFlightPlan& f, double length, const char* unit) {
-  std::ostringstream s;
-  const char* axis = "xyz";
-  for (int a = 0; a < 3; ++a) {
-    s << (a ? "," : "") << " " << axis[a];
-    if (f.travel_lo[a] < 0)
-      s << " without limit (periodic)";
-    else
-      s << " -" << f.travel_lo[a] / length << " " << unit << " .. +" << f.travel_hi[a] / length
-        << " " << unit;
-  }
-  return s.str();
-}
-
-}  // namespace
-
-// The per-rank rate check's time estimates assume: lattice updates per second measured for a
-// two-level run with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the
-// kernel alone).
-constexpr double assumed_updates_per_rank_second = 15e6;
-
-std::string describe(const RunPlan& p) {
-  const Config& c = p.config;
-  const Derived& d = p.derived;
-  std::ostringstream s;
-  s.precision(6);
-  s << "case        " << c.case_.name << " (model " << to_string(c.case_.model) << ")\n"
-    << "flow        " << (c.case_.model == Model::sphere ? "Ga" : "Re") << " = "
-    << (c.case_.model == Model::sphere ? c.sphere.galileo : c.flow.Re) << ", U_ref = " << d.U_ref
-    << " (lattice units)"
-    << ", nu = " << d.nu << ", Mach = U_ref*sqrt(3) = " << d.mach << "\n"
-    << "relaxation  tau_fine = " << d.tau_fine << ", tau_coarse = " << d.tau_coarse << "\n"
-    << describe_collision(c.lattice.collision, d, p.two_level.has_value())
-    << "time        T = " << c.time.period_steps << " steps, " << c.time.periods
-    << " periods = " << d.total_steps << " steps";
-  if (p.two_level) s << " (" << (d.total_steps + 1) / 2 << " coarse steps of 2 fine steps)";
-  s << "\n";
-  for (const LevelPlan& l : p.levels) {
-    const LevelSpec& v = l.spec;
-    s << "level       " << l.name << ": " << v.nodes[0] << " x " << v.nodes[1] << " x "
-      << v.nodes[2] << " = " << l.cells << " nodes, spacing " << l.spacing;
-    if (p.two_level && l.name == "fine")
-      s << ", origin (" << l.origin[0] << ", " << l.origin[1] << ", " << l.origin[2] << ")";
-    s << ", faces";
-    const char* axis = "xyz";
-    for (int a = 0; a < 3; ++a) {
-      const FaceKind lo = v.face(a, 0), hi = v.face(a, 1);
-      s << " " << axis[a] << " " << face_name(lo);
-      if (hi != lo) s << "/" << face_name(hi);
-    }
-    s << "\n            split " << v.rank_grid[0] << " x " << v.rank_grid[1] << " x "
-      << v.rank_grid[2] << " over " << p.ranks << " ranks, " << l.min_cells_per_rank << " .. "
-      << l.max_cells_per_rank << " nodes per rank\n";
-  }
-  if (p.free_flight && c.case_.model == Model::sphere) {
-    const FreeFlightPlan& f = *p.free_flight;
-    const SphereSection& sp = c.sphere;
-    s << "sphere      D = " << sp.diameter_cells << " cells (points at D - 2 x "
-      << sp.retraction_cells << "), rho_p/rho_f = " << sp.density_ratio << ", Ga = " << sp.galileo
-      << ", g = " << sp.gravity_lattice << ", U_g = sqrt((rho_p/rho_f - 1) g D) = " << d.U_ref
-      << "\n            M - m_f = " << f.mass << " (rigid internal fluid), start (" << sp.start_D[0]
-      << ", " << sp.start_D[1] << ", " << sp.start_D[2] << ") D; it may travel"
-      << travel(f, sp.diameter_cells, "D") << " before its delta support reaches a wall\n";
-  } else if (p.free_flight) {
-    const FreeFlightPlan& f = *p.free_flight;
-    const double L = c.grid.L_cells;
-    s << "free flight N_M = " << f.N_M << ", Fr = " << f.Fr
-      << (f.Fr_derived ? " (air, L = 18.1 mm, at this Re)" : "") << ": M = " << f.mass
-      << ", G = " << f.gravity << " (lattice units), weight M G = " << f.weight_mN
-      << " mN; released at step " << f.release_step << "\n            the body may travel"
-      << travel(f, L, "L");
-    s << (p.two_level ? " before the fine block reaches a wall\n"
-                      : " before the wings reach a wall\n");
-  }
-  if (p.two_level)
-    s << "updates     " << 2 * p.updates_per_fine_step
-      << " lattice updates per coarse step (coarse nodes + 2 x fine nodes)\n";
-  s << "ranks       " << p.ranks << ", most loaded rank " << p.max_cells_per_rank
-    << " nodes of all levels\n"
-    << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
-    << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
-    << to_string(c.lattice.precision) << "\n";
-  // Time: the whole run's lattice updates at the assumed per-rank rate.
-  const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = assumed_updates_per_rank_second;
-  s << "work        " << updates / 1e9 << " G lattice updates: about " << updates / rate / 3600.0
-    << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks << " ranks at "
-    << rate / 1e6 << " MLUPS per rank\n"
-    << "output dir  " << c.output.dir << "\n";
-  for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
-  return s.str();
-}
-
-namespace {
-
-std::string json_string(const std::string& v) {
-  std::string out = "\"";
-  for (const char ch : v) {
-    const unsigned char u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (u < 0x20) {
-      char code[8];
-      std::snprintf(code, sizeof code, "\\u%04x", u);
-      out += code;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_index(const Index3& v) {
-  return "[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
-         "]";
-}
-
-}  // namespace
-
-std::string describe_json(const RunPlan& p) {
-  const Config& c = p.config;
-  const Derived& d = p.derived;
-  const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = assumed_updates_per_rank_second;
-  std::ostringstream s;
-  s.precision(17);
-  s << "{\n  \"case\": " << json_string(c.case_.name)
-    << ",\n  \"model\": " << json_string(to_string(c.case_.model)) << ",\n  \"Re\": " << c.flow.Re
-    << ",\n  \"U_ref\": " << d.U_ref << ",\n  \"nu\": " << d.nu << ",\n  \"mach\": " << d.mach
-    << ",\n  \"tau_fine\": " << d.tau_fine << ",\n  \"tau_coarse\": " << d.tau_coarse
-    << ",\n  \"collision\": " << json_string(to_string(c.lattice.collision.kind))
-    << ",\n  \"trt_magic\": " << c.lattice.collision.trt_magic
-    << ",\n  \"bulk_viscosity_ratio\": " << c.lattice.collision.bulk_viscosity_ratio
-    << ",\n  \"ghost_rate\": " << c.lattice.collision.ghost_rate
-    << ",\n  \"energy_flux_rate\": " << c.lattice.collision.energy_flux_rate
-    << ",\n  \"period_steps\": " << c.time.period_steps << ",\n  \"periods\": " << c.time.periods
-    << ",\n  \"total_steps\": " << d.total_steps
-    << ",\n  \"two_level\": " << (p.two_level ? "true" : "false") << ",\n  \"levels\": [";
-  for (std::size_t k = 0; k < p.levels.size(); ++k) {
-    const LevelPlan& l = p.levels[k];
-    s << (k ? ",\n" : "\n") << "    {\"name\": " << json_string(l.name)
-      << ", \"nodes\": " << json_index(l.spec.nodes) << ", \"cells\": " << l.cells
-      << ", \"spacing\": " << l.spacing << ", \"origin\": " << json_index(l.origin)
-      << ", \"rank_grid\": " << json_index(l.spec.rank_grid)
-      << ", \"min_nodes_per_rank\": " << l.min_cells_per_rank
-      << ", \"max_nodes_per_rank\": " << l.max_cells_per_rank << "}";
-  }
-  s << "\n  ],\n  \"updates_per_fine_step\": " << p.updates_per_fine_step
-    << ",\n  \"ranks\": " << p.ranks << ",\n  \"max_nodes_per_rank\": " << p.max_cells_per_rank
-    << ",\n  \"bytes_per_rank\": " << p.bytes_per_rank
-    << ",\n  \"mib_per_rank\": " << double(p.bytes_per_rank) / (1 << 20)
-    << ",\n  \"precision\": " << json_string(to_string(c.lattice.precision))
-    << ",\n  \"total_updates\": " << updates << ",\n  \"assumed_mlups_per_rank\": " << rate / 1e6
-    << ",\n  \"core_hours\": " << updates / rate / 3600.0
-    << ",\n  \"hours\": " << updates / rate / p.ranks / 3600.0
-    << ",\n  \"output_dir\": " << json_string(c.output.dir) << ",\n  \"warnings\": [";
-  for (std::size_t k = 0; k < d.warnings.size(); ++k)
-    s << (k ? ", " : "") << json_string(d.warnings[k]);
-  s << "]\n}\n";
-  return s.str();
 }
 
 }  // namespace winglbm

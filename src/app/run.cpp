@@ -16,7 +16,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "winglbm/analysis/coefficients.hpp"
 #include "winglbm/analysis/flight_stats.hpp"
@@ -24,9 +23,11 @@
 #include "winglbm/app/health.hpp"
 #include "winglbm/app/plan.hpp"
 #include "winglbm/app/simulation.hpp"
+#include "winglbm/app/step_history.hpp"
 #include "winglbm/io/checkpoint.hpp"
 #include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/field_file.hpp"
+#include "winglbm/io/json.hpp"
 #include "winglbm/io/progress.hpp"
 #include "winglbm/io/restart_check.hpp"
 #include "winglbm/io/run_lock.hpp"
@@ -78,14 +79,6 @@ void poison_for_test(Simulation<T>& sim, long long before, long long step) {
       f(i, x, y, z) += T(0.3 - level.moments_at(x, y, z).ux);
 }
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(17);  // round-trips a double: summaries compare with restarts to 1e-12
-  s << v;
-  return s.str();
-}
-
 struct RunState {
   long long start_step = 0;
   double seconds = 0, mlups = 0;
@@ -117,58 +110,66 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
                    const FlightColumns& flight = {}) {
   const Config& c = plan.config;
   const Dimensional air;
-  std::ofstream out(dir / "summary.json.tmp");
-  out << "{\n  \"case\": \"" << c.case_.name << "\",\n  \"model\": \"" << to_string(c.case_.model)
-      << "\",\n  \"Re\": " << json_number(c.flow.Re)
-      << ",\n  \"U_ref\": " << json_number(plan.derived.U_ref)
-      << ",\n  \"L_cells\": " << c.grid.L_cells << ",\n  \"period_steps\": " << c.time.period_steps
-      << ",\n  \"tau_fine\": " << json_number(plan.derived.tau_fine)
-      << ",\n  \"tau_coarse\": " << json_number(plan.derived.tau_coarse)
-      << ",\n  \"steps\": " << step
-      << ",\n  \"t_over_T\": " << json_number(double(step) / c.time.period_steps)
-      << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false")
-      << ",\n  \"diverged\": " << (r.diverged ? "true" : "false");
-  if (r.diverged) out << ",\n  \"diverged_at_step\": " << r.diverged_step;
-  out << ",\n  \"stopped\": " << (r.stopped.empty() ? "null" : "\"" + r.stopped + "\"")
-      << ",\n  \"ranks\": " << plan.ranks << ",\n  \"wall_seconds\": " << json_number(r.seconds)
-      << ",\n  \"mlups\": " << json_number(r.mlups);
+  using json::number, json::quote;
+  json::Object o;
+  o.add("case", quote(c.case_.name))
+      .add("model", quote(to_string(c.case_.model)))
+      .add("Re", number(c.flow.Re))
+      .add("U_ref", number(plan.derived.U_ref))
+      .add("L_cells", number(c.grid.L_cells))
+      .add("period_steps", number(c.time.period_steps))
+      .add("tau_fine", number(plan.derived.tau_fine))
+      .add("tau_coarse", number(plan.derived.tau_coarse))
+      .add("steps", number(step))
+      .add("t_over_T", number(double(step) / c.time.period_steps))
+      .add("interrupted", json::boolean(r.interrupted))
+      .add("diverged", json::boolean(r.diverged));
+  if (r.diverged) o.add("diverged_at_step", number(r.diverged_step));
+  o.add("stopped", r.stopped.empty() ? "null" : quote(r.stopped))
+      .add("ranks", number(plan.ranks))
+      .add("wall_seconds", number(r.seconds))
+      .add("mlups", number(r.mlups));
   if (c.case_.model == Model::none) {
-    out << ",\n  \"kinetic_energy_start\": " << json_number(r.energy_start)
-        << ",\n  \"kinetic_energy_end\": " << json_number(r.energy_end);
+    o.add("kinetic_energy_start", number(r.energy_start))
+        .add("kinetic_energy_end", number(r.energy_end));
     if (c.flow.initial == InitialFlow::taylor_green && step > r.start_step && r.energy_end > 0) {
       // Low-Re reference: energy decays as exp(-2 nu |k|^2 t), |k|^2 = kx^2 + ky^2 + kz^2.
       double k2 = 0;
       for (int a = 0; a < 3; ++a) k2 += std::pow(2 * M_PI / plan.domain_nodes[a], 2);
       const double measured = std::log(r.energy_start / r.energy_end) / double(step - r.start_step);
-      out << ",\n  \"energy_decay_rate\": " << json_number(measured)
-          << ",\n  \"energy_decay_rate_viscous\": " << json_number(2 * plan.derived.nu * k2);
+      o.add("energy_decay_rate", number(measured))
+          .add("energy_decay_rate_viscous", number(2 * plan.derived.nu * k2));
     }
   }
-  out << ",\n  \"periods\": [";
-  for (std::size_t k = 0; k < periods.size(); ++k) {
-    const PeriodMean& p = periods[k];
+  std::vector<std::string> rows;
+  for (const PeriodMean& p : periods) {
     const double lift = air.lift_N(p.CL, c.flow.Re), power = air.power_W(p.CP, c.flow.Re);
-    out << (k ? "," : "") << "\n    {\"period\": " << p.period << ", \"CL\": " << json_number(p.CL)
-        << ", \"CP\": " << json_number(p.CP) << ", \"CT\": " << json_number(p.CT)
-        << ", \"CPL\": " << json_number(p.CPL()) << ", \"F_L_mN\": " << json_number(lift * 1e3)
-        << ", \"P_mW\": " << json_number(power * 1e3)
-        << ", \"PL_N_per_W\": " << json_number(power != 0 ? lift / power : 0.0);
+    json::Object m;
+    m.add("period", number(p.period))
+        .add("CL", number(p.CL))
+        .add("CP", number(p.CP))
+        .add("CT", number(p.CT))
+        .add("CPL", number(p.CPL()))
+        .add("F_L_mN", number(lift * 1e3))
+        .add("P_mW", number(power * 1e3))
+        .add("PL_N_per_W", number(power != 0 ? lift / power : 0.0));
     if (const FlightPeriod* f = flight.of(p.period)) {
       // Lattice forces to mN: F_L / (rho U^2 L^2) is the same number in both unit systems.
       const double to_mN =
           air.lift_N(1.0, c.flow.Re) * 1e3 / (flight.U_ref * flight.U_ref * flight.L * flight.L);
       const auto& v = f->mean_velocity;
-      out << ", \"body_velocity_over_U_ref\": [" << json_number(v[0] / flight.U_ref) << ", "
-          << json_number(v[1] / flight.U_ref) << ", " << json_number(v[2] / flight.U_ref)
-          << "], \"climb_over_L\": " << json_number(f->climb / flight.L)
-          << ", \"F_L_max_mN\": " << json_number(f->max_lift * to_mN)
-          << ", \"F_L_max_t_over_T\": " << json_number(f->max_lift_t_over_T)
-          << ", \"weight_mN\": " << json_number(flight.weight_mN);
+      m.add("body_velocity_over_U_ref",
+            json::numbers(std::array<double, 3>{v[0] / flight.U_ref, v[1] / flight.U_ref,
+                                                v[2] / flight.U_ref}))
+          .add("climb_over_L", number(f->climb / flight.L))
+          .add("F_L_max_mN", number(f->max_lift * to_mN))
+          .add("F_L_max_t_over_T", number(f->max_lift_t_over_T))
+          .add("weight_mN", number(flight.weight_mN));
     }
-    out << "}";
+    rows.push_back(m.inline_text());
   }
-  out << (periods.empty() ? "" : "\n  ") << "]\n}\n";
-  out.close();
+  o.add("periods", json::block_array(rows, 1));
+  std::ofstream(dir / "summary.json.tmp") << o.block_text(0) << "\n";
   fs::rename(dir / "summary.json.tmp", dir / "summary.json");
 }
 
@@ -197,31 +198,6 @@ std::map<std::string, double> with_model_parameters(std::map<std::string, double
                                                     const Config& c) {
   a.merge(model_parameters(c));
   return a;
-}
-
-// A moving body (free flight, a prescribed translation) adds P_rel and the body state
-// (DESIGN.md section 5).
-std::vector<std::string> force_columns(bool moving) {
-  std::vector<std::string> c{"step", "t_over_T", "Fx", "Fy", "Fz",
-                             "P",    "CL",       "CT", "CP", "rms_slip"};
-  if (moving)
-    c.insert(c.end(), {"P_rel", "body_x", "body_y", "body_z", "body_vx", "body_vy", "body_vz"});
-  return c;
-}
-
-std::vector<double> force_row(const StepSample& s, const Coefficients& k, int period_steps,
-                              bool moving) {
-  std::vector<double> row{double(s.step), double(s.step) / period_steps,
-                          s.force.x(),    s.force.y(),
-                          s.force.z(),    s.power,
-                          k.CL,           k.CT,
-                          k.CP,           s.rms_slip};
-  if (moving) {
-    const auto& b = s.body;
-    row.insert(row.end(), {s.power_rel, b.centre.x(), b.centre.y(), b.centre.z(), b.velocity.x(),
-                           b.velocity.y(), b.velocity.z()});
-  }
-  return row;
 }
 
 template <class T>
@@ -273,19 +249,20 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     sim.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
   }
 
-  const CoefficientScales scales{plan.derived.U_ref, double(c.grid.L_cells)};
   const double energy_scale = 1.0 / (plan.derived.U_ref * plan.derived.U_ref);
+  state.energy_start = sim.kinetic_energy_density() * energy_scale;
+  const std::unique_ptr<StepHistory<T>> history =
+      sim.has_wings()
+          ? make_force_history<T>(plan, sim.body_moves(), averager, free_flight ? &flight : nullptr)
+          : make_energy_history<T>(plan, state.energy_start);
   const std::map<std::string, double> attributes{{"Re", c.flow.Re},
                                                  {"U_ref", plan.derived.U_ref},
                                                  {"L_cells", double(c.grid.L_cells)},
                                                  {"period_steps", double(c.time.period_steps)},
                                                  {"tau_fine", plan.derived.tau_fine},
                                                  {"tau_coarse", plan.derived.tau_coarse}};
-  // The per-step series: forces.h5 for the wings, history.h5 (kinetic energy) without them.
-  const std::string series_path = (dir / (sim.has_wings() ? "forces.h5" : "history.h5")).string();
-  const std::vector<std::string> columns =
-      sim.has_wings() ? force_columns(sim.body_moves())
-                      : std::vector<std::string>{"step", "t_over_T", "kinetic_energy"};
+  const std::string series_path = (dir / history->file_name()).string();
+  const std::vector<std::string> columns = history->columns();
   std::unique_ptr<TimeSeriesWriter> series;
   if (rank == 0) {
     if (restart && fs::exists(series_path))
@@ -296,8 +273,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
           series_path, columns, with_model_parameters(attributes, c), run_text_attributes(c));
   }
   if (rank == 0 && restart) write_temporal_xdmf(dir.string(), state.start_step);
-  state.energy_start = sim.kinetic_energy_density() * energy_scale;
-  if (series && !restart && !sim.has_wings()) series->append({0.0, 0.0, state.energy_start});
+  if (!restart) history->start(series.get());
 
   auto write_fields = [&](long long step) {
     sim.prepare_output();
@@ -358,8 +334,6 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
 
   // The flow's health: a non-finite population stops the run, saying where; a local Mach
   // number above 0.3 is warned of once.
-  Coefficients last{};
-  double energy = state.energy_start;
   bool mach_warned = false;
   auto flow_is_sound = [&](long long step) {
     const FlowHealth h = flow_health<T>(sim.levels(), world);
@@ -377,11 +351,11 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
                    "winglbm: error: the run diverged: a non-finite population at step %lld (%s)"
                    "%s\n",
                    step, to_string(h.first_non_finite).c_str(),
-                   std::isfinite(last.CL) ? "" : ", and a non-finite force");
-    else if (!std::isfinite(last.CL) && rank == 0)
+                   history->force_finite() ? "" : ", and a non-finite force");
+    else if (!history->force_finite() && rank == 0)
       std::fprintf(stderr, "winglbm: error: the run diverged: a non-finite force at step %lld\n",
                    step);
-    return h.finite && std::isfinite(last.CL);
+    return h.finite && history->force_finite();
   };
 
   // 3. The time loop.
@@ -409,20 +383,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       break;
     }
     const long long step = sim.step();
-    for (const StepSample& s : sim.samples()) {
-      last = coefficients({s.force.x(), s.force.y(), s.force.z()}, s.power, scales);
-      averager.add(s.step, last);
-      if (free_flight)
-        flight.add(s.step, {s.body.velocity.x(), s.body.velocity.y(), s.body.velocity.z()},
-                   s.body.centre.y(), s.force.y());
-      if (series && s.step % c.output.forces_every_steps == 0)
-        series->append(force_row(s, last, c.time.period_steps, sim.body_moves()));
-    }
-    if (!sim.has_wings() &&
-        step / c.output.forces_every_steps != before / c.output.forces_every_steps) {
-      energy = sim.kinetic_energy_density() * energy_scale;
-      if (series) series->append({double(step), double(step) / c.time.period_steps, energy});
-    }
+    history->record(sim, before, series.get());
     bool fields_due = fields_every > 0 && step / fields_every != before / fields_every;
     for (double t : c.output.fields_at) {  // explicit times, at the first step reaching them
       const long long at = std::llround(t * c.time.period_steps);
@@ -433,7 +394,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     poison_for_test(sim, before, step);
     // Every rank leaves the loop at the same step: agree on signals, on a non-finite force or
     // energy, and on whether rank 0's progress line is due.
-    int local[3] = {stop_requested, std::isfinite(last.CL) && std::isfinite(energy) ? 0 : 1,
+    int local[3] = {stop_requested, history->finite() && std::isfinite(state.energy_start) ? 0 : 1,
                     progress.due() ? 1 : 0};
     int any[3] = {0, 0, 0};
     MPI_Allreduce(local, any, 3, MPI_INT, MPI_MAX, world);
@@ -454,12 +415,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       break;
     }
     if (any[2]) {
-      char extra[96];
-      if (sim.has_wings())
-        std::snprintf(extra, sizeof extra, "CL %.4f  CP %.4f", last.CL, last.CP);
-      else
-        std::snprintf(extra, sizeof extra, "E/U^2 %.4e", energy);
-      progress.report(step - state.start_step, extra);
+      progress.report(step - state.start_step, history->progress());
       if (series) series->flush();
     }
   }

@@ -9,17 +9,12 @@
 namespace winglbm {
 
 template <class T>
-Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan) {
-  if (plan.two_level) {
-    grid_ = std::make_unique<TwoLevelGrid<T>>(comm, *plan.two_level);
-  } else {
-    single_ = std::make_unique<Level<T>>(comm, plan.level);
-  }
+Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan)
+    : grid_(make_solver_grid<T>(comm, plan)) {
   const Model model = plan.config.case_.model;
   if (model == Model::revolving || model == Model::flapping || model == Model::sphere) {
     body_ = std::make_unique<WingBody>(plan.config);
-    Level<T>& finest = grid_ ? grid_->fine() : *single_;
-    ib_ = std::make_unique<ib::MultiDirectForcing<T>>(finest.decomposition(),
+    ib_ = std::make_unique<ib::MultiDirectForcing<T>>(grid_->finest().decomposition(),
                                                       plan.config.ib.iterations);
   }
   const auto& v = plan.config.body.velocity;
@@ -74,15 +69,14 @@ void Simulation<T>::follow_body() {
                   step_, v.x(), v.y(), v.z());
     throw BodyDiverged(what);
   }
-  if (grid_ && follow_) shift_block_to_body();
+  if (grid_->block() && follow_) shift_block_to_body();
   // The wings must stay clear of the finest level's edges (an interface layer or a wall)
   // through the coming step.
-  const Level<T>& finest = grid_ ? grid_->fine() : *single_;
   const auto& pts = body_->in_level(double(step_), level_origin());
-  if (!ib::MultiDirectForcing<T>::supports_inside(pts, finest.decomposition().global, 2))
+  if (!ib::MultiDirectForcing<T>::supports_inside(pts, grid_->finest().decomposition().global, 2))
     throw BlockAtWall("free flight: at step " + std::to_string(step_) +
                       " the wings' delta support reaches the edge of the " +
-                      (grid_ ? "fine block" : "domain") +
+                      (grid_->block() ? "fine block" : "domain") +
                       ": the run stops here (enlarge grid.fine_L or grid.domain_L)");
 }
 
@@ -91,8 +85,8 @@ void Simulation<T>::follow_body() {
 template <class T>
 std::array<int, 3> Simulation<T>::level_origin() const {
   std::array<int, 3> o = block_origin();
-  if (!grid_ || !body_) return o;
-  const BlockGeometry& b = grid_->block();
+  if (!grid_->block() || !body_) return o;
+  const BlockGeometry& b = *grid_->block();
   for (int a = 0; a < 3; ++a) {
     if (!b.periodic[a] || b.faces[a][0] == FaceKind::periodic) continue;
     const int w = b.domain_cells[a];
@@ -105,9 +99,9 @@ std::array<int, 3> Simulation<T>::level_origin() const {
 template <class T>
 void Simulation<T>::shift_block_to_body() {
   const kinematics::Vec3& c = body_->state().centre;
-  Index3 by = follow_shift(grid_->block(), {c.x(), c.y(), c.z()});
+  Index3 by = follow_shift(*grid_->block(), {c.x(), c.y(), c.z()});
   // One decision for all ranks (the body state is the same on every rank; this makes sure).
-  MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->fine().decomposition().comm);
+  MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->finest().decomposition().comm);
   if (by == Index3{0, 0, 0}) return;
   const double t0 = MPI_Wtime();
   try {
@@ -145,83 +139,16 @@ template <class T>
 void Simulation<T>::advance() {
   samples_.clear();
   follow_body();
-  if (grid_) {
-    const std::array<int, 3> origin = level_origin();
-    grid_->step([&](int substep) { immersed_boundary(grid_->fine(), step_ + substep, origin); });
-    step_ += 2;
-  } else {
-    single_->step();
-    ++step_;
-    immersed_boundary(*single_, step_, {0, 0, 0});
-  }
-}
-
-template <class T>
-double Simulation<T>::kinetic_energy_density() const {
-  if (grid_) {
-    const Index3& w = grid_->block().domain_cells;
-    return grid_->kinetic_energy() / (double(w[0]) * w[1] * w[2]);
-  }
-  const Index3& n = single_->decomposition().global;
-  return single_->kinetic_energy() / (double(n[0]) * n[1] * n[2]);
-}
-
-template <class T>
-Eigen::Vector3d Simulation<T>::fluid_momentum() {
-  if (grid_) {
-    grid_->restrict_all();
-    const std::array<double, 3> m = grid_->momentum();
-    return {m[0], m[1], m[2]};
-  }
-  Eigen::Vector3d local(0, 0, 0), total(0, 0, 0);
-  for_each_node(Box{{0, 0, 0}, single_->populations().interior()}, [&](int x, int y, int z) {
-    const d3q15::Moments m = single_->moments_at(x, y, z);
-    local += Eigen::Vector3d(m.ux, m.uy, m.uz);
-  });
-  MPI_Allreduce(local.data(), total.data(), 3, MPI_DOUBLE, MPI_SUM, single_->decomposition().comm);
-  return total;
-}
-
-template <class T>
-void Simulation<T>::restore_interface() {
-  if (grid_) grid_->rebuild_interface();
-}
-
-template <class T>
-double Simulation<T>::updates_per_advance() const {
-  if (grid_) return grid_->updates_per_step();
-  const Index3& n = single_->decomposition().global;
-  return double(n[0]) * n[1] * n[2];
+  const std::array<int, 3> origin = level_origin();
+  grid_->step([&](int substep) { immersed_boundary(grid_->finest(), step_ + substep, origin); });
+  step_ += grid_->fine_steps_per_step();
 }
 
 template <class T>
 std::array<int, 3> Simulation<T>::block_origin() const {
-  if (!grid_) return {0, 0, 0};
-  const Index3& o = grid_->block().origin;
-  return {o[0], o[1], o[2]};
-}
-
-template <class T>
-std::vector<LevelView<T>> Simulation<T>::levels() const {
-  if (!grid_) return {{"coarse", single_.get(), LevelPlacement{{0, 0, 0}, 1.0}}};
-  const Index3& o = grid_->block().origin;
-  return {
-      {"coarse", &grid_->coarse(), LevelPlacement{{0, 0, 0}, 2.0}},
-      {"fine", &grid_->fine(), LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
-}
-
-template <class T>
-std::vector<CheckpointLevel<T>> Simulation<T>::checkpoint_levels() {
-  if (!grid_) return {{"coarse", single_.get()}};
-  return {{"coarse", &grid_->coarse()}, {"fine", &grid_->fine()}};
-}
-
-template <class T>
-void Simulation<T>::set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
-  if (grid_)
-    grid_->set_equilibrium(state);
-  else
-    single_->set_equilibrium(state);
+  const BlockGeometry* b = grid_->block();
+  if (!b) return {0, 0, 0};
+  return {b->origin[0], b->origin[1], b->origin[2]};
 }
 
 template class Simulation<double>;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "winglbm/kinematics/from_config.hpp"
+#include "winglbm/app/wing_kinematics.hpp"
 
 namespace winglbm {
 

@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include "winglbm/io/json.hpp"
+
 namespace winglbm {
 namespace {
 
@@ -96,24 +98,7 @@ std::string format_double(double x, bool toml_float) {
   return s;
 }
 
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (u < 0x20 || u == 0x7f) {  // TOML basic strings forbid raw control characters
-      const char* hex = "0123456789ABCDEF";
-      out += "\\u00";
-      out += hex[u >> 4];
-      out += hex[u & 0xf];
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
+using json::quote;
 
 // A value as the user wrote it, for messages.
 std::string show(const Value& v) {

@@ -6,6 +6,7 @@
 #include "winglbm/analysis/qcriterion.hpp"
 #include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/hdf5.hpp"
+#include "winglbm/parallel/face_exchange.hpp"
 
 namespace winglbm {
 
@@ -32,7 +33,8 @@ void write_level_fields(hid_t file, const std::string& name, const Level<T>& lev
     u(2, x, y, z) = m.uz;
   });
   const FaceExchange faces(level.decomposition());
-  const Field<double> q = q_criterion(u, faces, placement.spacing);
+  faces.exchange(u);
+  const Field<double> q = q_criterion(u, faces.neighbours(), placement.spacing);
 
   h5::Handle group = h5::create_group(file, name);
   h5::write_attribute(group, "origin",

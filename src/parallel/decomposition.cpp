@@ -3,7 +3,7 @@
 #include <limits>
 #include <sstream>
 
-#include "winglbm/io/config.hpp"
+#include "winglbm/common/error.hpp"
 
 namespace winglbm {
 
@@ -73,7 +73,7 @@ Decomposition::Decomposition(MPI_Comm parent, const Index3& global_nodes,
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   MPI_Cart_coords(comm, rank, 3, coords.data());
-  box = box_of(coords);
+  box = box_of(global, dims, coords);
   rank_of_coords_.resize(std::size_t(dims[0]) * dims[1] * dims[2]);
   for (int cz = 0; cz < dims[2]; ++cz)
     for (int cy = 0; cy < dims[1]; ++cy)
@@ -102,15 +102,6 @@ Decomposition::Decomposition(MPI_Comm parent, const Index3& global_nodes,
 
 Decomposition::~Decomposition() {
   if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
-}
-
-Box Decomposition::box_of(const Index3& c) const {
-  Box b;
-  for (int a = 0; a < 3; ++a) {
-    b.lo[a] = split_lo(global[a], dims[a], c[a]);
-    b.hi[a] = split_lo(global[a], dims[a], c[a] + 1);
-  }
-  return b;
 }
 
 int Decomposition::owner_of(const Index3& node) const {

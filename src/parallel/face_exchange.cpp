@@ -66,4 +66,10 @@ void FaceExchange::exchange(Field<double>& f) const {
     }
 }
 
+std::array<std::array<bool, 2>, 3> FaceExchange::neighbours() const {
+  std::array<std::array<bool, 2>, 3> n{};
+  for (int a = 0; a < 3; ++a) n[a] = {has_neighbour(a, -1), has_neighbour(a, +1)};
+  return n;
+}
+
 }  // namespace winglbm

@@ -104,6 +104,48 @@ std::int64_t BlockGeometry::coarse_cells() const {
   return std::int64_t(n[0]) * n[1] * n[2];
 }
 
+namespace {
+
+// Along one axis, how many of [lo, hi) satisfy `keep`.
+template <class Keep>
+std::int64_t count_axis(int lo, int hi, Keep keep) {
+  std::int64_t n = 0;
+  for (int i = lo; i < hi; ++i) n += keep(i);
+  return n;
+}
+
+}  // namespace
+
+std::int64_t BlockGeometry::interface_nodes_in(const Box& fine) const {
+  const Index3 n = fine_nodes();
+  std::int64_t inner = 1;
+  for (int a = 0; a < 3; ++a)
+    inner *= count_axis(fine.lo[a], fine.hi[a], [&](int q) {
+      return !(faces[a][0] == FaceKind::interface && q == 0) &&
+             !(faces[a][1] == FaceKind::interface && q == n[a] - 1);
+    });
+  return fine.cells() - inner;
+}
+
+// Both sets are tensor products of per-axis sets.
+std::int64_t BlockGeometry::restricted_nodes_in(const Box& coarse, bool deep) const {
+  const Index3 n = fine_nodes(), nc = coarse_nodes();
+  std::int64_t r = 1;
+  for (int a = 0; a < 3; ++a) {
+    auto restricted = [&](int c) {
+      if (periodic[a]) c = (c + nc[a]) % nc[a];
+      if (c < 0 || c >= nc[a]) return deep;  // beyond a wall: no neighbour to stream to
+      const int q = fine_index(a, 2 * c);
+      return q >= 0 && !(faces[a][0] == FaceKind::interface && q == 0) &&
+             !(faces[a][1] == FaceKind::interface && q == n[a] - 1);
+    };
+    r *= count_axis(coarse.lo[a], coarse.hi[a], [&](int c) {
+      return restricted(c) && (!deep || (restricted(c - 1) && restricted(c + 1)));
+    });
+  }
+  return r;
+}
+
 BlockGeometry place_block(const Index3& domain_cells, const std::array<bool, 3>& periodic,
                           const Index3& lo, const Index3& extent) {
   BlockGeometry g;

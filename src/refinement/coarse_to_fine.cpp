@@ -209,6 +209,14 @@ std::size_t CoarseToFine<T>::bytes() const {
   return n;
 }
 
+// Per interface node: three time levels of 15 doubles, up to 16 stencil entries and as many
+// received coarse nodes.
+template <class T>
+std::size_t CoarseToFine<T>::bytes_for(const BlockGeometry& block, const Box& fine) {
+  return std::size_t(block.interface_nodes_in(fine)) *
+         (3 * 15 * 8 + 16 * sizeof(Entry) + 16 * 15 * sizeof(T));
+}
+
 template class CoarseToFine<double>;
 template class CoarseToFine<float>;
 

@@ -339,6 +339,18 @@ std::int64_t FineToCoarse<T>::filtered_nodes() const {
   return n;
 }
 
+// Per restricted coarse node one received fine node (and its offset), sent and received; per
+// border node the 27 filter shares of its stencil's ~12 fine nodes (offset and share range
+// each), its partial sum accumulated in double and sent and received, 16 values each (padded
+// for SIMD).
+template <class T>
+std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& coarse) {
+  const std::int64_t restricted = block.restricted_nodes_in(coarse);
+  const std::int64_t border = restricted - block.restricted_nodes_in(coarse, true);
+  return std::size_t(restricted) * (15 * sizeof(T) + 8) * 2 +
+         std::size_t(border) * (27 * sizeof(Share) + 12 * 16 + 16 * 8 + 16 * sizeof(T) * 2);
+}
+
 template class FineToCoarse<double>;
 template class FineToCoarse<float>;
 

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "winglbm/lattice/units.hpp"
+
 namespace winglbm {
 
 namespace {
@@ -22,7 +24,7 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
   TwoLevelSpec s;
   s.block = block;
   s.tau_fine = tau_fine;
-  s.tau_coarse = 0.5 + (tau_fine - 0.5) / 2;  // eq. (A.7): same nu at twice the spacing
+  s.tau_coarse = tau_at_level(tau_fine, 2);
   s.coarse = coarse_level_shape(block);
   s.fine = fine_level_shape(block);
   s.coarse.tau = s.tau_coarse;
@@ -203,6 +205,14 @@ double TwoLevelGrid<T>::updates_per_step() const {
 template <class T>
 std::size_t TwoLevelGrid<T>::bytes() const {
   return coarse_.bytes() + fine_.bytes() + c2f_->bytes() + f2c_->bytes();
+}
+
+template <class T>
+std::size_t TwoLevelGrid<T>::bytes_for(const TwoLevelSpec& spec, const Box& coarse,
+                                       const Box& fine) {
+  return Level<T>::bytes_for(spec.coarse, coarse) + Level<T>::bytes_for(spec.fine, fine) +
+         CoarseToFine<T>::bytes_for(spec.block, fine) +
+         FineToCoarse<T>::bytes_for(spec.block, coarse);
 }
 
 template class TwoLevelGrid<double>;

@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "winglbm/analysis/qcriterion.hpp"
+#include "winglbm/parallel/face_exchange.hpp"
 
 using namespace winglbm;
 
@@ -32,7 +33,9 @@ double max_q_error(int n, double h, const VelocityFn& u_of,
     const auto v = u_of(pos(0, x), pos(1, y), pos(2, z));
     for (int c = 0; c < 3; ++c) u(c, x, y, z) = v[c];
   });
-  const Field<double> q = q_criterion(u, FaceExchange(dec), h);
+  const FaceExchange faces(dec);
+  faces.exchange(u);
+  const Field<double> q = q_criterion(u, faces.neighbours(), h);
   double err = 0;
   for_each_node(Box{{0, 0, 0}, local}, [&](int x, int y, int z) {
     err = std::max(err, std::abs(q(0, x, y, z) - q_of(pos(0, x), pos(1, y), pos(2, z))));

@@ -1,5 +1,5 @@
 // Unit tests of the input file (include/winglbm/io/config.hpp) and of the derived lattice
-// parameters (include/winglbm/io/derived.hpp).
+// parameters (include/winglbm/app/derived.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "winglbm/io/config.hpp"
-#include "winglbm/io/derived.hpp"
+#include "winglbm/app/derived.hpp"
 
 namespace winglbm {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "winglbm/ib/lagrangian_points.hpp"
 #include "winglbm/kinematics/flapping.hpp"
-#include "winglbm/kinematics/from_config.hpp"
+#include "winglbm/app/wing_kinematics.hpp"
 #include "winglbm/kinematics/revolving.hpp"
 #include "winglbm/kinematics/translating.hpp"
 

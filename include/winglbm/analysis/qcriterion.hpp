@@ -5,8 +5,9 @@
 // faces).
 #pragma once
 
+#include <array>
+
 #include "winglbm/grid/field.hpp"
-#include "winglbm/parallel/face_exchange.hpp"
 
 namespace winglbm {
 
@@ -14,8 +15,13 @@ inline constexpr const char* kQConvention =
     "Q = -(du_i/dx_j)(du_j/dx_i) = ||Omega||^2 - ||S||^2 (paper eq. 13; twice the common "
     "1/2(||Omega||^2 - ||S||^2)); second-order central differences";
 
-// `u`: 3 components, owned values set; its face ghosts are filled here (collective).
-// Returns Q at the owned nodes (1 component) for node spacing `h`.
-Field<double> q_criterion(Field<double>& u, const FaceExchange& faces, double h);
+// ghosts[axis][side]: whether the ghost layer beyond that face of u's box holds the
+// neighbour's values (FaceExchange::neighbours() after FaceExchange::exchange(u)); where it
+// does not, the differences are one-sided.
+using FaceGhosts = std::array<std::array<bool, 2>, 3>;
+
+// `u`: 3 components, owned values and the ghost layers named in `ghosts` set. Returns Q at
+// the owned nodes (1 component) for node spacing `h`.
+Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghosts, double h);
 
 }  // namespace winglbm

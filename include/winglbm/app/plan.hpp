@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "winglbm/app/derived.hpp"
 #include "winglbm/grid/box.hpp"
 #include "winglbm/io/config.hpp"
-#include "winglbm/io/derived.hpp"
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
@@ -61,7 +61,8 @@ struct RunPlan {
 // Throws ConfigError for any input the solver cannot run.
 RunPlan plan_run(const Config& config, int ranks);
 
-// A human-readable account of the plan for `winglbm check` and the start of a run.
+// A human-readable account of the plan for `winglbm check` and the start of a run
+// (app/plan_report.cpp).
 std::string describe(const RunPlan& plan);
 // The same as one JSON object (`winglbm check --json`, for scripts such as
 // jobs/slurm_sizing.py): every number of describe(), unrounded.

@@ -11,13 +11,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "winglbm/app/solver_grid.hpp"
 #include "winglbm/app/wing_body.hpp"
 #include "winglbm/body/free_body.hpp"
 #include "winglbm/ib/multi_direct_forcing.hpp"
-#include "winglbm/io/checkpoint.hpp"
-#include "winglbm/io/field_file.hpp"
-#include "winglbm/lbm/level.hpp"
-#include "winglbm/refinement/two_level_grid.hpp"
 
 namespace winglbm {
 
@@ -61,7 +58,7 @@ class Simulation {
 
   // One coarse step (two fine steps) on two levels, one fine step on one level.
   void advance();
-  int fine_steps_per_advance() const { return grid_ ? 2 : 1; }
+  int fine_steps_per_advance() const { return grid_->fine_steps_per_step(); }
   long long step() const { return step_; }
   void set_step(long long s) { step_ = s; }
   // Force, power and slip of the fine steps of the last advance (empty without wings).
@@ -77,22 +74,22 @@ class Simulation {
   // After a restart: the body state and force history of the checkpoint.
   void restore_body(const kinematics::BodyState& s, const body::ForceHistory& h);
   // Mean of |u|^2/2 per fine cell of the domain, each point counted once.
-  double kinetic_energy_density() const;
+  double kinetic_energy_density() const { return grid_->kinetic_energy_density(); }
   // The fluid's total momentum, sum of u over the domain at the fine spacing (each point once;
   // rho_0 = 1). Collective; the two-level grid's coarse nodes under the block restricted first.
-  Eigen::Vector3d fluid_momentum();
+  Eigen::Vector3d fluid_momentum() { return grid_->momentum(); }
   // After populations were read from a checkpoint: the interface history restarts from the
   // current coarse state (exact for the linear time interpolation, the default).
-  void restore_interface();
+  void restore_interface() { grid_->restore_interface(); }
   // Before output: the coarse nodes deep under the fine block are restricted only on demand.
-  void prepare_output() {
-    if (grid_) grid_->restrict_all();
-  }
-  double updates_per_advance() const;
-  std::vector<LevelView<T>> levels() const;
-  std::vector<CheckpointLevel<T>> checkpoint_levels();
+  void prepare_output() { grid_->prepare_output(); }
+  double updates_per_advance() const { return grid_->updates_per_step(); }
+  std::vector<LevelView<T>> levels() const { return grid_->levels(); }
+  std::vector<CheckpointLevel<T>> checkpoint_levels() { return grid_->checkpoint_levels(); }
   std::array<int, 3> block_origin() const;
-  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
+  void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
+    grid_->set_equilibrium(state);
+  }
 
  private:
   void immersed_boundary(Level<T>& level, long long step, const std::array<int, 3>& origin);
@@ -107,8 +104,7 @@ class Simulation {
   kinematics::Vec3 start_ = kinematics::Vec3::Zero(), velocity_ = kinematics::Vec3::Zero();
   BlockShiftLog shifts_;
 
-  std::unique_ptr<Level<T>> single_;
-  std::unique_ptr<TwoLevelGrid<T>> grid_;
+  std::unique_ptr<SolverGrid<T>> grid_;
   std::unique_ptr<WingBody> body_;
   std::unique_ptr<ib::MultiDirectForcing<T>> ib_;
   long long step_ = 0;

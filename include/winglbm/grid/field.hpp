@@ -1,6 +1,7 @@
 // A field of `components` values per node on one rank's box, in structure-of-arrays order
 // (component-major, x fastest) with one ghost layer on every side. It knows nothing of MPI:
-// the halo exchange (parallel/halo.hpp) reads and writes its ghost and boundary layers.
+// the halo exchanges (parallel/population_halo.hpp, parallel/face_exchange.hpp) read and
+// write its ghost and boundary layers.
 #pragma once
 
 #include <cstddef>
@@ -20,9 +21,7 @@ class Field {
   // `interior`: the number of owned nodes per axis. Local node coordinates run from -1
   // (ghost) through 0 .. n-1 (owned) to n (ghost).
   Field(int components, Index3 interior) : components_(components), n_(interior) {
-    // Rows padded to 64 bytes so that every row of every component starts aligned.
-    const std::int64_t per_line = 64 / sizeof(T);
-    sy_ = ((n_[0] + 2 + per_line - 1) / per_line) * per_line;
+    sy_ = padded_row(n_[0]);
     sz_ = sy_ * (n_[1] + 2);
     stride_ = sz_ * (n_[2] + 2);
     const std::size_t bytes = std::size_t(stride_) * components_ * sizeof(T);
@@ -37,6 +36,11 @@ class Field {
   std::int64_t sy() const { return sy_; }
   std::int64_t sz() const { return sz_; }
   std::size_t bytes() const { return std::size_t(stride_) * components_ * sizeof(T); }
+  // bytes() of a field not yet allocated (memory estimates).
+  static std::size_t bytes_for(int components, const Index3& interior) {
+    return std::size_t(padded_row(interior[0])) * (interior[1] + 2) * (interior[2] + 2) *
+           components * sizeof(T);
+  }
 
   // Linear offset of local node (x, y, z) within one component.
   std::int64_t index(int x, int y, int z) const {
@@ -61,6 +65,11 @@ class Field {
   }
 
  private:
+  // Rows padded to 64 bytes so that every row of every component starts aligned.
+  static std::int64_t padded_row(int nx) {
+    const std::int64_t per_line = 64 / sizeof(T);
+    return ((nx + 2 + per_line - 1) / per_line) * per_line;
+  }
   struct Free {
     void operator()(T* p) const { std::free(p); }
   };

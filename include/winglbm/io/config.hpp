@@ -4,20 +4,13 @@
 #pragma once
 
 #include <array>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "winglbm/collision/spec.hpp"
+#include "winglbm/common/error.hpp"
 
 namespace winglbm {
-
-// An input error. The message always names the key (`section.key`), the offending value
-// and what is allowed, so that a user can fix the file without reading the code.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 enum class Model { revolving, flapping, translating, sphere, none };
 enum class BoundaryKind { periodic, wall };

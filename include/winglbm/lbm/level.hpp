@@ -81,6 +81,10 @@ class Level {
   const Field<T>& populations() const { return f_; }
   Field<T>& populations() { return f_; }
   std::size_t bytes() const { return f_.bytes() + f_next_.bytes(); }
+  // bytes() of a level of `spec` whose rank owns `box`, before it is allocated.
+  static std::size_t bytes_for(const LevelSpec&, const Box& box) {
+    return 2 * Field<T>::bytes_for(d3q15::Q, {box.size(0), box.size(1), box.size(2)});
+  }
 
  private:
   void add_body_force(Field<T>& f) const;

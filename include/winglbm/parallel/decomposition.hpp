@@ -35,6 +35,24 @@ inline int split_part(int n, int p, int g) {
   return k;
 }
 
+// The box of the part at Cartesian coordinates `c` of a level of `global` nodes split into
+// `dims` parts per axis (split_lo along each axis).
+inline Box box_of(const Index3& global, const Index3& dims, const Index3& c) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = split_lo(global[a], dims[a], c[a]);
+    b.hi[a] = split_lo(global[a], dims[a], c[a] + 1);
+  }
+  return b;
+}
+
+// The Cartesian coordinates of `rank` in a communicator that MPI_Cart_create made without
+// reordering: MPI numbers such ranks row-major (the last coordinate fastest). Lets a plan
+// know every rank's box before any communicator exists.
+inline Index3 cart_coords(const Index3& dims, int rank) {
+  return {rank / (dims[1] * dims[2]), (rank / dims[2]) % dims[1], rank % dims[2]};
+}
+
 struct Decomposition {
   MPI_Comm comm = MPI_COMM_NULL;  // Cartesian communicator (owned)
   Index3 dims{1, 1, 1};
@@ -55,8 +73,6 @@ struct Decomposition {
   Decomposition& operator=(const Decomposition&) = delete;
   ~Decomposition();
 
-  // The box owned by the rank at Cartesian coordinates `c`.
-  Box box_of(const Index3& c) const;
   // The rank that owns global node `node`. The Cartesian communicator is made without
   // reordering, so this is also the node owner's rank in the parent communicator: the
   // grid interface (refinement/) uses it to address ranks of another level.

@@ -22,6 +22,8 @@ class FaceExchange {
   void exchange(Field<double>& f) const;
   // Whether the ghost layer beyond face (axis, side) holds a neighbour's values.
   bool has_neighbour(int axis, int side) const;
+  // has_neighbour of every face: [axis][0] the low side, [axis][1] the high side.
+  std::array<std::array<bool, 2>, 3> neighbours() const;
 
  private:
   const Decomposition& dec_;

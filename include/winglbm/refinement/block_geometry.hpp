@@ -56,6 +56,12 @@ struct BlockGeometry {
 
   std::int64_t fine_cells() const;    // fine nodes
   std::int64_t coarse_cells() const;  // coarse nodes (the whole domain)
+
+  // Counts in one rank's box, for memory estimates: the interface nodes in a box of fine
+  // nodes; the restricted nodes in a box of coarse nodes and (deep) those of them whose
+  // neighbours are all restricted too (or beyond a wall).
+  std::int64_t interface_nodes_in(const Box& fine) const;
+  std::int64_t restricted_nodes_in(const Box& coarse, bool deep = false) const;
 };
 
 // The block of `extent` fine cells per axis whose low corner is at domain fine position `lo`

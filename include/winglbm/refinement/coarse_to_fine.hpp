@@ -86,6 +86,8 @@ class CoarseToFine {
   const std::vector<std::int64_t>& received_coarse_nodes() const { return received_node_; }
   std::vector<std::pair<std::int64_t, double>> stencil_of(std::int64_t n) const;
   std::size_t bytes() const;
+  // About bytes() of the rank whose fine box is `fine`, before the plan exists.
+  static std::size_t bytes_for(const BlockGeometry& block, const Box& fine);
 
  private:
   struct Entry {

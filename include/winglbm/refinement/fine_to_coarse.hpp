@@ -101,6 +101,8 @@ class FineToCoarse {
   std::int64_t restricted_nodes() const { return border_nodes() + interior_nodes(); }
   std::int64_t filtered_nodes() const;
   std::size_t bytes() const { return border_.bytes() + interior_.bytes(); }
+  // About bytes() of the rank whose coarse box is `coarse`, before the plan exists.
+  static std::size_t bytes_for(const BlockGeometry& block, const Box& coarse);
 
  private:
   // The filter's share of one fine rank in one border node: the weighted sum of f - f^eq over

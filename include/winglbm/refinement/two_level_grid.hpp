@@ -116,6 +116,9 @@ class TwoLevelGrid {
   // Lattice updates per coarse step: coarse nodes + 2 x fine nodes (all ranks).
   double updates_per_step() const;
   std::size_t bytes() const;  // this rank: both levels and the interface
+  // About bytes() of the rank that owns `coarse` and `fine` (boxes of spec's levels), before
+  // anything is allocated (`winglbm check`).
+  static std::size_t bytes_for(const TwoLevelSpec& spec, const Box& coarse, const Box& fine);
 
  private:
   template <class Fn>

@@ -1,12 +1,14 @@
 // Lattice parameters from Re, L and T (DESIGN.md section 1, the paper's Table 1), and the
 // refusal of runs the lattice Boltzmann method cannot do: tau at 1/2 (no viscosity left) and
 // Mach numbers where the incompressible model breaks down.
-#include "winglbm/io/derived.hpp"
+#include "winglbm/app/derived.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "winglbm/lattice/units.hpp"
 
 namespace winglbm {
 namespace {
@@ -58,9 +60,9 @@ Derived derive(const Config& config) {
     d.U_ref = std::sqrt((s.density_ratio - 1) * s.gravity_lattice * s.diameter_cells);
     d.nu = d.U_ref * s.diameter_cells / s.galileo;
   }
-  d.tau_fine = 0.5 + 3.0 * d.nu;                  // eq. (A.7), dx = dt = 1
-  d.tau_coarse = 0.5 + (d.tau_fine - 0.5) / 2.0;  // eq. (A.7), dx = dt = 2
-  d.mach = d.U_ref * std::sqrt(3.0);              // c_s = 1/sqrt(3)
+  d.tau_fine = tau_fine_of_viscosity(d.nu);
+  d.tau_coarse = tau_at_level(d.tau_fine, 2);
+  d.mach = d.U_ref * std::sqrt(3.0);  // c_s = 1/sqrt(3)
   const std::string T_with_L =
       config.case_.model == Model::sphere
           ? "sphere.galileo = " + fmt(config.sphere.galileo) +

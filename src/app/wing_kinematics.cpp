@@ -1,5 +1,5 @@
 // Maps the input's [case], [revolving], [flapping] and [time] keys onto the kinematics.
-#include "winglbm/kinematics/from_config.hpp"
+#include "winglbm/app/wing_kinematics.hpp"
 
 #include <string>
 

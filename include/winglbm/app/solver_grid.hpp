@@ -1,0 +1,60 @@
+// The grid a Simulation steps: one uniform fine level, or the coarse level and fine block of
+// the multi-block method (refinement/two_level_grid.hpp), behind one interface, so that the
+// run does not ask which it has.
+#pragma once
+
+#include <mpi.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "winglbm/io/checkpoint.hpp"
+#include "winglbm/io/field_file.hpp"
+#include "winglbm/lbm/level.hpp"
+#include "winglbm/refinement/two_level_grid.hpp"
+
+namespace winglbm {
+
+struct RunPlan;
+
+template <class T>
+class SolverGrid {
+ public:
+  virtual ~SolverGrid() = default;
+
+  // One step of the grid (collective): a fine step on one level, a coarse step (two fine
+  // steps) on two. `after_fine_step(s)` runs on the finest level after its s-th fine step.
+  virtual void step(const std::function<void(int)>& after_fine_step) = 0;
+  virtual int fine_steps_per_step() const = 0;
+  // Lattice updates of one step(), all ranks.
+  virtual double updates_per_step() const = 0;
+
+  // The level the wings live on.
+  virtual Level<T>& finest() = 0;
+  virtual const Level<T>& finest() const = 0;
+  // The fine block (nullptr on one level) and moving it by whole coarse cells (collective).
+  virtual const BlockGeometry* block() const { return nullptr; }
+  virtual BlockShiftCounts shift_block(const Index3& by) = 0;
+
+  // Mean of |u|^2/2 per fine cell of the domain, each point counted once (collective).
+  virtual double kinetic_energy_density() const = 0;
+  // Sum of u over the domain at the fine spacing, each point once (collective).
+  virtual Eigen::Vector3d momentum() = 0;
+
+  virtual void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) = 0;
+  // After populations were read from a checkpoint: the interface history from the current
+  // coarse state. Before output: the coarse nodes under the block restricted.
+  virtual void restore_interface() {}
+  virtual void prepare_output() {}
+  virtual std::vector<LevelView<T>> levels() const = 0;
+  virtual std::vector<CheckpointLevel<T>> checkpoint_levels() = 0;
+};
+
+// The grid of the plan: two levels when it has a fine block, else one.
+template <class T>
+std::unique_ptr<SolverGrid<T>> make_solver_grid(MPI_Comm comm, const RunPlan& plan);
+
+}  // namespace winglbm

@@ -1,0 +1,188 @@
+// `winglbm check` and the start of a run: the plan as text for a reader and as JSON for
+// scripts (jobs/slurm_sizing.py).
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "winglbm/app/plan.hpp"
+#include "winglbm/io/json.hpp"
+
+namespace winglbm {
+
+namespace {
+
+const char* face_name(FaceKind k) {
+  return k == FaceKind::periodic ? "periodic" : k == FaceKind::wall ? "wall" : "interface";
+}
+
+// The collision operator and the relaxation times of its moment groups on each level.
+std::string describe_collision(const CollisionSpec& c, const Derived& d, bool two_level) {
+  std::ostringstream s;
+  s.precision(6);
+  const RelaxationTimes f = relaxation_times(c, d.tau_fine), k = relaxation_times(c, d.tau_coarse);
+  s << "collision   " << to_string(c.kind);
+  if (c.kind == CollisionKind::bgk) return s.str() + " (the paper's, eq. A.3)\n";
+  if (c.kind == CollisionKind::trt) {
+    s << ", Lambda = " << c.trt_magic << ": tau- (odd moments) = " << f.flux;
+    if (two_level) s << " fine, " << k.flux << " coarse";
+  } else {
+    s << ": bulk viscosity zeta = " << 2.0 / 9.0 * (f.bulk - 0.5) << " = " << c.bulk_viscosity_ratio
+      << " x BGK's 2 nu / 3; tau_e = " << f.bulk;
+    if (two_level) s << " fine, " << k.bulk << " coarse";
+    s << "; rates: ghost (epsilon, m_xyz) " << c.ghost_rate << ", energy flux (q) "
+      << c.energy_flux_rate;
+  }
+  return s.str() + "\n";
+}
+
+// How far the body may travel along each axis, in units `unit` of `length` fine cells.
+std::string travel(const FreeFlightPlan& f, double length, const char* unit) {
+  std::ostringstream s;
+  const char* axis = "xyz";
+  for (int a = 0; a < 3; ++a) {
+    s << (a ? "," : "") << " " << axis[a];
+    if (f.travel_lo[a] < 0)
+      s << " without limit (periodic)";
+    else
+      s << " -" << f.travel_lo[a] / length << " " << unit << " .. +" << f.travel_hi[a] / length
+        << " " << unit;
+  }
+  return s.str();
+}
+
+}  // namespace
+
+// The per-rank rate check's time estimates assume: lattice updates per second measured for a
+// two-level run with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the
+// kernel alone).
+constexpr double assumed_updates_per_rank_second = 15e6;
+
+std::string describe(const RunPlan& p) {
+  const Config& c = p.config;
+  const Derived& d = p.derived;
+  std::ostringstream s;
+  s.precision(6);
+  s << "case        " << c.case_.name << " (model " << to_string(c.case_.model) << ")\n"
+    << "flow        " << (c.case_.model == Model::sphere ? "Ga" : "Re") << " = "
+    << (c.case_.model == Model::sphere ? c.sphere.galileo : c.flow.Re) << ", U_ref = " << d.U_ref
+    << " (lattice units)"
+    << ", nu = " << d.nu << ", Mach = U_ref*sqrt(3) = " << d.mach << "\n"
+    << "relaxation  tau_fine = " << d.tau_fine << ", tau_coarse = " << d.tau_coarse << "\n"
+    << describe_collision(c.lattice.collision, d, p.two_level.has_value())
+    << "time        T = " << c.time.period_steps << " steps, " << c.time.periods
+    << " periods = " << d.total_steps << " steps";
+  if (p.two_level) s << " (" << (d.total_steps + 1) / 2 << " coarse steps of 2 fine steps)";
+  s << "\n";
+  for (const LevelPlan& l : p.levels) {
+    const LevelSpec& v = l.spec;
+    s << "level       " << l.name << ": " << v.nodes[0] << " x " << v.nodes[1] << " x "
+      << v.nodes[2] << " = " << l.cells << " nodes, spacing " << l.spacing;
+    if (p.two_level && l.name == "fine")
+      s << ", origin (" << l.origin[0] << ", " << l.origin[1] << ", " << l.origin[2] << ")";
+    s << ", faces";
+    const char* axis = "xyz";
+    for (int a = 0; a < 3; ++a) {
+      const FaceKind lo = v.face(a, 0), hi = v.face(a, 1);
+      s << " " << axis[a] << " " << face_name(lo);
+      if (hi != lo) s << "/" << face_name(hi);
+    }
+    s << "\n            split " << v.rank_grid[0] << " x " << v.rank_grid[1] << " x "
+      << v.rank_grid[2] << " over " << p.ranks << " ranks, " << l.min_cells_per_rank << " .. "
+      << l.max_cells_per_rank << " nodes per rank\n";
+  }
+  if (p.free_flight && c.case_.model == Model::sphere) {
+    const FreeFlightPlan& f = *p.free_flight;
+    const SphereSection& sp = c.sphere;
+    s << "sphere      D = " << sp.diameter_cells << " cells (points at D - 2 x "
+      << sp.retraction_cells << "), rho_p/rho_f = " << sp.density_ratio << ", Ga = " << sp.galileo
+      << ", g = " << sp.gravity_lattice << ", U_g = sqrt((rho_p/rho_f - 1) g D) = " << d.U_ref
+      << "\n            M - m_f = " << f.mass << " (rigid internal fluid), start (" << sp.start_D[0]
+      << ", " << sp.start_D[1] << ", " << sp.start_D[2] << ") D; it may travel"
+      << travel(f, sp.diameter_cells, "D") << " before its delta support reaches a wall\n";
+  } else if (p.free_flight) {
+    const FreeFlightPlan& f = *p.free_flight;
+    const double L = c.grid.L_cells;
+    s << "free flight N_M = " << f.N_M << ", Fr = " << f.Fr
+      << (f.Fr_derived ? " (air, L = 18.1 mm, at this Re)" : "") << ": M = " << f.mass
+      << ", G = " << f.gravity << " (lattice units), weight M G = " << f.weight_mN
+      << " mN; released at step " << f.release_step << "\n            the body may travel"
+      << travel(f, L, "L");
+    s << (p.two_level ? " before the fine block reaches a wall\n"
+                      : " before the wings reach a wall\n");
+  }
+  if (p.two_level)
+    s << "updates     " << 2 * p.updates_per_fine_step
+      << " lattice updates per coarse step (coarse nodes + 2 x fine nodes)\n";
+  s << "ranks       " << p.ranks << ", most loaded rank " << p.max_cells_per_rank
+    << " nodes of all levels\n"
+    << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
+    << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
+    << to_string(c.lattice.precision) << "\n";
+  // Time: the whole run's lattice updates at the assumed per-rank rate.
+  const double updates = p.updates_per_fine_step * double(d.total_steps);
+  const double rate = assumed_updates_per_rank_second;
+  s << "work        " << updates / 1e9 << " G lattice updates: about " << updates / rate / 3600.0
+    << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks << " ranks at "
+    << rate / 1e6 << " MLUPS per rank\n"
+    << "output dir  " << c.output.dir << "\n";
+  for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
+  return s.str();
+}
+
+std::string describe_json(const RunPlan& p) {
+  const Config& c = p.config;
+  const Derived& d = p.derived;
+  const double updates = p.updates_per_fine_step * double(d.total_steps);
+  const double rate = assumed_updates_per_rank_second;
+  using json::number, json::numbers, json::quote;
+  std::vector<std::string> levels;
+  for (const LevelPlan& l : p.levels)
+    levels.push_back(json::Object()
+                         .add("name", quote(l.name))
+                         .add("nodes", numbers(l.spec.nodes))
+                         .add("cells", number(l.cells))
+                         .add("spacing", number(l.spacing))
+                         .add("origin", numbers(l.origin))
+                         .add("rank_grid", numbers(l.spec.rank_grid))
+                         .add("min_nodes_per_rank", number(l.min_cells_per_rank))
+                         .add("max_nodes_per_rank", number(l.max_cells_per_rank))
+                         .inline_text());
+  std::vector<std::string> warnings;
+  for (const std::string& w : d.warnings) warnings.push_back(quote(w));
+  const CollisionSpec& k = c.lattice.collision;
+  return json::Object()
+             .add("case", quote(c.case_.name))
+             .add("model", quote(to_string(c.case_.model)))
+             .add("Re", number(c.flow.Re))
+             .add("U_ref", number(d.U_ref))
+             .add("nu", number(d.nu))
+             .add("mach", number(d.mach))
+             .add("tau_fine", number(d.tau_fine))
+             .add("tau_coarse", number(d.tau_coarse))
+             .add("collision", quote(to_string(k.kind)))
+             .add("trt_magic", number(k.trt_magic))
+             .add("bulk_viscosity_ratio", number(k.bulk_viscosity_ratio))
+             .add("ghost_rate", number(k.ghost_rate))
+             .add("energy_flux_rate", number(k.energy_flux_rate))
+             .add("period_steps", number(c.time.period_steps))
+             .add("periods", number(c.time.periods))
+             .add("total_steps", number(d.total_steps))
+             .add("two_level", json::boolean(p.two_level.has_value()))
+             .add("levels", json::block_array(levels, 1))
+             .add("updates_per_fine_step", number(p.updates_per_fine_step))
+             .add("ranks", number(p.ranks))
+             .add("max_nodes_per_rank", number(p.max_cells_per_rank))
+             .add("bytes_per_rank", number(p.bytes_per_rank))
+             .add("mib_per_rank", number(double(p.bytes_per_rank) / (1 << 20)))
+             .add("precision", quote(to_string(c.lattice.precision)))
+             .add("total_updates", number(updates))
+             .add("assumed_mlups_per_rank", number(rate / 1e6))
+             .add("core_hours", number(updates / rate / 3600.0))
+             .add("hours", number(updates / rate / p.ranks / 3600.0))
+             .add("output_dir", quote(c.output.dir))
+             .add("warnings", json::inline_array(warnings))
+             .block_text(0) +
+         "\n";
+}
+
+}  // namespace winglbm
