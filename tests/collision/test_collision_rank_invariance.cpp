@@ -6,7 +6,7 @@
 // has the paper's boundaries (x periodic, walls on y and z, with edges) at tau = 0.52; the
 // two-level grid has a fine block clipped by the bottom wall, tau_f = 0.51 (tau_c = 0.505),
 // where the moment-by-moment rescaling of the interface differs most from BGK's.
-// Runs on 1, 2 and 4 ranks.
+// Runs on 2 and 4 ranks (the 1-rank run is the reference).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -80,6 +80,7 @@ template <class Fn>
 void for_each_rank_grid(Fn&& fn) {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
+  ASSERT_GE(size, 2) << "the 1-rank run is the reference: run this test on 2 or more ranks";
   for (int px = 1; px <= size; ++px)
     for (int py = 1; py <= size / px; ++py)
       if (size % (px * py) == 0) fn(Index3{px, py, size / (px * py)});

@@ -1,8 +1,8 @@
 // The paper's domain boundaries (x periodic, no-slip walls on the y and z faces, with their
 // edges) under decomposition: a flow that touches every wall and edge, driven by a body
 // force, must give the same fields on any rank grid as on one rank. The reference is the
-// same code on MPI_COMM_SELF; what is tested is that halo exchange and walls are independent
-// of where the box boundaries fall.
+// same code on MPI_COMM_SELF, so the test runs on 2 to 4 ranks; what is tested is that halo
+// exchange and walls are independent of where the box boundaries fall.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -44,6 +44,7 @@ TEST(RankInvariance, WalledBoxOnEveryRankGrid) {
   int size = 1, rank = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  ASSERT_GE(size, 2) << "the 1-rank run is the reference: run this test on 2 or more ranks";
   const int steps = 200;
   test::GlobalState reference;
   if (rank == 0) reference = run(MPI_COMM_SELF, {1, 1, 1}, steps);

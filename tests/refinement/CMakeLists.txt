@@ -8,9 +8,12 @@ winglbm_test(test_refinement_taylor_green SOURCES test_two_level_taylor_green.cp
              LABELS verification mpi)
 winglbm_test(test_refinement_mass SOURCES test_two_level_mass.cpp PROCESSES 2
              LABELS verification mpi)
+# Reference: the 1-rank run (MPI_COMM_SELF), so 2 and 4 ranks only.
 winglbm_test(test_refinement_rank_invariance SOURCES test_two_level_rank_invariance.cpp
-             PROCESSES 1 2 4 LABELS verification mpi)
+             PROCESSES 2 4 LABELS verification mpi)
 winglbm_test(test_refinement_stability SOURCES test_two_level_stability.cpp PROCESSES 2
              LABELS verification mpi)
 winglbm_test(test_refinement_block_shift SOURCES test_block_shift.cpp PROCESSES 1 2 4
              LABELS unit mpi)
+winglbm_test(test_refinement_uniformity SOURCES test_two_level_uniformity.cpp PROCESSES 1 2 4
+             LABELS verification mpi)

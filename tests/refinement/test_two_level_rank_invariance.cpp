@@ -5,7 +5,7 @@
 // is the same code on MPI_COMM_SELF; what is tested is that the interface plans, halos and
 // walls of both levels are independent of where the boxes of either level fall. Every sum of
 // the interface runs in an order fixed by the geometry, so the results agree to the last bit.
-// Runs on 1, 2 and 4 ranks.
+// Runs on 2 and 4 ranks (the 1-rank run is the reference).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -48,6 +48,7 @@ TEST(TwoLevelRankInvariance, SameFieldsOnEveryRankGrid) {
   int size = 1, rank = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  ASSERT_GE(size, 2) << "the 1-rank run is the reference: run this test on 2 or more ranks";
   const int steps = 60;
   Fields reference;
   if (rank == 0) reference = run(MPI_COMM_SELF, {1, 1, 1}, steps);
