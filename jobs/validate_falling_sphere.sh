@@ -3,7 +3,7 @@
 # Weber 1978; Schiller-Naumann printed beside) at terminal Re 20 and 100, within 5 %: the
 # free-flight verification (the ctest `validation` case validation_falling_sphere runs this).
 # Each case is inputs/falling_sphere_re<Re>.toml run to its end (resumed from its newest
-# checkpoint if one is there), then postprocess/falling_sphere.py on its forces.h5.
+# checkpoint if one is there), then postprocess.falling_sphere on its forces.h5.
 # Usage: jobs/validate_falling_sphere.sh [OUT] [Re...]   (defaults output/validate_falling_sphere, 20 100;
 #        RANKS=2; about 10 minutes per case on 2 cores)
 set -euo pipefail
@@ -23,6 +23,6 @@ for re in "${cases[@]}"; do
   mpirun "${flags[@]}" -np "${RANKS:-2}" "${WINGLBM_BIN:-$root/build/winglbm}" run \
     "$root/inputs/falling_sphere_re$re.toml" --out "$dir" "${restart[@]}" \
     --set output.progress_seconds=60
-  /usr/bin/python3 "$root/postprocess/falling_sphere.py" "$dir/forces.h5" || status=1
+  PYTHONPATH=$root /usr/bin/python3 -m postprocess.falling_sphere "$dir/forces.h5" || status=1
 done
 exit $status

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Per-period aerodynamic performance from a run's forces.h5 (paper section 5, eqs. 9-12).
 
 Reads the per-step series `step`, `t_over_T`, `Fx`, `Fy`, `Fz`, `P` and the coefficients
@@ -8,7 +7,7 @@ the power-loading coefficient C_PL = mean(C_L)/mean(C_P) (eq. 12) and the dimens
 (mN), power (mW) and power loading PL (N/W, eq. 9) for air and L = 18.1 mm (section 3.1) --
 the numbers behind the paper's figures 4, 7, 10, 11 and 12.
 
-    /usr/bin/python3 postprocess/coefficients.py OUT/forces.h5 [--csv table.csv]
+    /usr/bin/python3 -m postprocess.coefficients OUT/forces.h5 [--csv table.csv]
 """
 
 import argparse
@@ -19,8 +18,8 @@ import sys
 import h5py
 import numpy as np
 
-from h5attrs import attr_float, attr_str
-from inputs import HelpFormatter, require_h5, run
+from .h5attrs import attr_float, attr_str
+from .inputs import HelpFormatter, require_h5, run
 
 # Air at 20 C and the wing side of a small butterfly (paper section 3.1, DESIGN.md section 1).
 AIR_RHO = 1.205  # kg/m^3

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Terminal velocity of a freely falling sphere (case.model = "sphere") against the standard
 drag curve, from a run's forces.h5 (body_y, body_vy) and its resolved input.
 
@@ -12,7 +11,7 @@ is printed beside it. With periodic sides the sphere drives a uniform return flo
 U_t (pi D^2 / 4) / (W_x W_z) up through the box; the speed relative to it is printed too.
 Exit status 1 when |U_t / U_ref - 1| exceeds --tolerance.
 
-    /usr/bin/python3 postprocess/falling_sphere.py OUT/forces.h5 [--window 0.1] [--tolerance 0.05]
+    /usr/bin/python3 -m postprocess.falling_sphere OUT/forces.h5 [--window 0.1] [--tolerance 0.05]
 """
 
 import argparse
@@ -23,7 +22,7 @@ import tomllib
 import h5py
 import numpy as np
 
-from inputs import HelpFormatter, require_h5, run
+from .inputs import HelpFormatter, require_h5, run
 
 
 def standard_drag_curve(re):

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Velocity-vector slices of a field file in the manner of the paper's figure 8.
 
 Reads fields/fields_<step>.h5 (groups `coarse` and `fine` with u, p, Q, origin, spacing; the
@@ -10,7 +9,7 @@ vector every L/5 (the paper's 8 cells at L = 40); --half-width and --every chang
 block covers the plane its velocities are drawn, the coarse level's elsewhere; the wing and
 rod points are projected onto the plane in red and the fine block's outline is dashed.
 
-    /usr/bin/python3 postprocess/fields.py OUT/fields/fields_60000.h5 -o slice.png
+    /usr/bin/python3 -m postprocess.fields OUT/fields/fields_60000.h5 -o slice.png
         [--plane z|y|x] [--at POSITION_IN_FINE_CELLS] [--every CELLS] [--half-width 2 | --whole]
 
 `load_fields(path)` is the reader the other scripts share.
@@ -23,8 +22,8 @@ import sys
 import h5py
 import numpy as np
 
-from h5attrs import attr_float, attr_str, attr_vector
-from inputs import HelpFormatter, require_h5, run
+from .h5attrs import attr_float, attr_str, attr_vector
+from .inputs import HelpFormatter, require_h5, run
 
 LEVELS = ("coarse", "fine")  # coarsest first: finer levels are drawn over coarser ones
 DATASETS = ("u", "p", "Q")
@@ -206,7 +205,7 @@ def draw_slice(data, out, plane="z", at=None, every=8.0, half_width=None, arrow=
     in fine cells; `half_width`: half the side of the window drawn, in L, around the body
     (default the whole plane); `arrow`: length, in vector spacings, of an arrow of
     speed U_ref. Returns the paths written."""
-    from figure_output import plt, save_figure
+    from .figure_output import plt, save_figure
 
     attrs = data["attrs"]
     length = attrs.get("L_cells", 1.0)

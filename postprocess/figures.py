@@ -1,8 +1,7 @@
-#!/usr/bin/python3
 """The paper's figures 4, 6, 7, 10-15 from sweep results (jobs/sweep.py) and free-flight runs.
 
-    /usr/bin/python3 postprocess/figures.py FIGURE SWEEP_DIR [SWEEP_DIR ...] [-o OUT]
-    /usr/bin/python3 postprocess/figures.py 15 RUN_DIR [--revolving SWEEP_DIR] [-o OUT]
+    /usr/bin/python3 -m postprocess.figures FIGURE SWEEP_DIR [SWEEP_DIR ...] [-o OUT]
+    /usr/bin/python3 -m postprocess.figures 15 RUN_DIR [--revolving SWEEP_DIR] [-o OUT]
 
 FIGURE is 4, 6, 7, 10, 11, 12, 13, 14, 15 or all (all but 15). Each writes figN.png, figN.pdf
 and figN.csv (the plotted numbers) into OUT (default SWEEP_DIR/figures, RUN_DIR/figures for
@@ -35,12 +34,12 @@ import sys
 
 import numpy as np
 
-import coefficients
-import free_flight
-from figure_output import plt, save_figure
-from free_flight import InputError, parse_strokes, strokes_label, strokes_span
-from inputs import HelpFormatter, run
-from sweep_results import (BEST_FLAPPING, BEST_REVOLVING, PAPER_STROKE, close, load_records,
+from . import coefficients
+from . import free_flight
+from .figure_output import plt, save_figure
+from .free_flight import InputError, parse_strokes, strokes_label, strokes_span
+from .inputs import HelpFormatter, run
+from .sweep_results import (BEST_FLAPPING, BEST_REVOLVING, PAPER_STROKE, close, load_records,
                            progress, series, stroke_note)
 
 CSV_COLUMNS = ("panel", "name", "model", "Re", "alpha_r_deg", "alpha_m_deg", "theta_m_deg",

@@ -14,8 +14,8 @@ import pathlib
 
 import numpy as np
 
-import coefficients
-from sweep_results import BEST_REVOLVING, close, run_parameters
+from . import coefficients
+from .sweep_results import BEST_REVOLVING, close, run_parameters
 
 AIR_G = 9.80665  # m/s^2, as the solver's Dimensional
 FLIGHT_KEYS = ("body_velocity_over_U_ref", "climb_over_L", "F_L_max_mN", "F_L_max_t_over_T",

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Lift and power histories in the manner of the paper's figure 6.
 
 Reads one or more forces.h5 files and draws C_L(t/T) above C_P(t/T) on a shared t/T axis,
@@ -8,7 +7,7 @@ are overlaid and labelled by case and Re. By default only the last complete peri
 (figure 6's window: the start-up transient, C_L up to ~11, would flatten the periodic signal);
 --all draws the whole history. Writes a PNG; for -o X.pdf writes X.pdf and X.png.
 
-    /usr/bin/python3 postprocess/plot_history.py OUT/forces.h5 [MORE.h5 ...] -o history.png
+    /usr/bin/python3 -m postprocess.plot_history OUT/forces.h5 [MORE.h5 ...] -o history.png
         [--from 9 --to 10 | --all]
 """
 
@@ -16,9 +15,9 @@ import argparse
 import math
 import sys
 
-from coefficients import load_forces, period_means
-from figure_output import plt, save_figure
-from inputs import HelpFormatter, require_h5, run
+from .coefficients import load_forces, period_means
+from .figure_output import plt, save_figure
+from .inputs import HelpFormatter, require_h5, run
 
 
 def _label(data, path, several):

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Q-criterion isosurfaces in the manner of the paper's figures 5 and 9.
 
 Reads a fields/fields_<step>.h5 file, extracts the isosurface Q = LEVEL (U_ref/L)^2 (paper
@@ -11,7 +10,7 @@ domain). Without --level the paper's 15 is used where it gives a surface (at lea
 --min-triangles); at a reduced resolution, where Q barely reaches 15 (U_ref/L)^2, a level of a
 third of the largest Q drawn is chosen instead and the title says so. An empty surface is an error (exit status 1).
 
-    /usr/bin/python3 postprocess/qcriterion.py OUT/fields/fields_60000.h5 -o q.png
+    /usr/bin/python3 -m postprocess.qcriterion OUT/fields/fields_60000.h5 -o q.png
         [--level 15] [--view top|side|persp] [--half-width 2 | --whole]
 """
 
@@ -21,8 +20,8 @@ import sys
 import numpy as np
 from skimage.measure import marching_cubes
 
-from fields import LEVELS, coarsest_level, domain_centre, level_extent, load_fields
-from inputs import HelpFormatter, require_h5, run
+from .fields import LEVELS, coarsest_level, domain_centre, level_extent, load_fields
+from .inputs import HelpFormatter, require_h5, run
 
 PAPER_LEVEL = 15.0  # (U_ref/L)^2, figures 5 and 9
 
@@ -144,7 +143,7 @@ def render(data, surfaces, out, view="persp", box=None, title=None):
     figure to `out`. World x, y, z are drawn with y (up) vertical. Returns the paths written."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    from figure_output import plt, save_figure
+    from .figure_output import plt, save_figure
 
     length = data["attrs"]["L_cells"]
     fig = plt.figure(figsize=(7.0, 6.2))

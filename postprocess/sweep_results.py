@@ -11,7 +11,7 @@ import tomllib
 
 import numpy as np
 
-import coefficients
+from . import coefficients
 
 PAPER_STROKE = 10
 BEST_FLAPPING = (90.0, 45.0, 90.0)  # (alpha_m, theta_m, gamma), paper section 6.1

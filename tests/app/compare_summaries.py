@@ -7,9 +7,7 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                "postprocess"))
-import coefficients  # noqa: E402
+from postprocess import coefficients  # the repository root on PYTHONPATH (long_runs.sh)
 
 KEYS = ("CL", "CP", "CT", "CPL", "F_L_mN", "P_mW", "PL_N_per_W")
 TOL = 1e-12

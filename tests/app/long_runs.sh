@@ -29,6 +29,7 @@ test=$4
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 py=/usr/bin/python3
+export PYTHONPATH=$repo  # compare_summaries.py imports the postprocess package
 export OMPI_MCA_mpi_yield_when_idle=1
 run() {  # run NP ARGS...
   local np=$1

@@ -9,8 +9,11 @@ import sys
 import h5py
 import numpy as np
 
-POSTPROCESS = pathlib.Path(__file__).resolve().parents[2] / "postprocess"
-sys.path.insert(0, str(POSTPROCESS))
+
+def script(name):
+    """The command line that runs postprocess/<name>.py as a module of the package (the
+    repository root is on PYTHONPATH: tests/postprocess/CMakeLists.txt sets it)."""
+    return [sys.executable, "-m", f"postprocess.{name}"]
 
 
 # ---- forces.h5 --------------------------------------------------------------------------

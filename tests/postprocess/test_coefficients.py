@@ -11,9 +11,9 @@ import sys
 import tempfile
 import unittest
 
-from synthetic import FORCES, POSTPROCESS, expected_period_means, write_forces
+from synthetic import FORCES, expected_period_means, write_forces, script
 
-import coefficients
+from postprocess import coefficients
 
 
 def expected_row(k):
@@ -81,8 +81,7 @@ class Coefficients(unittest.TestCase):
 
     def test_command_line_table_and_csv(self):
         out_csv = pathlib.Path(self.dir.name) / "table.csv"
-        run = subprocess.run([sys.executable, str(POSTPROCESS / "coefficients.py"),
-                              str(self.path), "--csv", str(out_csv)],
+        run = subprocess.run([*script("coefficients"), str(self.path), "--csv", str(out_csv)],
                              capture_output=True, text=True, check=True)
         lines = [ln for ln in run.stdout.splitlines() if not ln.startswith("#")]
         self.assertEqual(lines[0].split(), list(coefficients.COLUMNS))

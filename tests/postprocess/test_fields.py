@@ -11,9 +11,9 @@ import unittest
 
 import numpy as np
 
-from synthetic import FIELDS, POSTPROCESS, assert_png, linear_u, wing_points, write_fields
+from synthetic import FIELDS, assert_png, linear_u, wing_points, write_fields, script
 
-import fields
+from postprocess import fields
 
 FINE_ORIGIN = (21.5, 19.5, 23.5)  # distinct per axis, so a swapped axis shows
 
@@ -90,7 +90,7 @@ class Fields(unittest.TestCase):
         for extra in ([], ["--plane", "y", "--every", "4"], ["--plane", "x", "--at", "30",
                                                               "--half-width", "2"]):
             out = pathlib.Path(self.dir.name) / "slice.png"
-            subprocess.run([sys.executable, str(POSTPROCESS / "fields.py"), str(self.path),
+            subprocess.run([*script("fields"), str(self.path),
                             "-o", str(out)] + extra, capture_output=True, text=True, check=True)
             assert_png(self, out)
             out.unlink()

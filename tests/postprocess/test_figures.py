@@ -17,7 +17,8 @@ import unittest
 import h5py
 import numpy as np
 
-FIGURES = pathlib.Path(__file__).resolve().parents[2] / "postprocess" / "figures.py"
+from synthetic import script
+
 N = 20  # steps per period
 RHO, NU, LENGTH = 1.205, 1.512e-5, 18.1e-3  # air and L = 18.1 mm (DESIGN.md section 1)
 
@@ -105,7 +106,7 @@ class Figures(unittest.TestCase):
 
     def draw(self, figure):
         out = pathlib.Path(self.tmp.name) / f"out{figure}"
-        proc = subprocess.run([sys.executable, str(FIGURES), figure, str(self.sweep), "-o",
+        proc = subprocess.run([*script("figures"), figure, str(self.sweep), "-o",
                                str(out)], capture_output=True, text=True)
         self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
         png = out / f"fig{figure}.png"

@@ -18,10 +18,9 @@ import unittest
 
 import numpy as np
 
-from synthetic import FREE, assert_png, write_free_flight_run, write_revolving_summary
+from synthetic import FREE, assert_png, write_free_flight_run, write_revolving_summary, script
 import test_figures as fixed
 
-FIGURES = pathlib.Path(__file__).resolve().parents[2] / "postprocess" / "figures.py"
 RHO, NU, LENGTH, G = 1.205, 1.512e-5, 18.1e-3, 9.80665  # air, L = 18.1 mm (DESIGN.md 1)
 N = 20  # steps per stroke
 L_CELLS, U_REF = 10.0, 0.05
@@ -117,7 +116,7 @@ class FreeFlightFigures(unittest.TestCase):
         cls.tmp.cleanup()
 
     def run_figures(self, *args):
-        return subprocess.run([sys.executable, str(FIGURES), *map(str, args)],
+        return subprocess.run([*script("figures"), *map(str, args)],
                               capture_output=True, text=True)
 
     def draw(self, figure, *args, out=None):

@@ -14,16 +14,17 @@ import unittest
 import h5py
 import numpy as np
 
-from synthetic import POSTPROCESS, assert_png, write_fields, write_forces
+from synthetic import assert_png, write_fields, write_forces
+from synthetic import script as command
 
-import plot_history
+from postprocess import plot_history
 
 SCRIPTS = {"coefficients": [], "plot_history": ["-o", "x.png"], "fields": ["-o", "x.png"],
            "qcriterion": ["-o", "x.png"]}
 
 
 def script(name, *args, cwd=None):
-    return subprocess.run([sys.executable, str(POSTPROCESS / f"{name}.py"), *map(str, args)],
+    return subprocess.run([*command(name), *map(str, args)],
                           capture_output=True, text=True, cwd=cwd)
 
 
@@ -70,7 +71,7 @@ class BadInputs(unittest.TestCase):
 class Progress(unittest.TestCase):
     def test_bar_with_counts(self):
         # tqdm wraps the items (a bar on a terminal, silent in a pipe) and yields them all.
-        import sweep_results
+        from postprocess import sweep_results
         from tqdm import tqdm
         bar = sweep_results.progress([1, 2, 3], "reading runs", "run")
         self.assertIsInstance(bar, tqdm)

@@ -8,9 +8,9 @@ import sys
 import tempfile
 import unittest
 
-from synthetic import POSTPROCESS, assert_png, write_forces
+from synthetic import assert_png, write_forces, script
 
-import plot_history
+from postprocess import plot_history
 
 
 class PlotHistory(unittest.TestCase):
@@ -33,8 +33,7 @@ class PlotHistory(unittest.TestCase):
         other = self.dir / "forces_b.h5"
         write_forces(other, last_step=1000)
         out = self.dir / "fig6.pdf"
-        run = subprocess.run([sys.executable, str(POSTPROCESS / "plot_history.py"),
-                              str(self.forces), str(other), "-o", str(out),
+        run = subprocess.run([*script("plot_history"), str(self.forces), str(other), "-o", str(out),
                               "--from", "9", "--to", "10"],
                              capture_output=True, text=True, check=True)
         self.assertIn("fig6.png", run.stdout)

@@ -14,10 +14,10 @@ import unittest
 import numpy as np
 
 import synthetic
-from synthetic import FIELDS, POSTPROCESS, assert_png, write_fields
+from synthetic import FIELDS, assert_png, write_fields, script
 
-import fields
-import qcriterion
+from postprocess import fields
+from postprocess import qcriterion
 
 
 def radii(vertices):
@@ -94,8 +94,7 @@ class QCriterion(unittest.TestCase):
     def test_command_line_prints_counts_and_writes_png(self):
         out = pathlib.Path(self.dir.name) / "q.png"
         for extra in ([], ["--view", "top", "--whole"]):
-            run = subprocess.run([sys.executable, str(POSTPROCESS / "qcriterion.py"),
-                                  str(self.path), "-o", str(out)] + extra,
+            run = subprocess.run([*script("qcriterion"), str(self.path), "-o", str(out)] + extra,
                                  capture_output=True, text=True, check=True)
             self.assertRegex(run.stdout, r"isosurface Q = 15 \(U_ref/L\)\^2 = [0-9.e-]+ "
                                          r"lattice: [1-9][0-9]* triangles")
@@ -106,7 +105,7 @@ class QCriterion(unittest.TestCase):
     def test_coarse_only_file(self):
         write_fields(self.path, fine=False, points=False)
         out = pathlib.Path(self.dir.name) / "q.pdf"
-        subprocess.run([sys.executable, str(POSTPROCESS / "qcriterion.py"), str(self.path),
+        subprocess.run([*script("qcriterion"), str(self.path),
                         "-o", str(out)], capture_output=True, text=True, check=True)
         self.assertGreater(out.stat().st_size, 1000)
         assert_png(self, out.with_suffix(".png"))
