@@ -8,7 +8,8 @@ prints the sbatch options (`--ntasks=64 --mem-per-cpu=2400M --time=10:30:00`) or
 jobs/slurm_run.sh and resubmits itself (same resources) until the run is complete.
 
 Without --ranks the rank count is the smallest power of two whose estimated run time
-(check's core-hours, rescaled from its 15 MLUPS per rank to --mlups-per-rank) fits in
+(check's core-hours, rescaled from the per-rank rate check assumes, `assumed_mlups_per_rank`
+of its JSON, to --mlups-per-rank where given) fits in
 --target-hours and whose memory per rank fits in --max-mem-mib. The time limit is the
 estimate plus a quarter and 20 minutes, at most --max-hours; a longer run continues in
 resubmitted jobs from its checkpoints.
@@ -24,7 +25,6 @@ import subprocess
 import sys
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-CHECK_RATE_MLUPS = 15.0  # the per-rank rate `winglbm check` assumes
 
 
 def winglbm_binary(binary=None):
@@ -55,11 +55,12 @@ def hhmmss(hours):
     return f"{minutes // 60:02d}:{minutes % 60:02d}:00"
 
 
-def size(config, sets=(), ranks=None, mlups_per_rank=CHECK_RATE_MLUPS, target_hours=12.0,
+def size(config, sets=(), ranks=None, mlups_per_rank=None, target_hours=12.0,
          max_hours=24.0, max_mem_mib=4000.0, max_ranks=1024, binary=None):
-    """{ranks, mem_per_cpu_mib, time, hours, core_hours, mib_per_rank} for one input."""
-    scale = CHECK_RATE_MLUPS / mlups_per_rank
+    """{ranks, mem_per_cpu_mib, time, hours, core_hours, mib_per_rank} for one input;
+    `mlups_per_rank`: the cluster's rate (default: the rate check assumes)."""
     first = check(config, sets, 1, binary)
+    scale = first["assumed_mlups_per_rank"] / mlups_per_rank if mlups_per_rank else 1.0
     core_hours = first["core_hours"] * scale
     plan = first
     if ranks is None:
@@ -119,8 +120,9 @@ def main(argv=None):
     p.add_argument("config")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     p.add_argument("--ranks", type=int, help="rank count (default: chosen as above)")
-    p.add_argument("--mlups-per-rank", type=float, default=CHECK_RATE_MLUPS,
-                   help="the cluster's per-rank speed for this case (default 15)")
+    p.add_argument("--mlups-per-rank", type=float,
+                   help="the cluster's per-rank speed for this case (default: the rate "
+                   "winglbm check assumes, its assumed_mlups_per_rank)")
     p.add_argument("--target-hours", type=float, default=12.0)
     p.add_argument("--max-hours", type=float, default=24.0, help="the partition's limit")
     p.add_argument("--max-mem-mib", type=float, default=4000.0, help="memory per core")

@@ -31,10 +31,8 @@ import subprocess
 import sys
 import tomllib
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-
-import slurm_sizing  # noqa: E402
-import sweep_spec  # noqa: E402
+import slurm_sizing  # jobs/, the script's own folder, is first on sys.path
+import sweep_spec
 
 REPO = sweep_spec.REPO
 MANIFEST = "manifest.json"
@@ -320,7 +318,8 @@ def main(argv=None):
     r.add_argument("--dry-run", action="store_true", help="print the commands only")
     s = sub.add_parser("slurm", parents=[common], help="write Slurm array job scripts")
     s.add_argument("--ranks", type=int, help="ranks per point (default: from winglbm check)")
-    s.add_argument("--mlups-per-rank", type=float, default=slurm_sizing.CHECK_RATE_MLUPS)
+    s.add_argument("--mlups-per-rank", type=float,
+                   help="the cluster's per-rank speed (default: the rate winglbm check assumes)")
     s.add_argument("--target-hours", type=float, default=12.0)
     s.add_argument("--max-hours", type=float, default=24.0)
     s.add_argument("--max-mem-mib", type=float, default=4000.0)

@@ -1,13 +1,16 @@
 # jobs/sweep.py and jobs/slurm_sizing.py (the sweep tooling of issue 6), run by Debian's
 # Python; the binary is passed for `winglbm check` (Slurm sizing, the inputs/sweeps points).
-foreach(script sweep sweep_inputs)
+# job_scripts runs slurm_sizing.py against check --json and jobs/slurm_run.sh for real.
+foreach(script sweep sweep_inputs job_scripts)
   add_test(NAME jobs_${script}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py
                    $<TARGET_FILE:winglbm>)
-  set_tests_properties(jobs_${script} PROPERTIES LABELS unit TIMEOUT 300)
+  set_tests_properties(jobs_${script} PROPERTIES LABELS unit TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/jobs;OMPI_MCA_mpi_yield_when_idle=1")
 endforeach()
 
-# Every shell script under jobs/ parses (bash -n): most run only on a cluster or for minutes.
+# Every shell script under jobs/ parses (bash -n): most run only on a cluster or for minutes
+# (slurm_run.sh also runs, in job_scripts).
 file(GLOB job_scripts ${PROJECT_SOURCE_DIR}/jobs/*.sh)
 foreach(script ${job_scripts})
   get_filename_component(name ${script} NAME_WE)

@@ -20,8 +20,7 @@ import unittest
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SWEEP = REPO / "jobs" / "sweep.py"
-sys.path.insert(0, str(REPO / "jobs"))
-import sweep_spec  # noqa: E402
+import sweep_spec  # jobs/ on PYTHONPATH (tests/jobs/CMakeLists.txt)
 
 # The winglbm binary, the first argument (ctest passes it); without it the Slurm tests skip.
 BINARY = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else None

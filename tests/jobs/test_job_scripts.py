@@ -1,0 +1,155 @@
+#!/usr/bin/python3
+"""The job scripts run for real where they can run here:
+
+- jobs/slurm_sizing.py: its --ranks 2 sbatch options and --write job script against the
+  numbers of `winglbm check --json --ranks 2` and the rule its docstring states (memory per
+  rank x 1.25 + 256 MiB; time: check's core-hours / ranks, rescaled from check's assumed
+  per-rank rate to --mlups-per-rank, plus a quarter and 20 minutes, in whole minutes);
+- jobs/slurm_run.sh with `srun` and `sbatch` replaced on PATH by recorders: a real tiny run
+  (a 16^3 Taylor-Green box for 40 steps) completes and is not resubmitted; a run whose
+  summary.json says interrupted is resubmitted with WINGLBM_RESUBMIT; with a checkpoint in
+  the output folder the run is started with --restart latest.
+
+    test_job_scripts.py WINGLBM
+"""
+
+import json
+import math
+import os
+import pathlib
+import re
+import stat
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BINARY = sys.argv.pop(1)
+REPO = pathlib.Path(__file__).resolve().parents[2]
+INPUT = REPO / "inputs" / "revolving_re100_a45_reduced.toml"
+TINY = ["--set", "grid.L_cells=4", "--set", "time.period_steps=160", "--set", "time.periods=0.25",
+        "--set", "output.fields_every_periods=0", "--set", "output.progress_seconds=1000"]
+
+
+def check_json(config, *args):
+    out = subprocess.run([BINARY, "check", str(config), "--json", *args], capture_output=True,
+                         text=True, check=True).stdout
+    return json.loads(out)
+
+
+def sizing(*args):
+    proc = subprocess.run([sys.executable, str(REPO / "jobs" / "slurm_sizing.py"), str(INPUT),
+                           "--binary", BINARY, *args], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise AssertionError(proc.stdout + proc.stderr)
+    return proc.stdout
+
+
+def expected_options(plan, ranks, mlups=None):
+    """The sbatch options slurm_sizing.py's docstring promises for this plan."""
+    rate = plan["assumed_mlups_per_rank"]
+    hours = plan["core_hours"] * (rate / mlups if mlups else 1.0) / ranks
+    minutes = max(10, math.ceil(min(24.0, hours * 1.25 + 1 / 3) * 60))
+    mem = math.ceil(plan["mib_per_rank"] * 1.25 + 256)
+    return [f"--ntasks={ranks}", f"--mem-per-cpu={mem}M",
+            f"--time={minutes // 60:02d}:{minutes % 60:02d}:00"]
+
+
+class SlurmSizing(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.plan = check_json(INPUT, "--ranks", "2")
+
+    def test_options_follow_check(self):
+        plan = self.plan
+        self.assertEqual(plan["ranks"], 2)
+        self.assertGreater(plan["core_hours"], 0)
+        self.assertEqual(sizing("--ranks", "2").split(), expected_options(plan, 2))
+        # A cluster twice as fast as check assumes halves the time.
+        fast = 2 * plan["assumed_mlups_per_rank"]
+        self.assertEqual(sizing("--ranks", "2", "--mlups-per-rank", str(fast)).split(),
+                         expected_options(plan, 2, fast))
+
+    def test_job_script_carries_the_options(self):
+        plan = self.plan
+        with tempfile.TemporaryDirectory() as tmp:
+            job = pathlib.Path(tmp) / "job.sh"
+            sizing("--ranks", "2", "--write", str(job))
+            text = job.read_text()
+        sbatch = re.findall(r"^#SBATCH (\S+)$", text, flags=re.M)
+        for option in expected_options(plan, 2):
+            self.assertIn(option, sbatch)
+        self.assertIn("--signal=USR1@300", sbatch)
+        self.assertIn(f"--job-name={INPUT.stem}", sbatch)
+        # The comment's estimate is check's.
+        self.assertIn(f"{plan['core_hours']:.3g} core-hours", text)
+
+
+RECORDER = """#!/bin/sh
+echo "$(basename "$0") $*" >> "{log}"
+{action}
+"""
+
+
+class SlurmRun(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.root = pathlib.Path(self.tmp.name)
+        self.bin = self.root / "bin"
+        self.bin.mkdir()
+        self.log = self.root / "calls.txt"
+        self.out = self.root / "out"
+        self.config = self.root / "tiny.toml"
+        # The Taylor-Green input with its output folder here: the job finds it through check.
+        text = (REPO / "inputs" / "taylor_green_re100.toml").read_text()
+        self.config.write_text(re.sub(r'^dir = ".*"$', f'dir = "{self.out}"', text, flags=re.M))
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def tool(self, name, action):
+        path = self.bin / name
+        path.write_text(RECORDER.format(log=self.log, action=action))
+        path.chmod(path.stat().st_mode | stat.S_IEXEC)
+
+    def job(self, resubmit=True):
+        env = dict(os.environ, PATH=f"{self.bin}:{os.environ['PATH']}", WINGLBM_BINARY=BINARY)
+        if resubmit:
+            env["WINGLBM_RESUBMIT"] = f"{self.bin / 'sbatch'} job.sh"
+        proc = subprocess.run(["bash", str(REPO / "jobs" / "slurm_run.sh"), str(self.config),
+                               *TINY], capture_output=True, text=True, env=env, cwd=self.root)
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        return proc.stdout, self.log.read_text().splitlines() if self.log.exists() else []
+
+    def test_a_complete_run_is_not_resubmitted(self):
+        self.tool("srun", 'exec "$@"')  # one rank, the real binary
+        self.tool("sbatch", "")
+        _, calls = self.job()
+        self.assertEqual(len(calls), 1, calls)
+        self.assertTrue(calls[0].startswith(f"srun {BINARY} run {self.config} "), calls)
+        self.assertNotIn("--restart", calls[0])
+        summary = json.loads((self.out / "summary.json").read_text())
+        self.assertEqual(summary["steps"], 40)
+        self.assertFalse(summary["interrupted"])
+        # A second job finds the checkpoint of the first and continues from it.
+        self.log.unlink()
+        self.job()
+        self.assertIn("--restart latest", self.log.read_text())
+
+    def test_an_interrupted_run_resubmits_itself(self):
+        self.out.mkdir()
+        self.tool("srun", f"echo '{{\"interrupted\": true}}' > {self.out}/summary.json")
+        self.tool("sbatch", "")
+        stdout, calls = self.job()
+        self.assertEqual([c.split()[0] for c in calls], ["srun", "sbatch"], calls)
+        self.assertEqual(calls[1], "sbatch job.sh")
+        self.assertIn("resubmitting", stdout)
+        # Without WINGLBM_RESUBMIT: sbatch of the script itself, after this job (singleton).
+        self.log.unlink()
+        _, calls = self.job(resubmit=False)
+        self.assertTrue(calls[1].startswith("sbatch --dependency=singleton "), calls)
+        self.assertIn(str(self.config), calls[1])
+
+
+if __name__ == "__main__":
+    unittest.main()
