@@ -4,8 +4,9 @@ Reads the per-step series `step`, `t_over_T`, `Fx`, `Fy`, `Fz`, `P` and the coef
 `CL`, `CT`, `CP` (recomputed from the forces with eqs. 10-11 where a file lacks them) and
 prints, for every completed period k, the means over (k-1)T < t <= kT of C_L, C_P and C_T,
 the power-loading coefficient C_PL = mean(C_L)/mean(C_P) (eq. 12) and the dimensional lift
-(mN), power (mW) and power loading PL (N/W, eq. 9) for air and L = 18.1 mm (section 3.1) --
-the numbers behind the paper's figures 4, 7, 10, 11 and 12.
+(mN), power (mW) and power loading PL (N/W, eq. 9) for air and L = 18.1 mm (section 3.1), with
+the constants the run wrote into its forces.h5 -- the numbers behind the paper's figures 4, 7,
+10, 11 and 12.
 
     /usr/bin/python3 -m postprocess.coefficients OUT/forces.h5 [--csv table.csv]
 """
@@ -21,15 +22,27 @@ import numpy as np
 from .h5attrs import attr_float, attr_str
 from .inputs import HelpFormatter, require_h5, run
 
-# Air at 20 C and the wing side of a small butterfly (paper section 3.1, DESIGN.md section 1).
-AIR_RHO = 1.205  # kg/m^3
-AIR_NU = 1.512e-5  # m^2/s
-WING_L_M = 18.1e-3  # m
+# The physical constants of the dimensional values (air at 20 C, the wing side L, gravity;
+# paper section 3.1): the solver writes them into every run's forces.h5 attributes and
+# summary.json (analysis/coefficients.hpp, Dimensional); they are read from there.
+CONSTANTS = {"rho": "air_rho", "nu": "air_nu", "L": "wing_L_m", "G": "gravity_G"}
 
 SERIES = ("step", "t_over_T", "Fx", "Fy", "Fz", "P", "CL", "CT", "CP",
           "body_x", "body_y", "body_z", "body_vx", "body_vy", "body_vz")
-SCALAR_ATTRS = ("Re", "U_ref", "L_cells", "period_steps", "tau_fine", "tau_coarse")
+SCALAR_ATTRS = ("Re", "U_ref", "L_cells", "period_steps", "tau_fine", "tau_coarse",
+                *CONSTANTS.values())
 COLUMNS = ("period", "CL", "CP", "CT", "CPL", "F_L_mN", "P_mW", "PL_N_per_W")
+
+
+def physical_constants(source, where="the run"):
+    """{"rho" (kg/m^3), "nu" (m^2/s), "L" (m), "G" (m/s^2)} from a run's forces.h5 attributes
+    (load_forces' "attrs") or its summary.json (a dict). Raises ValueError naming `where` when
+    they are missing (files written before winglbm wrote them)."""
+    missing = [key for key in CONSTANTS.values() if key not in source]
+    if missing:
+        raise ValueError(f"{where}: no {', '.join(missing)} (a run of an older winglbm: give the "
+                         "constants, e.g. --rho --nu --length-mm)")
+    return {name: float(source[key]) for name, key in CONSTANTS.items()}
 
 
 def load_forces(path):
@@ -92,14 +105,25 @@ def _row_stride(data):
     return float(np.min(d)) if d.size else 0.0
 
 
-def period_means(data, rho=AIR_RHO, nu=AIR_NU, length_m=WING_L_M):
+def period_means(data, rho=None, nu=None, length_m=None):
     """One dict per completed period k >= 1 with the keys of COLUMNS and `samples`: the means
     of C_L, C_P, C_T over the rows with (k-1)T < t <= kT, C_PL = mean(C_L)/mean(C_P), and the
     dimensional F_L (mN), P (mW), PL = F_L/P (N/W) for fluid density `rho` (kg/m^3), viscosity
-    `nu` (m^2/s) and wing side `length_m` (m), U = Re nu / L. A period is completed when the
+    `nu` (m^2/s) and wing side `length_m` (m), U = Re nu / L, each by default the run's own
+    (physical_constants of its attributes). A period is completed when the
     rows reach t = kT and start no later than one row after (k-1)T; a partial first or last
-    period (a restart in mid-period, a run still going) is left out. Without the Re attribute
-    the dimensional entries are NaN."""
+    period (a restart in mid-period, a run still going) is left out. Without the Re attribute,
+    or without the constants in the file and in the arguments, the dimensional entries are
+    NaN."""
+    attrs = data["attrs"]
+    given = {"rho": rho, "nu": nu, "L": length_m}
+    if any(v is None for v in given.values()):
+        try:
+            given = {k: v if v is not None else physical_constants(attrs)[k]
+                     for k, v in given.items()}
+        except ValueError:
+            given = {k: v if v is not None else math.nan for k, v in given.items()}
+    rho, nu, length_m = given["rho"], given["nu"], given["L"]
     k_of_row = period_index(data)
     t = data["t_over_T"]
     stride = _row_stride(data)
@@ -151,10 +175,12 @@ def main(argv=None):
                                      formatter_class=HelpFormatter)
     parser.add_argument("forces", help="forces.h5 written by winglbm run")
     parser.add_argument("--csv", help="also write the table to this CSV file (default: none)")
-    parser.add_argument("--rho", type=float, default=AIR_RHO, help="fluid density, kg/m^3")
-    parser.add_argument("--nu", type=float, default=AIR_NU, help="kinematic viscosity, m^2/s")
-    parser.add_argument("--length-mm", type=float, default=WING_L_M * 1e3,
-                        help="wing side L in mm")
+    parser.add_argument("--rho", type=float,
+                        help="fluid density, kg/m^3 (default: the run's, attribute air_rho)")
+    parser.add_argument("--nu", type=float,
+                        help="kinematic viscosity, m^2/s (default: the run's, air_nu)")
+    parser.add_argument("--length-mm", type=float,
+                        help="wing side L in mm (default: the run's, wing_L_m)")
     args = parser.parse_args(argv)
     require_h5(args.forces, "forces file (forces.h5)", any_of=("t_over_T", "step"))
     data = load_forces(args.forces)
@@ -162,7 +188,8 @@ def main(argv=None):
         print(f"{args.forces}: no rows yet", file=sys.stderr)
         return 1
     a = data["attrs"]
-    rows = period_means(data, args.rho, args.nu, args.length_mm * 1e-3)
+    length_m = args.length_mm * 1e-3 if args.length_mm is not None else None
+    rows = period_means(data, args.rho, args.nu, length_m)
     label = " ".join(f"{k}={a[k]}" for k in ("case", "model") if k in a)
     print(f"# {args.forces}: {label} Re={a.get('Re', float('nan')):g} "
           f"U_ref={a.get('U_ref', float('nan')):g} L_cells={a.get('L_cells', float('nan')):g} "

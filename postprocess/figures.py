@@ -232,7 +232,7 @@ def revolving_extension(chosen, powers_mW):
         return []
     rows = []
     for p_mw in np.geomspace(top["P_mW"], 1.5 * max(powers_mW), 24):
-        est = free_flight.revolving_at_power(1e-3 * p_mw, top["CL"], top["CP"])
+        est = free_flight.revolving_at_power(1e-3 * p_mw, top["CL"], top["CP"], top["constants"])
         rows.append({"panel": "extension", "name": f"{top['name']} at constant C_L, C_P",
                      "model": "revolving_extension", "Re": est["Re"], "period": top["period"],
                      "CL": top["CL"], "CP": top["CP"], "CPL": top["CPL"], "P_mW": p_mw,
@@ -258,7 +258,8 @@ def figure14(records, free):
     for r in free:
         row = {**r, "panel": "free"}
         if top is not None:
-            est = free_flight.revolving_at_power(1e-3 * r["P_mW"], top["CL"], top["CP"])
+            est = free_flight.revolving_at_power(1e-3 * r["P_mW"], top["CL"], top["CP"],
+                                                 top["constants"])
             row["F_L_revolving_same_P_mN"] = 1e3 * est["F_L_N"]
         free_rows.append(row)
     for ax, (y, label, tag) in zip(axes[0], (("F_L_mN", r"$\overline{F_L}$ (mN)", "a"),
@@ -299,16 +300,17 @@ def figure15(run_dir, strokes=None, revolving=None, stroke=PAPER_STROKE):
               and "weight_mN" in p]
     if flight:
         weight = float(flight[-1]["weight_mN"])
-    elif params["N_M"] > 0:  # M G = N_M rho L^3 G for air and L = 18.1 mm
-        weight = 1e3 * params["N_M"] * coefficients.AIR_RHO * coefficients.WING_L_M ** 3 * \
-            free_flight.AIR_G
+    elif params["N_M"] > 0:  # M G = N_M rho L^3 G for the run's air and L = 18.1 mm
+        air = hist["constants"]
+        weight = 1e3 * params["N_M"] * air["rho"] * air["L"] ** 3 * air["G"]
     else:
         weight = math.nan
     mean, power, peak = hist["F_L_mean_mN"], hist["P_mW"], hist["F_L_max_mN"]
     source = est = None
     if revolving is not None:
         source = free_flight.revolving_source(revolving, stroke)
-        est = free_flight.revolving_at_power(1e-3 * power, source["CL"], source["CP"])
+        est = free_flight.revolving_at_power(1e-3 * power, source["CL"], source["CP"],
+                                             source["constants"])
     n_m = params["N_M"] if params["free"] else math.nan
     title = (f"Figure 15: free flight, Re$_f$ = {hist['Re']:g}, N$_M$ = {n_m:g} "
              f"({run_dir.name})")

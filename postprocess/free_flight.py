@@ -17,7 +17,6 @@ import numpy as np
 from . import coefficients
 from .sweep_results import BEST_REVOLVING, close, run_parameters
 
-AIR_G = 9.80665  # m/s^2, as the solver's Dimensional
 FLIGHT_KEYS = ("body_velocity_over_U_ref", "climb_over_L", "F_L_max_mN", "F_L_max_t_over_T",
                "weight_mN")
 BODY_COLUMNS = ("body_x", "body_y", "body_z", "body_vx", "body_vy", "body_vz")
@@ -95,9 +94,19 @@ def read_summary(run_dir):
         raise InputError(f"{path}: not JSON ({err})") from None
 
 
-def derived_fr(re, nu=coefficients.AIR_NU, length=coefficients.WING_L_M, g=AIR_G):
-    """Fr = U / sqrt(G L) with U = Re nu / L (body.Fr = 0: the solver derives it so)."""
-    return re * nu / length / math.sqrt(g * length)
+def constants(summary, run_dir):
+    """The run's coefficients.physical_constants from its summary.json, as InputError."""
+    try:
+        return coefficients.physical_constants(summary, str(pathlib.Path(run_dir) / "summary.json"))
+    except ValueError as err:
+        raise InputError(str(err)) from None
+
+
+def derived_fr(re, constants):
+    """Fr = U / sqrt(G L) with U = Re nu / L (body.Fr = 0: the solver derives it so), for the
+    run's coefficients.physical_constants."""
+    length = constants["L"]
+    return re * constants["nu"] / length / math.sqrt(constants["G"] * length)
 
 
 def _mean(values):
@@ -129,9 +138,10 @@ def free_flight_record(run_dir, strokes=None):
     rec = {"dir": str(run_dir), "name": run_dir.name, **params, "Re": re,
            "model": "free flight", "strokes": chosen, "period": strokes_label(chosen),
            "stopped": summary.get("stopped"), "U_ref": summary.get("U_ref", math.nan),
-           "L_cells": summary.get("L_cells", params["L_cells"])}
+           "L_cells": summary.get("L_cells", params["L_cells"]),
+           "constants": constants(summary, run_dir)}
     if not (params["Fr"] > 0):
-        rec["Fr"] = derived_fr(re)
+        rec["Fr"] = derived_fr(re, rec["constants"])
     for key in ("CL", "CP", "CT", "F_L_mN", "P_mW"):
         rec[key] = _mean([float(r[key]) for r in rows])
     rec["CPL"] = rec["CL"] / rec["CP"] if rec["CP"] else math.nan
@@ -166,11 +176,11 @@ def free_flight_records(dirs, strokes=None, warn=print):
 
 
 # ---- the revolving wing at the same power ----------------------------------------------
-def revolving_at_power(power_w, cl_r, cp_r, rho=coefficients.AIR_RHO,
-                       length=coefficients.WING_L_M, nu=coefficients.AIR_NU):
+def revolving_at_power(power_w, cl_r, cp_r, constants):
     """The paper's estimate (section 6.3.3): a revolving wing keeping its C_L and C_P at a
-    higher speed U_r. P = C_P 1/2 rho U_r^3 2L^2 gives U_r, then F_L = C_L 1/2 rho U_r^2 2L^2.
-    Returns {"U_m_s", "Re", "F_L_N"}."""
+    higher speed U_r. P = C_P 1/2 rho U_r^3 2L^2 gives U_r, then F_L = C_L 1/2 rho U_r^2 2L^2,
+    for the revolving run's coefficients.physical_constants. Returns {"U_m_s", "Re", "F_L_N"}."""
+    rho, length, nu = constants["rho"], constants["L"], constants["nu"]
     q_area = 0.5 * rho * 2 * length ** 2  # 1/2 rho 2L^2
     u = (power_w / (cp_r * q_area)) ** (1.0 / 3.0)
     return {"U_m_s": u, "Re": u * length / nu, "F_L_N": cl_r * q_area * u * u}
@@ -204,7 +214,8 @@ def revolving_source(path, stroke):
         found.append({"name": run_dir.name, "dir": str(run_dir),
                       "Re": float(summary.get("Re", params["Re"])),
                       "alpha_r_deg": params["alpha_r_deg"], "height_L": params["height_L"],
-                      "period": int(p["period"]), "CL": float(p["CL"]), "CP": float(p["CP"])})
+                      "period": int(p["period"]), "CL": float(p["CL"]), "CP": float(p["CP"]),
+                      "constants": constants(summary, run_dir)})
     if not found:
         what = "is not a revolving run with a complete period in its summary.json" if single \
             else ("holds no revolving run at alpha_r = 45 deg, H = 6L with a complete period "
@@ -243,8 +254,9 @@ def flight_history(run_dir, strokes=None):
     chosen = choose_strokes(complete, strokes, forces)
     k_of_row = coefficients.period_index(data)
     sel = np.isin(k_of_row, chosen)
-    u = re * coefficients.AIR_NU / coefficients.WING_L_M
-    force_scale = 0.5 * coefficients.AIR_RHO * u * u * 2 * coefficients.WING_L_M ** 2
+    air = coefficients.physical_constants(attrs, str(forces))
+    u = re * air["nu"] / air["L"]
+    force_scale = 0.5 * air["rho"] * u * u * 2 * air["L"] ** 2
     f_l = 1e3 * force_scale * data["CL"]
     rows = np.flatnonzero(sel)
     i_max = rows[np.argmax(f_l[sel])]
@@ -259,4 +271,4 @@ def flight_history(run_dir, strokes=None):
             "F_L_mean_mN": float(np.mean(f_l[sel])),
             "P_mW": float(1e3 * force_scale * u * np.mean(data["CP"][sel])),
             "F_L_max_mN": float(f_l[i_max]), "F_L_max_t_over_T": float(t[i_max]),
-            "Re": re, "attrs": attrs}
+            "Re": re, "attrs": attrs, "constants": air}

@@ -70,10 +70,11 @@ def stroke_means(data, stroke=PAPER_STROKE):
     return exact[0] if exact else rows[-1]
 
 
-def net_force_mN(cl, ct, re):
-    """Eq. (14): F_net = rho U^2 L^2 sqrt(C_L^2 + C_T^2) in mN, for air and L = 18.1 mm."""
-    u = re * coefficients.AIR_NU / coefficients.WING_L_M
-    return 1e3 * coefficients.AIR_RHO * u * u * coefficients.WING_L_M ** 2 * math.hypot(cl, ct)
+def net_force_mN(cl, ct, re, constants):
+    """Eq. (14): F_net = rho U^2 L^2 sqrt(C_L^2 + C_T^2) in mN, for the run's
+    coefficients.physical_constants (air and L = 18.1 mm)."""
+    u = re * constants["nu"] / constants["L"]
+    return 1e3 * constants["rho"] * u * u * constants["L"] ** 2 * math.hypot(cl, ct)
 
 
 def progress(items, desc, unit):
@@ -112,7 +113,8 @@ def load_records(sweep_dirs, stroke=PAPER_STROKE):
         if not math.isfinite(rec["Re"]):
             rec["Re"] = data["attrs"].get("Re", math.nan)
         rec.update({k: row[k] for k in coefficients.COLUMNS})
-        rec["F_net_mN"] = net_force_mN(row["CL"], row["CT"], rec["Re"])
+        rec["constants"] = coefficients.physical_constants(data["attrs"], str(forces))
+        rec["F_net_mN"] = net_force_mN(row["CL"], row["CT"], rec["Re"], rec["constants"])
         rec["data"] = data
         records.append(rec)
     return records

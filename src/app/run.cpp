@@ -124,6 +124,8 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
       << ",\n  \"L_cells\": " << c.grid.L_cells << ",\n  \"period_steps\": " << c.time.period_steps
       << ",\n  \"tau_fine\": " << json_number(plan.derived.tau_fine)
       << ",\n  \"tau_coarse\": " << json_number(plan.derived.tau_coarse)
+      << ",\n  \"air_rho\": " << json_number(air.rho) << ",\n  \"air_nu\": " << json_number(air.nu)
+      << ",\n  \"wing_L_m\": " << json_number(air.L) << ",\n  \"gravity_G\": " << json_number(air.G)
       << ",\n  \"steps\": " << step
       << ",\n  \"t_over_T\": " << json_number(double(step) / c.time.period_steps)
       << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false")
@@ -275,12 +277,18 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
 
   const CoefficientScales scales{plan.derived.U_ref, double(c.grid.L_cells)};
   const double energy_scale = 1.0 / (plan.derived.U_ref * plan.derived.U_ref);
+  // The physical constants behind the dimensional values, so that readers need no copy.
+  const Dimensional air;
   const std::map<std::string, double> attributes{{"Re", c.flow.Re},
                                                  {"U_ref", plan.derived.U_ref},
                                                  {"L_cells", double(c.grid.L_cells)},
                                                  {"period_steps", double(c.time.period_steps)},
                                                  {"tau_fine", plan.derived.tau_fine},
-                                                 {"tau_coarse", plan.derived.tau_coarse}};
+                                                 {"tau_coarse", plan.derived.tau_coarse},
+                                                 {"air_rho", air.rho},
+                                                 {"air_nu", air.nu},
+                                                 {"wing_L_m", air.L},
+                                                 {"gravity_G", air.G}};
   // The per-step series: forces.h5 for the wings, history.h5 (kinetic energy) without them.
   const std::string series_path = (dir / (sim.has_wings() ? "forces.h5" : "history.h5")).string();
   const std::vector<std::string> columns =

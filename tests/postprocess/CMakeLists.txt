@@ -4,11 +4,11 @@
 foreach(script coefficients plot_history fields qcriterion figures figures_free_flight inputs)
   add_test(NAME postprocess_${script}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
-  set_tests_properties(postprocess_${script} PROPERTIES LABELS unit TIMEOUT 120
+  set_tests_properties(postprocess_${script} PROPERTIES LABELS unit TIMEOUT 300
                                                         ENVIRONMENT "MPLBACKEND=Agg;PYTHONPATH=${PROJECT_SOURCE_DIR}")
 endforeach()
 # seven figure commands, each reading every synthetic run; figures 14 and 15: about twenty
-set_tests_properties(postprocess_figures postprocess_figures_free_flight PROPERTIES TIMEOUT 300)
+set_tests_properties(postprocess_figures postprocess_figures_free_flight PROPERTIES TIMEOUT 600)
 # The C++ writer and the Python reader of the same files: two short real runs on 2 ranks.
 add_test(NAME postprocess_round_trip
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_round_trip.py

@@ -10,6 +10,14 @@ import h5py
 import numpy as np
 
 
+# The physical constants a run writes into its forces.h5 and summary.json (air at 20 C, the
+# wing side, gravity: DESIGN.md section 1; tests/postprocess/test_round_trip.py checks that the
+# solver writes these numbers).
+AIR = dict(rho=1.205, nu=1.512e-5, L=18.1e-3, G=9.80665)
+AIR_KEYS = {"air_rho": AIR["rho"], "air_nu": AIR["nu"], "wing_L_m": AIR["L"],
+            "gravity_G": AIR["G"]}
+
+
 def script(name):
     """The command line that runs postprocess/<name>.py as a module of the package (the
     repository root is on PYTHONPATH: tests/postprocess/CMakeLists.txt sets it)."""
@@ -59,6 +67,8 @@ def write_forces(path, last_step=350, with_coefficients=True, with_steps=True, f
             h.create_dataset(name, data=values, maxshape=(None,), chunks=True)
         for name in ("Re", "U_ref", "L_cells", "period_steps", "tau_fine", "tau_coarse"):
             h.attrs[name] = np.float64(f[name])
+        for name, v in AIR_KEYS.items():
+            h.attrs[name] = np.float64(v)
         h.attrs["case"] = np.bytes_("synthetic_revolving")
         h.attrs["model"] = np.bytes_("revolving")
 
@@ -208,7 +218,6 @@ def assert_png(testcase, path, min_bytes=5000):
 #   body y = y0 + L (c t/T + h sin(2 pi t/T)), x = x0 + L w t/T, z = z0 (fine cells),
 # so over the N rows of stroke k the means are A + E m_k, P0 + G m_k, C0 with
 # m_k = (k - 1) + (N + 1)/(2N), the climb is c L and the mean velocity (w L / N, c L / N, 0).
-AIR = dict(rho=1.205, nu=1.512e-5, L=18.1e-3, G=9.80665)  # DESIGN.md section 1
 FREE = dict(A=0.62, B=1.1, S=0.9, E=0.004, P0=0.95, Q=0.5, G=0.002, C0=0.05, D=0.3,
             c=0.4, h=0.05, w=0.7, x0=180.0, y0=60.0, z0=180.0)
 
@@ -253,7 +262,7 @@ def write_free_flight_run(run_dir, re, n_m, periods, c=None, n=20, l_cells=10.0,
         for name, v in columns.items():
             h.create_dataset(name, data=v, maxshape=(None,))
         for name, v in dict(Re=re, U_ref=u_ref, L_cells=l_cells, period_steps=float(n),
-                            tau_fine=0.51, tau_coarse=0.505).items():
+                            tau_fine=0.51, tau_coarse=0.505, **AIR_KEYS).items():
             h.attrs[name] = np.float64(v)
     if config:
         (run_dir / "config.toml").write_text(
@@ -282,7 +291,7 @@ def write_free_flight_run(run_dir, re, n_m, periods, c=None, n=20, l_cells=10.0,
     summary = {"case": run_dir.name, "model": "flapping", "Re": float(re), "U_ref": u_ref,
                "L_cells": l_cells, "period_steps": n, "steps": periods * n,
                "t_over_T": float(periods), "interrupted": False, "diverged": False,
-               "stopped": stopped, "periods": rows}
+               "stopped": stopped, **AIR_KEYS, "periods": rows}
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=1))
 
 
@@ -299,4 +308,4 @@ def write_revolving_summary(run_dir, re, periods, alpha=45.0, height=6.0):
             for k, (cl, cp) in sorted(periods.items())]
     (run_dir / "summary.json").write_text(json.dumps(
         {"case": run_dir.name, "model": "revolving", "Re": float(re), "diverged": False,
-         "stopped": None, "periods": rows}))
+         "stopped": None, **AIR_KEYS, "periods": rows}))

@@ -11,6 +11,9 @@ import sys
 import tempfile
 import unittest
 
+import h5py
+import numpy as np
+
 from synthetic import FORCES, expected_period_means, write_forces, script
 
 from postprocess import coefficients
@@ -78,6 +81,22 @@ class Coefficients(unittest.TestCase):
         # eq. (12): C_PL = U_ref PL with U_ref the dimensional tip speed
         u = FORCES["Re"] * 1.512e-5 / 18.1e-3
         self.assertAlmostEqual(row["CPL"], u * row["PL_N_per_W"], delta=1e-12)
+
+    def test_air_constants_come_from_the_file(self):
+        # A run that says its fluid is twice as dense: twice the lift and power, same PL.
+        with h5py.File(self.path, "a") as h:
+            h.attrs["air_rho"] = np.float64(2 * 1.205)
+        row = coefficients.period_means(coefficients.load_forces(self.path))[0]
+        self.assertAlmostEqual(row["F_L_mN"], 2 * expected_row(1)["F_L_mN"], delta=1e-12)
+        self.assertAlmostEqual(row["P_mW"], 2 * expected_row(1)["P_mW"], delta=1e-12)
+        # Without the constants (an older run) the dimensional values are NaN, the means kept.
+        with h5py.File(self.path, "a") as h:
+            del h.attrs["air_nu"]
+        row = coefficients.period_means(coefficients.load_forces(self.path))[0]
+        self.assertTrue(math.isnan(row["F_L_mN"]))
+        self.assertAlmostEqual(row["CL"], expected_row(1)["CL"], delta=1e-12)
+        with self.assertRaises(ValueError):
+            coefficients.physical_constants(coefficients.load_forces(self.path)["attrs"])
 
     def test_command_line_table_and_csv(self):
         out_csv = pathlib.Path(self.dir.name) / "table.csv"

@@ -17,7 +17,7 @@ import unittest
 import h5py
 import numpy as np
 
-from synthetic import script
+from synthetic import AIR_KEYS, script
 
 N = 20  # steps per period
 RHO, NU, LENGTH = 1.205, 1.512e-5, 18.1e-3  # air and L = 18.1 mm (DESIGN.md section 1)
@@ -73,7 +73,7 @@ def write_run(run_dir, model, re, params, periods, c):
                             Fx=-ct, Fy=cl, Fz=0 * t, P=cp).items():
             h.create_dataset(name, data=v, maxshape=(None,))
         for name, v in dict(Re=re, U_ref=0.05, L_cells=10.0, period_steps=float(N),
-                            tau_fine=0.52, tau_coarse=0.51).items():
+                            tau_fine=0.52, tau_coarse=0.51, **AIR_KEYS).items():
             h.attrs[name] = np.float64(v)
     flap = dict(alpha_m_deg=90.0, theta_m_deg=45.0, gamma_deg=90.0)
     rev = dict(alpha_deg=45.0)

@@ -7,8 +7,8 @@ run's own: summary.json, the table the run printed, and `winglbm check --json` f
   one row per step with t/T = step/period_steps; the coefficients the Python computes from
   Fx, Fy and P (eqs. 10-11) equal the C_L, C_T, C_P the C++ wrote; the per-period means the
   Python computes (coefficients.period_means: one implementation in Python, tested equal to
-  the C++ PeriodAverager's) equal summary.json's to 1e-12, and the printed table to its 4
-  decimals; the field file's levels have the nodes, origins and spacings check plans.
+  the C++ PeriodAverager's), with the air constants the run wrote, equal summary.json's to
+  1e-12, and the printed table to its 4 decimals; the field file's levels have the nodes, origins and spacings check plans.
 - A Taylor-Green vortex on one periodic level (80 steps): the kinetic energy the Python sums
   from the field file (float32) equals summary.json's kinetic_energy_end to 1e-6, the last
   row of history.h5 equals it exactly, and the start equals the analytic 1/8 (U_ref^2 units:
@@ -87,6 +87,8 @@ class RevolvingWing(unittest.TestCase):
         for key in ("U_ref", "tau_fine", "tau_coarse", "period_steps"):
             self.assertTrue(close(a[key], float(self.plan[key])), key)
         self.assertEqual(a["case"], s["case"])
+        # The physical constants behind F_L, P, PL: the same in forces.h5 and summary.json.
+        self.assertEqual(coefficients.physical_constants(a), coefficients.physical_constants(s))
         self.assertEqual(a["model"], "revolving")
 
     def test_python_coefficients_equal_the_written_ones(self):
