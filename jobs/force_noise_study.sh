@@ -3,7 +3,7 @@
 # The default case (revolving wing, alpha_r = 45 deg, Re_r = 100) at L = 12 (T = 1800, 4 periods)
 # with one change at a time against BGK, and at L = 20 (T = 3000, 3 periods, the target:
 # C_L of the third period low-pass filtered at 20/T differs from the unfiltered by < 3 % of its
-# rms, period means within 1 % of BGK's). Prints postprocess/force_noise.py for each run.
+# rms, period means within 1 % of BGK's). Prints postprocess.force_noise for each run.
 #   bgk         the paper's BGK
 #   T2          twice T at the same Re: half the Mach number and half the lattice viscosity
 #   D6          the fine block twice as large (D = 6 L): moves the fine/coarse interface
@@ -32,7 +32,7 @@ run_case() {  # name, L, T, periods, extra --set pairs...
       --out "$dir" "${common[@]}" --set grid.L_cells=$L --set time.period_steps=$T \
       --set time.periods=$periods "$@" > "$dir.log" 2>&1
   fi
-  /usr/bin/python3 "$root/postprocess/force_noise.py" "$dir/forces.h5" --period "${periods%.*}"
+  PYTHONPATH=$root /usr/bin/python3 -m postprocess.force_noise "$dir/forces.h5" --period "${periods%.*}"
 }
 mkdir -p "$out"
 if [ "$which" = L12 ] || [ "$which" = all ]; then

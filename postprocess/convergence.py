@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Grid convergence of period means: the table of issue 13 part 3.
 
 Reads the runs of a resolution study (a sweep folder of jobs/sweep.py, or run folders), groups
@@ -16,7 +15,7 @@ part with its last complete period, marked "(k)" in the table; it is then a diff
 of the transient, said next to the value. With non-monotone differences p is undefined ("-")
 and no estimate is given.
 
-    /usr/bin/python3 postprocess/convergence.py SWEEP_DIR [--period 10] [--markdown]
+    /usr/bin/python3 -m postprocess.convergence SWEEP_DIR [--period 10] [--markdown]
 """
 
 import argparse
@@ -26,7 +25,7 @@ import pathlib
 import sys
 import tomllib
 
-from inputs import HelpFormatter, InputError, run
+from .inputs import HelpFormatter, InputError, run
 
 COEFFICIENTS = ("CL", "CP", "CPL")
 LABELS = {"CL": "C̄_L", "CP": "C̄_P", "CPL": "C_PL"}

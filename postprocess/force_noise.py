@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """How much of a force history is high-frequency noise, and at which frequencies (issue 13).
 
 For one period k of a run's forces.h5 this prints
@@ -15,7 +14,7 @@ mean), and the strongest peaks of the spectrum of the residual C_L - lowpass(C_L
 the body to the nearest wall and back (2H), and crossing the box (W, the fundamental of a
 standing wave between the walls has period 2 W / c_s).
 
-    /usr/bin/python3 postprocess/force_noise.py OUT/forces.h5 [--period 3] [--series CL]
+    /usr/bin/python3 -m postprocess.force_noise OUT/forces.h5 [--period 3] [--series CL]
 """
 
 import argparse
@@ -25,8 +24,8 @@ import sys
 
 import numpy as np
 
-from coefficients import load_forces
-from inputs import HelpFormatter, require_h5, run
+from .coefficients import load_forces
+from .inputs import HelpFormatter, require_h5, run
 
 
 def lowpass(signal, cutoff_per_step, transition_per_step):

@@ -120,6 +120,10 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
       .add("period_steps", number(c.time.period_steps))
       .add("tau_fine", number(plan.derived.tau_fine))
       .add("tau_coarse", number(plan.derived.tau_coarse))
+      .add("air_rho", number(air.rho))
+      .add("air_nu", number(air.nu))
+      .add("wing_L_m", number(air.L))
+      .add("gravity_G", number(air.G))
       .add("steps", number(step))
       .add("t_over_T", number(double(step) / c.time.period_steps))
       .add("interrupted", json::boolean(r.interrupted))
@@ -250,6 +254,8 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   }
 
   const double energy_scale = 1.0 / (plan.derived.U_ref * plan.derived.U_ref);
+  // The physical constants behind the dimensional values, so that readers need no copy.
+  const Dimensional air;
   state.energy_start = sim.kinetic_energy_density() * energy_scale;
   const std::unique_ptr<StepHistory<T>> history =
       sim.has_wings()
@@ -260,7 +266,11 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
                                                  {"L_cells", double(c.grid.L_cells)},
                                                  {"period_steps", double(c.time.period_steps)},
                                                  {"tau_fine", plan.derived.tau_fine},
-                                                 {"tau_coarse", plan.derived.tau_coarse}};
+                                                 {"tau_coarse", plan.derived.tau_coarse},
+                                                 {"air_rho", air.rho},
+                                                 {"air_nu", air.nu},
+                                                 {"wing_L_m", air.L},
+                                                 {"gravity_G", air.G}};
   const std::string series_path = (dir / history->file_name()).string();
   const std::vector<std::string> columns = history->columns();
   std::unique_ptr<TimeSeriesWriter> series;

@@ -11,9 +11,12 @@ import sys
 import tempfile
 import unittest
 
-from synthetic import FORCES, POSTPROCESS, expected_period_means, write_forces
+import h5py
+import numpy as np
 
-import coefficients
+from synthetic import FORCES, expected_period_means, write_forces, script
+
+from postprocess import coefficients
 
 
 def expected_row(k):
@@ -79,10 +82,25 @@ class Coefficients(unittest.TestCase):
         u = FORCES["Re"] * 1.512e-5 / 18.1e-3
         self.assertAlmostEqual(row["CPL"], u * row["PL_N_per_W"], delta=1e-12)
 
+    def test_air_constants_come_from_the_file(self):
+        # A run that says its fluid is twice as dense: twice the lift and power, same PL.
+        with h5py.File(self.path, "a") as h:
+            h.attrs["air_rho"] = np.float64(2 * 1.205)
+        row = coefficients.period_means(coefficients.load_forces(self.path))[0]
+        self.assertAlmostEqual(row["F_L_mN"], 2 * expected_row(1)["F_L_mN"], delta=1e-12)
+        self.assertAlmostEqual(row["P_mW"], 2 * expected_row(1)["P_mW"], delta=1e-12)
+        # Without the constants (an older run) the dimensional values are NaN, the means kept.
+        with h5py.File(self.path, "a") as h:
+            del h.attrs["air_nu"]
+        row = coefficients.period_means(coefficients.load_forces(self.path))[0]
+        self.assertTrue(math.isnan(row["F_L_mN"]))
+        self.assertAlmostEqual(row["CL"], expected_row(1)["CL"], delta=1e-12)
+        with self.assertRaises(ValueError):
+            coefficients.physical_constants(coefficients.load_forces(self.path)["attrs"])
+
     def test_command_line_table_and_csv(self):
         out_csv = pathlib.Path(self.dir.name) / "table.csv"
-        run = subprocess.run([sys.executable, str(POSTPROCESS / "coefficients.py"),
-                              str(self.path), "--csv", str(out_csv)],
+        run = subprocess.run([*script("coefficients"), str(self.path), "--csv", str(out_csv)],
                              capture_output=True, text=True, check=True)
         lines = [ln for ln in run.stdout.splitlines() if not ln.startswith("#")]
         self.assertEqual(lines[0].split(), list(coefficients.COLUMNS))

@@ -13,10 +13,8 @@ import unittest
 import h5py
 import numpy as np
 
-import synthetic  # noqa: F401 (puts postprocess/ on the path)
-
-import convergence
-import force_noise
+from postprocess import convergence
+from postprocess import force_noise
 
 
 def write_run(folder, model, re, L, retraction, cl, cp, periods=10):

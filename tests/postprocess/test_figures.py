@@ -17,7 +17,8 @@ import unittest
 import h5py
 import numpy as np
 
-FIGURES = pathlib.Path(__file__).resolve().parents[2] / "postprocess" / "figures.py"
+from synthetic import AIR_KEYS, script
+
 N = 20  # steps per period
 RHO, NU, LENGTH = 1.205, 1.512e-5, 18.1e-3  # air and L = 18.1 mm (DESIGN.md section 1)
 
@@ -72,7 +73,7 @@ def write_run(run_dir, model, re, params, periods, c):
                             Fx=-ct, Fy=cl, Fz=0 * t, P=cp).items():
             h.create_dataset(name, data=v, maxshape=(None,))
         for name, v in dict(Re=re, U_ref=0.05, L_cells=10.0, period_steps=float(N),
-                            tau_fine=0.52, tau_coarse=0.51).items():
+                            tau_fine=0.52, tau_coarse=0.51, **AIR_KEYS).items():
             h.attrs[name] = np.float64(v)
     flap = dict(alpha_m_deg=90.0, theta_m_deg=45.0, gamma_deg=90.0)
     rev = dict(alpha_deg=45.0)
@@ -105,7 +106,7 @@ class Figures(unittest.TestCase):
 
     def draw(self, figure):
         out = pathlib.Path(self.tmp.name) / f"out{figure}"
-        proc = subprocess.run([sys.executable, str(FIGURES), figure, str(self.sweep), "-o",
+        proc = subprocess.run([*script("figures"), figure, str(self.sweep), "-o",
                                str(out)], capture_output=True, text=True)
         self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
         png = out / f"fig{figure}.png"
