@@ -10,6 +10,7 @@ import json
 import os
 import re
 import subprocess
+import time
 import sys
 
 import h5py
@@ -50,17 +51,23 @@ probe = os.path.join(os.path.dirname(os.path.abspath(__file__)), "paraview_probe
 # A 24-bit screen (xvfb-run's default is 8-bit) for the OpenGL window. Once, under a loaded
 # suite, the render window's creation aborted in the X server's start-up (SIGABRT in
 # vtkXOpenGLRenderWindow::CreateAWindow, before any of our code ran); a second try then passed.
-# So a pvpython killed by a signal before it printed its report is tried once more, and the
-# first failure is shown; a wrong report is never retried.
-cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "pvpython", probe,
+# So a pvpython killed by a signal before it printed its report is tried up to four times, and the
+# failures are shown; a wrong report is never retried.
+# xvfb-run -a takes the first free display from :99, which two suites started at once (several
+# checkouts on one machine) both take: start the search at a number of this process's own.
+cmd = ["xvfb-run", "-a", "-n", str(100 + os.getpid() % 400), "-s", "-screen 0 1280x1024x24",
+       "pvpython", probe,
        os.path.join(run_dir, "fields.xmf"), png, repr(q_level)] + [repr(v) for v in inner]
-for attempt in (1, 2):
+attempts = 4
+for attempt in range(1, attempts + 1):
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     lines = [ln for ln in out.stdout.splitlines() if ln.startswith("PARAVIEW_REPORT ")]
-    if lines or attempt == 2 or "Loguru caught a signal" not in out.stdout + out.stderr:
+    if lines or attempt == attempts or "Loguru caught a signal" not in out.stdout + out.stderr:
         break
-    print("pvpython died by a signal before its report; trying once more:",
+    # "bad X server connection" (XOpenDisplay failed) is the X server, not ParaView or our files.
+    print(f"pvpython died by a signal before its report (try {attempt} of {attempts}):",
           (out.stdout + out.stderr)[-1500:])
+    time.sleep(2)
 if not lines:
     print(out.stdout[-3000:], out.stderr[-3000:])
     sys.exit("pvpython printed no report (is Debian's paraview, python3-paraview, xvfb installed?)")
