@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "winglbm/io/config.hpp"
 #include "winglbm/app/derived.hpp"
+#include "winglbm/io/config.hpp"
 
 namespace winglbm {
 namespace {

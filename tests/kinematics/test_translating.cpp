@@ -2,9 +2,9 @@
 // form of uniform motion, and the input keys of DESIGN.md section 5.
 #include <gtest/gtest.h>
 
+#include "winglbm/app/wing_kinematics.hpp"
 #include "winglbm/ib/lagrangian_points.hpp"
 #include "winglbm/kinematics/flapping.hpp"
-#include "winglbm/app/wing_kinematics.hpp"
 #include "winglbm/kinematics/revolving.hpp"
 #include "winglbm/kinematics/translating.hpp"
 
