@@ -21,7 +21,9 @@ import argparse
 import json
 import math
 import sys
+import tomllib
 
+import h5py
 import numpy as np
 
 from .coefficients import load_forces
@@ -61,18 +63,12 @@ def spectrum_peaks(residual, count):
 
 def acoustic_times(path):
     """Sound crossing times of the run's grid in fine steps, from the config stored in the file."""
-    import h5py  # noqa: PLC0415 (only needed here)
-
     with h5py.File(path, "r") as f:
         config = f.attrs.get("config")
     if config is None:
         return {}
     if isinstance(config, bytes):
         config = config.decode()
-    try:
-        import tomllib  # noqa: PLC0415
-    except ModuleNotFoundError:  # Python < 3.11
-        return {}
     grid = tomllib.loads(config).get("grid", {})
     L = float(grid.get("L_cells", 0))
     if L <= 0:
