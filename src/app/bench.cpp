@@ -124,7 +124,7 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
   // The same two levels stepped without their coupling (coarse step + two fine steps): the
   // cost of the interface alone, free of the kernel's dependence on box shapes.
   auto uncoupled = [&] {
-    grid.coarse().step();
+    grid.coarse_for_update().step();
     grid.fine().step();
     grid.fine().step();
   };

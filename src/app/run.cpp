@@ -300,7 +300,6 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   if (series && !restart && !sim.has_wings()) series->append({0.0, 0.0, state.energy_start});
 
   auto write_fields = [&](long long step) {
-    sim.prepare_output();
     fs::create_directories(dir / "fields");
     FieldFileInfo info;
     info.step = step;
@@ -343,7 +342,6 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       cp.flight = flight.save();
     }
     if (series) series->flush();
-    sim.prepare_output();
     const double t0 = MPI_Wtime();
     const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
                                                  c.output.keep_checkpoints);

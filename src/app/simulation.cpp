@@ -1,5 +1,6 @@
 #include "winglbm/app/simulation.hpp"
 
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -207,13 +208,14 @@ std::vector<LevelView<T>> Simulation<T>::levels() const {
   const Index3& o = grid_->block().origin;
   return {
       {"coarse", &grid_->coarse(), LevelPlacement{{0, 0, 0}, 2.0}},
-      {"fine", &grid_->fine(), LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
+      {"fine", &std::as_const(*grid_).fine(),
+       LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
 }
 
 template <class T>
 std::vector<CheckpointLevel<T>> Simulation<T>::checkpoint_levels() {
   if (!grid_) return {{"coarse", single_.get()}};
-  return {{"coarse", &grid_->coarse()}, {"fine", &grid_->fine()}};
+  return {{"coarse", &grid_->coarse_for_update()}, {"fine", &grid_->fine()}};
 }
 
 template <class T>

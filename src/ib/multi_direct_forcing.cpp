@@ -2,15 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "winglbm/ib/peskin_delta.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm::ib {
 
+Reducer sum_over_ranks(MPI_Comm comm) {
+  return [comm](const double* partial, double* total, int count) {
+    MPI_Allreduce(partial, total, count, MPI_DOUBLE, MPI_SUM, comm);
+  };
+}
+
 template <class T>
-MultiDirectForcing<T>::MultiDirectForcing(const Decomposition& decomposition, int iterations)
-    : dec_(decomposition), iterations_(iterations) {}
+MultiDirectForcing<T>::MultiDirectForcing(const Box& owned, int iterations, Reducer reduce)
+    : owned_(owned), iterations_(iterations), reduce_(std::move(reduce)) {}
 
 template <class T>
 bool MultiDirectForcing<T>::supports_inside(const LagrangianPoints& points, const Index3& nodes,
@@ -25,7 +32,7 @@ bool MultiDirectForcing<T>::supports_inside(const LagrangianPoints& points, cons
 
 template <class T>
 void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const LagrangianPoints& points) {
-  const Box& box = dec_.box;
+  const Box& box = owned_;
   const Eigen::Index n = points.size();
   // First pass: every (point, owned node, weight) triple, keyed by the node's local index.
   struct Entry {
@@ -101,7 +108,23 @@ void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
       partial[3 * k + 2] += w * u[2];
     }
   point_u.resize(3 * n);
-  MPI_Allreduce(partial.data(), point_u.data(), int(3 * n), MPI_DOUBLE, MPI_SUM, dec_.comm);
+  reduce_(partial.data(), point_u.data(), int(3 * n));
+}
+
+template <class T>
+void MultiDirectForcing<T>::spread(const std::vector<double>& g_points, const Eigen::VectorXd& dV,
+                                   std::vector<double>& g_nodes) const {
+  std::fill(g_nodes.begin(), g_nodes.end(), 0.0);
+  for (std::size_t k = 0; k + 1 < stencil_begin_.size(); ++k) {
+    const double dv = dV(Eigen::Index(k));
+    for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
+      const double wd = stencil_weight_[e] * dv;
+      double* g = &g_nodes[3 * std::size_t(stencil_slot_[e])];
+      g[0] += wd * g_points[3 * k];
+      g[1] += wd * g_points[3 * k + 1];
+      g[2] += wd * g_points[3 * k + 2];
+    }
+  }
 }
 
 template <class T>
@@ -118,28 +141,18 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const LagrangianPoints& 
     for (int a = 0; a < 3; ++a) g_points[3 * k + a] = points.U(a, k) - u_at_points[3 * k + a];
 
   std::vector<double> g_nodes(3 * nodes), u_nodes(3 * nodes);
-  auto spread = [&] {  // eq. (A.14): g(x) = sum_k g(X_k) W(x - X_k) dV
-    std::fill(g_nodes.begin(), g_nodes.end(), 0.0);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const double dv = points.dV(k);
-      for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
-        const double wd = stencil_weight_[e] * dv;
-        double* g = &g_nodes[3 * std::size_t(stencil_slot_[e])];
-        g[0] += wd * g_points[3 * k];
-        g[1] += wd * g_points[3 * k + 1];
-        g[2] += wd * g_points[3 * k + 2];
-      }
-    }
+  auto spread_and_add = [&] {
+    spread(g_points, points.dV, g_nodes);
     // eq. (A.15): u_l(x) = u*(x) + g_l(x)
     for (std::size_t m = 0; m < 3 * nodes; ++m) u_nodes[m] = node_u_star_[m] + g_nodes[m];
   };
   for (int l = 0; l < iterations_; ++l) {
-    spread();
+    spread_and_add();
     interpolate(u_nodes, u_at_points);    // eq. (A.16)
     for (Eigen::Index k = 0; k < n; ++k)  // eq. (A.17)
       for (int a = 0; a < 3; ++a) g_points[3 * k + a] += points.U(a, k) - u_at_points[3 * k + a];
   }
-  spread();  // the final g(x), and u(x) after forcing
+  spread_and_add();  // the final g(x), and u(x) after forcing
 
   // The forcing step, eq. (A.9), on this rank's touched nodes.
   ForcingResult r;
@@ -155,7 +168,7 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const LagrangianPoints& 
     local_g += Eigen::Vector3d(g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
   }
   Eigen::Vector3d total_g;
-  MPI_Allreduce(local_g.data(), total_g.data(), 3, MPI_DOUBLE, MPI_SUM, dec_.comm);
+  reduce_(local_g.data(), total_g.data(), 3);
   r.force = -total_g;  // eq. (A.20)
 
   // Power (A.21) and the remaining slip, from the fluid velocity after forcing.

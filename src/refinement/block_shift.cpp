@@ -7,8 +7,6 @@
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/parallel/population_transfer.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
-#include "winglbm/refinement/lagrange.hpp"
-#include "winglbm/refinement/rescale.hpp"
 
 namespace winglbm {
 
@@ -25,8 +23,8 @@ template <class T>
 BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from,
                                         const BlockGeometry& to, const Decomposition& coarse_dec,
                                         const Field<T>& coarse, const Decomposition& fine_dec,
-                                        const Field<T>& now, Field<T>& next, double tau_fine,
-                                        double tau_coarse, const CollisionSpec& collision) {
+                                        const Field<T>& now, Field<T>& next,
+                                        const Prolongation& prolongation) {
   if (!same_shape(from, to))
     throw std::invalid_argument("block shift: the shifted block must keep its shape");
   constexpr int Q = d3q15::Q;
@@ -38,11 +36,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
   //    or new (an interpolation stencil over coarse nodes, in an order fixed by the geometry
   //    alone, so that the sums do not depend on the decomposition).
   std::vector<std::int64_t> moved_from, moved_to;  // old global index, new local offset
-  struct Entry {
-    std::int64_t coarse;
-    double weight;
-  };
-  std::vector<Entry> stencil;
+  std::vector<StencilNode> stencil;  // node: global coarse index
   std::vector<std::int64_t> filled_to, first_entry{0};
   const std::int64_t stride_now = now.stride(), stride_next = next.stride();
   for_each_node(Box{{0, 0, 0}, next.interior()}, [&](int x, int y, int z) {
@@ -68,13 +62,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
       }
       return;
     }
-    std::array<AxisStencil, 3> s;
-    for (int a = 0; a < 3; ++a) s[a] = axis_stencil(pos[a], nc[a], to.periodic[a]);
-    for (int k = 0; k < s[2].count; ++k)
-      for (int j = 0; j < s[1].count; ++j)
-        for (int i = 0; i < s[0].count; ++i)
-          stencil.push_back({linear_index({s[0].node[i], s[1].node[j], s[2].node[k]}, nc),
-                             s[0].weight[i] * s[1].weight[j] * s[2].weight[k]});
+    append_prolongation_stencil(to, pos, stencil);
     filled_to.push_back(at);
     first_entry.push_back(std::int64_t(stencil.size()));
   });
@@ -88,7 +76,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
   // 3. The coarse stencil nodes of the new nodes.
   std::vector<std::int64_t> needed;
   needed.reserve(stencil.size());
-  for (const Entry& e : stencil) needed.push_back(e.coarse);
+  for (const StencilNode& e : stencil) needed.push_back(e.node);
   WantedPlan fill = plan_level_nodes(comm, needed, coarse_dec, coarse, nc, "block shift fill");
   PopulationTransfer<T> fetch(comm, /*tag=*/402, std::move(fill.send_offsets), fill.recv_nodes());
   move.post(now);
@@ -102,18 +90,18 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
         move.received().data() + (move.first_node_from(r) + moved.index_in(r, moved_from[k])) * Q;
     for (int i = 0; i < Q; ++i) next.component(0)[i * stride_next + moved_to[k]] = f[i];
   }
-  const NonEquilibriumRescale rescale =
-      NonEquilibriumRescale::to_fine(collision, tau_fine, tau_coarse);
-  const T* in = fetch.received().data();
+  // The new nodes: the prolongation of the interface without its time interpolation (both
+  // levels are at the same time between coarse steps).
+  for (StencilNode& e : stencil) {
+    const int r = coarse_dec.owner_of(from_linear_index(e.node, nc));
+    e.node = fetch.first_node_from(r) + fill.index_in(r, e.node);  // into the receive buffer
+  }
   for (std::size_t n = 0; n < filled_to.size(); ++n) {
-    double f[Q] = {};
-    for (std::int64_t e = first_entry[n]; e < first_entry[n + 1]; ++e) {
-      const std::int64_t g = stencil[e].coarse;
-      const int r = coarse_dec.owner_of(from_linear_index(g, nc));
-      const T* c = in + (fetch.first_node_from(r) + fill.index_in(r, g)) * Q;
-      for (int i = 0; i < Q; ++i) f[i] += stencil[e].weight * double(c[i]);
-    }
-    rescale.apply(f);
+    double f[Q];
+    Prolongation::interpolate_space(stencil.data() + first_entry[n],
+                                    stencil.data() + first_entry[n + 1], fetch.received().data(),
+                                    f);
+    prolongation.change_lattice(f);
     for (int i = 0; i < Q; ++i) next.component(0)[i * stride_next + filled_to[n]] = T(f[i]);
   }
   return counts;
@@ -134,12 +122,12 @@ Index3 follow_shift(const BlockGeometry& block, const std::array<double, 3>& cen
 template BlockShiftCounts shift_fine_populations(MPI_Comm, const BlockGeometry&,
                                                  const BlockGeometry&, const Decomposition&,
                                                  const Field<double>&, const Decomposition&,
-                                                 const Field<double>&, Field<double>&, double,
-                                                 double, const CollisionSpec&);
+                                                 const Field<double>&, Field<double>&,
+                                                 const Prolongation&);
 template BlockShiftCounts shift_fine_populations(MPI_Comm, const BlockGeometry&,
                                                  const BlockGeometry&, const Decomposition&,
                                                  const Field<float>&, const Decomposition&,
-                                                 const Field<float>&, Field<float>&, double, double,
-                                                 const CollisionSpec&);
+                                                 const Field<float>&, Field<float>&,
+                                                 const Prolongation&);
 
 }  // namespace winglbm

@@ -1,70 +1,56 @@
 #include "winglbm/refinement/coarse_to_fine.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <utility>
 
 #include "winglbm/grid/prefetch.hpp"
 #include "winglbm/lattice/d3q15.hpp"
-#include "winglbm/refinement/interface_plan.hpp"
-#include "winglbm/refinement/lagrange.hpp"
 #include "winglbm/refinement/node_simd.hpp"
 
 namespace winglbm {
 
 template <class T>
-CoarseToFine<T>::CoarseToFine(MPI_Comm comm, const BlockGeometry& block,
-                              const Decomposition& coarse, const Decomposition& fine,
-                              const Field<T>& coarse_layout, const Field<T>& fine_layout,
-                              double tau_fine, double tau_coarse, TimeInterpolation time,
-                              const CollisionSpec& collision)
-    : rescale_(NonEquilibriumRescale::to_fine(collision, tau_fine, tau_coarse)), time_(time) {
+CoarseToFine<T>::CoarseToFine(const InterfaceLevels<T>& levels, const Prolongation& prolongation,
+                              TimeInterpolation time)
+    : prolongation_(prolongation), time_(time) {
+  const BlockGeometry& block = levels.block;
+  const Decomposition& fine = levels.fine;
   int size = 1;
-  MPI_Comm_size(comm, &size);
+  MPI_Comm_size(levels.comm, &size);
   const Index3 nc = block.coarse_nodes();
 
   // 1. The owned fine interface nodes and their stencils, as (global coarse index, weight).
-  struct Wanted {
-    std::int64_t coarse;
-    double weight;
-  };
-  std::vector<Wanted> stencil;
+  std::vector<StencilNode> stencil;
   first_entry_.push_back(0);
-  for_each_node(Box{{0, 0, 0}, fine_layout.interior()}, [&](int x, int y, int z) {
+  for_each_node(Box{{0, 0, 0}, levels.fine_layout.interior()}, [&](int x, int y, int z) {
     const Index3 q{fine.box.lo[0] + x, fine.box.lo[1] + y, fine.box.lo[2] + z};
     if (!block.is_interface_node(q)) return;
-    std::array<AxisStencil, 3> s;
-    for (int a = 0; a < 3; ++a)
-      s[a] = axis_stencil(block.fine_position(a, q[a]), nc[a], block.periodic[a]);
-    // Tensor product, in an order fixed by the geometry alone so that the sums, and with
-    // them the results, do not depend on the decomposition.
-    for (int k = 0; k < s[2].count; ++k)
-      for (int j = 0; j < s[1].count; ++j)
-        for (int i = 0; i < s[0].count; ++i)
-          stencil.push_back({linear_index({s[0].node[i], s[1].node[j], s[2].node[k]}, nc),
-                             s[0].weight[i] * s[1].weight[j] * s[2].weight[k]});
-    fine_offset_.push_back(fine_layout.index(x, y, z));
+    Index3 pos;
+    for (int a = 0; a < 3; ++a) pos[a] = block.fine_position(a, q[a]);
+    append_prolongation_stencil(block, pos, stencil);
+    fine_offset_.push_back(levels.fine_layout.index(x, y, z));
     fine_node_.push_back(q);
     first_entry_.push_back(std::int64_t(stencil.size()));
   });
 
   // 2. Each needed coarse node once per owner, sorted; the owners learn what to send.
-  auto owner = [&](std::int64_t g) { return coarse.owner_of(from_linear_index(g, nc)); };
+  auto owner = [&](std::int64_t g) { return levels.coarse.owner_of(from_linear_index(g, nc)); };
   std::vector<std::int64_t> needed;
   needed.reserve(stencil.size());
-  for (const Wanted& w : stencil) needed.push_back(w.coarse);
-  WantedPlan plan = plan_level_nodes(comm, needed, coarse, coarse_layout, nc, "CoarseToFine");
-  transfer_ =
-      PopulationTransfer<T>(comm, /*tag=*/301, std::move(plan.send_offsets), plan.recv_nodes());
+  for (const StencilNode& w : stencil) needed.push_back(w.node);
+  WantedPlan plan = plan_level_nodes(levels.comm, needed, levels.coarse, levels.coarse_layout, nc,
+                                     "CoarseToFine");
+  transfer_ = PopulationTransfer<T>(levels.comm, /*tag=*/301, std::move(plan.send_offsets),
+                                    plan.recv_nodes());
 
   // 3. Stencil entries point into the receive buffer: sender segments in rank order, each in
   //    the sorted order it was asked in.
   for (int r = 0; r < size; ++r)
     received_node_.insert(received_node_.end(), plan.wanted[r].begin(), plan.wanted[r].end());
   entries_.reserve(stencil.size());
-  for (const Wanted& w : stencil) {
-    const int r = owner(w.coarse);
-    entries_.push_back({transfer_.first_node_from(r) + plan.index_in(r, w.coarse), w.weight});
+  for (const StencilNode& w : stencil) {
+    const int r = owner(w.node);
+    entries_.push_back({transfer_.first_node_from(r) + plan.index_in(r, w.node), w.weight});
   }
   const std::int64_t lanes = node_simd::lanes;
   padded_nodes_ = (std::int64_t(fine_offset_.size()) + lanes - 1) / lanes * lanes;
@@ -83,83 +69,46 @@ void CoarseToFine<T>::complete() {
   const T* in = transfer_.received().data();
   double* out = history_[newest_].data();
   for (std::size_t n = 0; n < fine_offset_.size(); ++n) {
-    double acc[Q] = {};
-    for (std::int64_t e = first_entry_[n]; e < first_entry_[n + 1]; ++e) {
-      const T* f = in + entries_[e].node * Q;
-      const double w = entries_[e].weight;
-      for (int i = 0; i < Q; ++i) acc[i] += w * double(f[i]);
-    }
-    for (int i = 0; i < Q; ++i) out[i * padded_nodes_ + std::int64_t(n)] = acc[i];
+    double I[Q];
+    Prolongation::interpolate_space(entries_.data() + first_entry_[n],
+                                    entries_.data() + first_entry_[n + 1], in, I);
+    for (int i = 0; i < Q; ++i) out[i * padded_nodes_ + std::int64_t(n)] = I[i];
   }
 }
 
 template <class T>
 void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
-  // Weights of I(t-2), I(t), I(t+2) at the end of the sub-step.
-  double w_old = 0, w_cur = 0, w_new = 1;
-  if (substep == 1) {
-    if (time_ == TimeInterpolation::quadratic && levels_ >= 2) {
-      w_old = -1.0 / 8;
-      w_cur = 3.0 / 4;
-      w_new = 3.0 / 8;
-    } else {
-      w_cur = 0.5;
-      w_new = 0.5;
-    }
-  }
-  // One instance per form of the rescaling, so that BGK's is the plain loop.
-  if (rescale_.by_moment())
-    fill_weighted<true>(fine, w_old, w_cur, w_new);
+  const TimeWeights w = time_weights(time_, substep, levels_);
+  if (prolongation_.rescale.by_moment())
+    fill_weighted<true>(fine, w);
   else
-    fill_weighted<false>(fine, w_old, w_cur, w_new);
+    fill_weighted<false>(fine, w);
 }
 
 template <class T>
 template <bool by_moment>
-void CoarseToFine<T>::fill_weighted(Field<T>& fine, double w_old, double w_cur,
-                                    double w_new) const {
+void CoarseToFine<T>::fill_weighted(Field<T>& fine, const TimeWeights& w) const {
   constexpr int Q = d3q15::Q;
   using namespace node_simd;
-  const double* old = history_[oldest_].data();
-  const double* cur = history_[current_].data();
-  const double* nxt = history_[newest_].data();
+  const double* history[3] = {history_[oldest_].data(), history_[current_].data(),
+                              history_[newest_].data()};
   const std::int64_t stride = fine.stride();
   T* base = fine.component(0);
   const std::size_t nodes = fine_offset_.size();
-  // The history of the `lanes` interface nodes from index k on, one vector per population.
   const std::int64_t np = padded_nodes_;
-  auto lanes_of = [&](const double* h, std::size_t k, Vec(&v)[Q]) {
-    for (int i = 0; i < Q; ++i) __builtin_memcpy(&v[i], h + i * np + k, sizeof(Vec));
-  };
+  // `lanes` interface nodes at a time, one lane per node.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + 2 * lanes; a < std::min(nodes, k + 3 * lanes); ++a)
       prefetch_node_write(fine, fine_offset_[a]);
-    Vec f[Q], h[Q];
-    lanes_of(nxt, k, f);
-    for (int i = 0; i < Q; ++i) f[i] = w_new * f[i];
-    if (w_cur != 0) {
-      lanes_of(cur, k, h);
-      for (int i = 0; i < Q; ++i) f[i] += w_cur * h[i];
-    }
-    if (w_old != 0) {
-      lanes_of(old, k, h);
-      for (int i = 0; i < Q; ++i) f[i] += w_old * h[i];
-    }
-    // The change of lattice (rescale.hpp), lane by lane.
-    Vec eq[Q];
-    equilibria(moments(f), eq);
-    const double factor = rescale_.factor;
-    if constexpr (by_moment) {
-      Vec neq[Q];
-      for (int i = 0; i < Q; ++i) {
-        neq[i] = f[i] - eq[i];
-        f[i] = eq[i] + factor * neq[i];
-      }
-      rescale_.add_moment_terms(f, neq);
-    } else {
-      for (int i = 0; i < Q; ++i) f[i] = eq[i] + factor * (f[i] - eq[i]);
-    }
+    Vec f[Q];
+    Prolongation::interpolate_time(
+        w,
+        [&](int t, Vec(&v)[Q]) {
+          for (int i = 0; i < Q; ++i) __builtin_memcpy(&v[i], history[t] + i * np + k, sizeof(Vec));
+        },
+        f);
+    prolongation_.change_lattice<by_moment>(f);
     const std::int64_t* off = fine_offset_.data() + k;
     if constexpr (sizeof(T) == sizeof(double)) {
       if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // 8 nodes of a row: vectors
@@ -202,7 +151,7 @@ std::vector<std::pair<std::int64_t, double>> CoarseToFine<T>::stencil_of(std::in
 
 template <class T>
 std::size_t CoarseToFine<T>::bytes() const {
-  std::size_t n = transfer_.bytes() + entries_.size() * sizeof(Entry) +
+  std::size_t n = transfer_.bytes() + entries_.size() * sizeof(StencilNode) +
                   fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3)) +
                   received_node_.size() * sizeof(std::int64_t);
   for (const auto& h : history_) n += h.size() * sizeof(double);

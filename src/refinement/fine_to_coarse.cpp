@@ -1,7 +1,6 @@
 #include "winglbm/refinement/fine_to_coarse.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <utility>
 
 #include "winglbm/grid/prefetch.hpp"
@@ -16,76 +15,24 @@ namespace {
 // A restricted coarse node with an unrestricted coarse neighbour inside the domain: its
 // populations stream out of the restricted region in the next coarse step.
 bool on_border(const BlockGeometry& b, const Index3& c) {
-  const Index3 n = b.coarse_nodes();
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        Index3 m{c[0] + dx, c[1] + dy, c[2] + dz};
-        bool inside = true;
-        for (int a = 0; a < 3; ++a) {
-          if (b.periodic[a])
-            m[a] = (m[a] + n[a]) % n[a];
-          else if (m[a] < 0 || m[a] >= n[a])
-            inside = false;
-        }
-        if (inside && !b.is_restricted(m)) return true;
-      }
-  return false;
+  bool border = false;
+  for_each_neighbour(c, b.coarse_nodes(), b.periodic, [&](const Index3& m, int, int, int) {
+    border = border || !b.is_restricted(m);
+  });
+  return border;
 }
 
-// A partial sum of the filter, as sent: f - f^eq summed over the stencil nodes one rank owns,
-// `neq_values` per partial sum, the last one zero (padding: whole SIMD vectors).
-constexpr int neq_values = 16;
-
-struct Weighted {
-  std::int64_t fine;  // global fine index
-  double weight;
-};
-
-// The filter stencil of the border node whose twin is fine node q: the tensor product of
-// (1/4, 1/2, 1/4) over q's 27 neighbours, in an order fixed by the geometry (z, y, x
-// ascending, as the Field offsets of any box), renormalised over the neighbours inside the
-// fine level (beyond a wall face they are missing; interface faces are >= 2 away).
-std::vector<Weighted> filter_stencil(const BlockGeometry& block, const Index3& q) {
-  const Index3 nf = block.fine_nodes();
-  const double w1[3] = {0.25, 0.5, 0.25};
-  std::vector<Weighted> stencil;
-  double total = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        Index3 m{q[0] + dx, q[1] + dy, q[2] + dz};
-        bool inside = true;
-        for (int a = 0; a < 3; ++a) {
-          if (block.faces[a][0] == FaceKind::periodic)
-            m[a] = (m[a] + nf[a]) % nf[a];
-          else if (m[a] < 0 || m[a] >= nf[a])
-            inside = false;
-        }
-        if (!inside) continue;
-        const double w = w1[dx + 1] * w1[dy + 1] * w1[dz + 1];
-        stencil.push_back({linear_index(m, nf), w});
-        total += w;
-      }
-  for (Weighted& e : stencil) e.weight /= total;
-  return stencil;
-}
-
-Index3 twin_of(const BlockGeometry& block, const Index3& coarse) {
-  Index3 q;
-  for (int a = 0; a < 3; ++a) q[a] = block.fine_index(a, 2 * coarse[a]);
-  return q;
-}
+constexpr int neq_values = Restriction::neq_values;
 
 }  // namespace
 
 template <class T>
-FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
-                              const Decomposition& coarse, const Decomposition& fine,
-                              const Field<T>& coarse_layout, const Field<T>& fine_layout,
-                              double tau_fine, double tau_coarse, RestrictionFilter filter,
-                              const CollisionSpec& collision)
-    : rescale_(NonEquilibriumRescale::to_coarse(collision, tau_fine, tau_coarse)) {
+FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restriction& restriction,
+                              RestrictionFilter filter)
+    : restriction_(restriction) {
+  const MPI_Comm comm = levels.comm;
+  const BlockGeometry& block = levels.block;
+  const Decomposition &coarse = levels.coarse, &fine = levels.fine;
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -105,16 +52,16 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
   std::vector<std::int64_t> share_first{0};
   Set* sets[2] = {&border_, &interior_};
   const bool filtered = filter == RestrictionFilter::full_weighting;
-  for_each_node(Box{{0, 0, 0}, coarse_layout.interior()}, [&](int x, int y, int z) {
+  for_each_node(Box{{0, 0, 0}, levels.coarse_layout.interior()}, [&](int x, int y, int z) {
     const Index3 c{coarse.box.lo[0] + x, coarse.box.lo[1] + y, coarse.box.lo[2] + z};
     if (!block.is_restricted(c)) return;
     const int which = on_border(block, c) ? 0 : 1;
     const Index3 q = twin_of(block, c);
-    sets[which]->coarse_offset.push_back(coarse_layout.index(x, y, z));
+    sets[which]->coarse_offset.push_back(levels.coarse_layout.index(x, y, z));
     twins[which].push_back(linear_index(q, nf));
     if (which != 0 || !filtered) return;
     std::vector<int> ranks;
-    for (const Weighted& e : filter_stencil(block, q)) ranks.push_back(owner(e.fine));
+    for (const StencilNode& e : full_weighting_stencil(block, q)) ranks.push_back(owner(e.node));
     std::sort(ranks.begin(), ranks.end());
     ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
     for (int r : ranks) {
@@ -128,7 +75,8 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
   //    learn what to send; buffer positions follow (sender segments in rank order).
   for (int which = 0; which < 2; ++which) {
     Set& set = *sets[which];
-    WantedPlan p = plan_level_nodes(comm, twins[which], fine, fine_layout, nf, "FineToCoarse");
+    WantedPlan p =
+        plan_level_nodes(comm, twins[which], fine, levels.fine_layout, nf, "FineToCoarse");
     set.transfer = PopulationTransfer<T>(comm, 302 + 2 * which, std::move(p.send_offsets),
                                          p.recv_nodes(), d3q15::Q);
     for (std::int64_t g : twins[which]) {
@@ -157,14 +105,14 @@ FineToCoarse<T>::FineToCoarse(MPI_Comm comm, const BlockGeometry& block,
   for (int r = 0; r < size; ++r)
     for (std::int64_t g : asked[r]) {
       const Index3 q = twin_of(block, from_linear_index(g, nc));
-      for (const Weighted& e : filter_stencil(block, q))
-        if (owner(e.fine) == rank)
+      for (const StencilNode& e : full_weighting_stencil(block, q))
+        if (owner(e.node) == rank)
           contributions.push_back(
-              {local_offset(e.fine, fine, fine_layout, nf), partials, e.weight});
+              {local_offset(e.node, fine, levels.fine_layout, nf), partials, e.weight});
       send[r].push_back(partials++);
     }
   // Node by node in Field order: each partial sum adds its stencil nodes in the order of
-  // filter_stencil (z, y, x ascending; but for a wrap on a periodic axis), so on one rank,
+  // the stencil (z, y, x ascending; but for a wrap on a periodic axis), so on one rank,
   // where one partial sum is the whole filter, the sum is the one of the filter as written.
   std::stable_sort(
       contributions.begin(), contributions.end(),
@@ -210,19 +158,16 @@ void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, std::size_t to) {
                      std::min<std::size_t>(lanes, to - k - 2 * lanes));
     std::int64_t off[lanes];
     lane_offsets(offsets + k, n, off);
-    Vec f[d3q15::Q], eq[d3q15::Q];
+    Vec f[d3q15::Q], eq[d3q15::Q], vneq[d3q15::Q];
     gather(base, stride, off, f);
-    equilibria(moments(f), eq);
+    d3q15::non_equilibrium(f, eq, vneq);
     for (int l = 0; l < n; ++l) {
       alignas(64) double neq[neq_values];
-      for (int i = 0; i < d3q15::Q; ++i) neq[i] = f[i][l] - eq[i][l];
+      for (int i = 0; i < d3q15::Q; ++i) neq[i] = vneq[i][l];
       neq[d3q15::Q] = 0;
-      for (std::int64_t s = first_share[k + l]; s < first_share[k + l + 1]; ++s) {
-        double* p = partial.data() + shares[s].partial * neq_values;
-        const double w = shares[s].weight;
-#pragma omp simd aligned(neq : 64)
-        for (int i = 0; i < neq_values; ++i) p[i] += w * neq[i];
-      }
+      for (std::int64_t s = first_share[k + l]; s < first_share[k + l + 1]; ++s)
+        Restriction::add_filtered(partial.data() + shares[s].partial * neq_values,
+                                  shares[s].weight, neq);
     }
   }
   accumulated = to;
@@ -238,7 +183,7 @@ void FineToCoarse<T>::Set::pack_until(const Field<T>& fine, std::int64_t limit) 
 
 template <class T>
 void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse,
-                                  const NonEquilibriumRescale& rescale) {
+                                  const Restriction& restriction) {
   // Sent from every rank: one without border nodes of its own may still own fine nodes that
   // others' filters need.
   transfer.finish_parts(fine, PopulationTransfer<T>::pack_populations);
@@ -257,28 +202,17 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse,
   transfer.wait();
   partial_transfer.wait();
   // One instance per form of the rescaling, so that BGK's is the plain loop.
-  if (rescale.by_moment())
-    store<true>(coarse, rescale);
+  if (restriction.rescale.by_moment())
+    store<true>(coarse, restriction);
   else
-    store<false>(coarse, rescale);
+    store<false>(coarse, restriction);
 }
 
 template <class T>
 template <bool by_moment>
-void FineToCoarse<T>::Set::store(Field<T>& coarse, const NonEquilibriumRescale& rescale) const {
+void FineToCoarse<T>::Set::store(Field<T>& coarse, const Restriction& restriction) const {
   using namespace node_simd;
   constexpr int Q = d3q15::Q;
-  const double factor = rescale.factor;
-  // TRT and MRT: f^eq + factor neq, then the other moment groups' terms (rescale.hpp).
-  auto store_by_moment = [&](T* p, const Vec(&eq)[Q], int lane, const double* neq) {
-    double g[Q], n[Q];
-    for (int i = 0; i < Q; ++i) {
-      n[i] = neq[i];
-      g[i] = eq[i][lane] + factor * n[i];
-    }
-    rescale.add_moment_terms(g, n);
-    for (int i = 0; i < Q; ++i) p[i * coarse.stride()] = T(g[i]);
-  };
   const T* in = transfer.received().data();
   const T* sums = partial_transfer.received().data();
   const std::int64_t stride = coarse.stride();
@@ -289,35 +223,28 @@ void FineToCoarse<T>::Set::store(Field<T>& coarse, const NonEquilibriumRescale& 
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + lanes; a < std::min(nodes, k + 2 * lanes); ++a)
       prefetch_node_write(coarse, coarse_offset[a]);
-    Vec f[Q], eq[Q];
+    Vec f[Q], veq[Q], vneq[Q];
     for (int i = 0; i < Q; ++i)
       for (int l = 0; l < lanes; ++l) f[i][l] = double(in[twin[k + std::min(l, n - 1)] * Q + i]);
-    equilibria(moments(f), eq);
+    d3q15::non_equilibrium(f, veq, vneq);
     for (int l = 0; l < n; ++l) {
       const std::size_t c = k + l;
-      T* p = base + coarse_offset[c];
-      if (first_entry[c + 1] == first_entry[c]) {  // rescale the twin's own f - f^eq
-        if constexpr (by_moment) {
-          double neq[Q];
-          for (int i = 0; i < Q; ++i) neq[i] = f[i][l] - eq[i][l];
-          store_by_moment(p, eq, l, neq);
-        } else {
-          for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * (f[i][l] - eq[i][l]));
+      double eq[Q], neq[Q], g[Q];
+      for (int i = 0; i < Q; ++i) eq[i] = veq[i][l];
+      if (first_entry[c + 1] == first_entry[c]) {  // the twin's own f - f^eq
+        for (int i = 0; i < Q; ++i) neq[i] = vneq[i][l];
+      } else {  // F[f - f^eq]: the fine ranks' partial sums, in rank order
+        alignas(64) double sum[neq_values] = {};
+        for (std::int64_t e = first_entry[c]; e < first_entry[c + 1]; ++e) {
+          const T* p = sums + partial_at[e] * neq_values;
+#pragma omp simd aligned(sum : 64)
+          for (int i = 0; i < neq_values; ++i) sum[i] += double(p[i]);
         }
-        continue;
+        for (int i = 0; i < Q; ++i) neq[i] = sum[i];
       }
-      // The filtered non-equilibrium part F[f - f^eq] (see the header): the fine ranks'
-      // partial sums, in rank order.
-      alignas(64) double neq[neq_values] = {};
-      for (std::int64_t e = first_entry[c]; e < first_entry[c + 1]; ++e) {
-        const T* g = sums + partial_at[e] * neq_values;
-#pragma omp simd aligned(neq : 64)
-        for (int i = 0; i < neq_values; ++i) neq[i] += double(g[i]);
-      }
-      if constexpr (by_moment)
-        store_by_moment(p, eq, l, neq);
-      else
-        for (int i = 0; i < Q; ++i) p[i * stride] = T(eq[i][l] + factor * neq[i]);
+      restriction.coarse_node<by_moment>(eq, neq, g);
+      T* p = base + coarse_offset[c];
+      for (int i = 0; i < Q; ++i) p[i * stride] = T(g[i]);
     }
   }
 }

@@ -51,23 +51,29 @@ TwoLevelGrid<T>::~TwoLevelGrid() {
 }
 
 template <class T>
+Prolongation TwoLevelGrid<T>::prolongation() const {
+  return Prolongation(spec_.fine.collision, spec_.tau_fine, spec_.tau_coarse);
+}
+
+template <class T>
 void TwoLevelGrid<T>::rebuild_interface() {
-  const BlockGeometry& b = spec_.block;
-  c2f_ = std::make_unique<CoarseToFine<T>>(comm_, b, coarse_.decomposition(), fine_.decomposition(),
-                                           coarse_.populations(), fine_.populations(),
-                                           spec_.tau_fine, spec_.tau_coarse,
-                                           spec_.time_interpolation, spec_.fine.collision);
-  f2c_ = std::make_unique<FineToCoarse<T>>(comm_, b, coarse_.decomposition(), fine_.decomposition(),
-                                           coarse_.populations(), fine_.populations(),
-                                           spec_.tau_fine, spec_.tau_coarse,
-                                           spec_.restriction_filter, spec_.fine.collision);
+  const InterfaceLevels<T> levels{comm_,
+                                  spec_.block,
+                                  coarse_.decomposition(),
+                                  fine_.decomposition(),
+                                  coarse_.populations(),
+                                  fine_.populations()};
+  c2f_ = std::make_unique<CoarseToFine<T>>(levels, prolongation(), spec_.time_interpolation);
+  f2c_ = std::make_unique<FineToCoarse<T>>(
+      levels, Restriction(spec_.fine.collision, spec_.tau_fine, spec_.tau_coarse),
+      spec_.restriction_filter);
   c2f_->prime(coarse_.populations());
 }
 
 // The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.
 // The restriction of the state at t (DESIGN.md's step 3 of the previous coarse step) is done
 // here, at the start of the next one: the same numbers, since nothing changes the levels in
-// between (output restricts on demand, restrict_all), but the fine nodes it needs are packed
+// between (reading the coarse level restricts on demand, coarse()), but the fine nodes it needs are packed
 // while the first fine sweep reads them, so their lines come from the cache, not from memory
 // a second time (on the block's x-faces each node has its own line in every component).
 template <class T>
@@ -90,7 +96,7 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   });
   lap(P::fine_step_1);
   // 2. Fine-to-coarse restriction at t of the coarse nodes under the block that stream out of
-  //    it next (its border layer; the rest on demand, restrict_all): exchange and filter.
+  //    it next (its border layer; the rest on demand, coarse()): exchange and filter.
   f2c_->finish_border(fine_.populations(), coarse_.populations());  // all packed already
   lap(P::restrict_);
   // 3. Coarse level (t -> t + 2): collide-stream, equal-level (halo) communication, walls,
@@ -115,6 +121,7 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   lap(P::fill_2);
   if (after_fine_substep) after_fine_substep(2);
   c2f_->advance();
+  coarse_stale_ = true;
   if (profile_) ++profile_->steps;
 }
 
@@ -134,11 +141,11 @@ BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
   BlockShiftCounts counts;
   fine_.replace_populations([&](const Field<T>& now, Field<T>& next) {
     counts = shift_fine_populations(comm_, from, to, coarse_.decomposition(), coarse_.populations(),
-                                    fine_.decomposition(), now, next, spec_.tau_fine,
-                                    spec_.tau_coarse, spec_.fine.collision);
+                                    fine_.decomposition(), now, next, prolongation());
   });
   spec_.block = to;
   rebuild_interface();
+  coarse_stale_ = true;
   return counts;
 }
 
@@ -146,6 +153,26 @@ template <class T>
 void TwoLevelGrid<T>::restrict_all() {
   f2c_->restrict_to(fine_.populations(), coarse_.populations());
   f2c_->restrict_interior(fine_.populations(), coarse_.populations());
+  coarse_stale_ = false;
+}
+
+template <class T>
+const Level<T>& TwoLevelGrid<T>::coarse() {
+  if (coarse_stale_) restrict_all();
+  return coarse_;
+}
+
+template <class T>
+Level<T>& TwoLevelGrid<T>::coarse_for_update() {
+  if (coarse_stale_) restrict_all();
+  coarse_stale_ = true;
+  return coarse_;
+}
+
+template <class T>
+Level<T>& TwoLevelGrid<T>::fine() {
+  coarse_stale_ = true;
+  return fine_;
 }
 
 template <class T>
@@ -156,6 +183,7 @@ void TwoLevelGrid<T>::set_equilibrium(const std::function<d3q15::Moments(int, in
     return state(b.fine_position(0, x), b.fine_position(1, y), b.fine_position(2, z));
   });
   c2f_->prime(coarse_.populations());
+  coarse_stale_ = true;
 }
 
 template <class T>

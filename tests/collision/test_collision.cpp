@@ -16,7 +16,7 @@
 #include <random>
 
 #include "winglbm/collision/any.hpp"
-#include "winglbm/refinement/rescale.hpp"
+#include "winglbm/refinement/restriction.hpp"
 
 using namespace winglbm;
 using namespace winglbm::d3q15;
@@ -227,7 +227,13 @@ TEST(Rescale, EveryMomentScalesByItsOwnTimes) {
         eq[i] = equilibrium<double>(i, m.p, m.ux, m.uy, m.uz);
         before[i] = f[i];
       }
-      r.apply(f);
+      if (to_coarse) {
+        const double fine[Q] = {f[0], f[1], f[2],  f[3],  f[4],  f[5],  f[6], f[7],
+                                f[8], f[9], f[10], f[11], f[12], f[13], f[14]};
+        Restriction(c, tau_f, tau_c).coarse_node<true>(fine, f);
+      } else {
+        Prolongation(c, tau_f, tau_c).change_lattice(f);
+      }
       for (const Row& row : rows) {
         auto times = [&](const RelaxationTimes& t) {
           return row.group == shear   ? t.shear
@@ -248,8 +254,10 @@ TEST(Rescale, EveryMomentScalesByItsOwnTimes) {
     double f[Q], g[Q];
     random_populations(f, 13);
     for (int i = 0; i < Q; ++i) g[i] = f[i];
-    NonEquilibriumRescale::to_coarse(c, tau_f, tau_c).apply(g);
-    NonEquilibriumRescale::to_fine(c, tau_f, tau_c).apply(g);
+    double h[Q];
+    Restriction(c, tau_f, tau_c).coarse_node<true>(g, h);
+    Prolongation(c, tau_f, tau_c).change_lattice(h);
+    for (int i = 0; i < Q; ++i) g[i] = h[i];
     for (int i = 0; i < Q; ++i) EXPECT_NEAR(g[i], f[i], 1e-16);
   }
 }

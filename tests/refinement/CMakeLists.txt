@@ -14,3 +14,4 @@ winglbm_test(test_refinement_stability SOURCES test_two_level_stability.cpp PROC
              LABELS verification mpi)
 winglbm_test(test_refinement_block_shift SOURCES test_block_shift.cpp PROCESSES 1 2 4
              LABELS unit mpi)
+winglbm_test(test_refinement_operators SOURCES test_operators.cpp PROCESSES 1 LABELS unit)

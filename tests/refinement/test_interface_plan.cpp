@@ -68,8 +68,9 @@ struct CubicCoarseToFine {
         spec(make_two_level_spec(block, 0.8, {0, 0, 0}, world_size())),
         coarse(MPI_COMM_WORLD, spec.coarse),
         fine(MPI_COMM_WORLD, spec.fine),
-        c2f(MPI_COMM_WORLD, block, coarse.decomposition(), fine.decomposition(),
-            coarse.populations(), fine.populations(), spec.tau_fine, spec.tau_coarse, time) {
+        c2f({MPI_COMM_WORLD, block, coarse.decomposition(), fine.decomposition(),
+             coarse.populations(), fine.populations()},
+            Prolongation({}, spec.tau_fine, spec.tau_coarse), time) {
     const Decomposition& cd = coarse.decomposition();
     for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {
       for (int i = 0; i < d3q15::Q; ++i)
@@ -208,9 +209,9 @@ TEST(InterfacePlan, EveryCoveredCoarseNodeIsRestrictedOnceFromItsTwin) {
     const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
     const TwoLevelSpec spec = make_two_level_spec(b, 0.8, {0, 0, 0}, world_size());
     Level<double> coarse(MPI_COMM_WORLD, spec.coarse), fine(MPI_COMM_WORLD, spec.fine);
-    FineToCoarse<double> f2c(MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
-                             coarse.populations(), fine.populations(), spec.tau_fine,
-                             spec.tau_coarse);
+    FineToCoarse<double> f2c({MPI_COMM_WORLD, b, coarse.decomposition(), fine.decomposition(),
+                              coarse.populations(), fine.populations()},
+                             Restriction({}, spec.tau_fine, spec.tau_coarse));
     // Expected count: per axis, the coarse nodes the block covers less those on an interface
     // face, from the extents alone.
     std::int64_t expected = 1;

@@ -84,11 +84,9 @@ class Simulation {
   // After populations were read from a checkpoint: the interface history restarts from the
   // current coarse state (exact for the linear time interpolation, the default).
   void restore_interface();
-  // Before output: the coarse nodes deep under the fine block are restricted only on demand.
-  void prepare_output() {
-    if (grid_) grid_->restrict_all();
-  }
   double updates_per_advance() const;
+  // The levels for output, each read as it stands (the two-level grid restricts the coarse
+  // nodes under the block on demand). Collective.
   std::vector<LevelView<T>> levels() const;
   std::vector<CheckpointLevel<T>> checkpoint_levels();
   std::array<int, 3> block_origin() const;

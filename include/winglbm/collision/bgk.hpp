@@ -20,13 +20,8 @@ struct BGK {
   // V is T, or a SIMD vector of T (the sweep relaxes several nodes at once).
   template <class V>
   void apply(V (&f)[d3q15::Q]) const {
-    const d3q15::Velocity<V> u = d3q15::velocity(f);
-    // sum f = 3p, so the 3p of eq. (A.4) is the plain sum.
-    V s = f[0];
-#pragma GCC unroll 15
-    for (int i = 1; i < d3q15::Q; ++i) s += f[i];
-    relax(f, s, u, T(1.5) * (u.x * u.x + u.y * u.y + u.z * u.z),
-          std::make_integer_sequence<int, d3q15::Q>{});
+    const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
+    relax(f, m.three_p, m.u, m.uu15, std::make_integer_sequence<int, d3q15::Q>{});
   }
 
  private:

@@ -32,13 +32,9 @@ struct MRT {
 
   template <class V>
   void apply(V (&f)[d3q15::Q]) const {
-    const d3q15::Velocity<V> u = d3q15::velocity(f);
-    V s = f[0];
-#pragma GCC unroll 15
-    for (int i = 1; i < d3q15::Q; ++i) s += f[i];
+    const d3q15::KernelMoments<V> k = d3q15::kernel_moments<T>(f);
     V n[d3q15::Q];
-    non_equilibrium(f, n, s, u, T(1.5) * (u.x * u.x + u.y * u.y + u.z * u.z),
-                    std::make_integer_sequence<int, d3q15::Q>{});
+    non_equilibrium(f, n, k.three_p, k.u, k.uu15, std::make_integer_sequence<int, d3q15::Q>{});
     moment_basis::NonConserved<V> w = moment_basis::non_conserved<T>(n);
     w.e *= e;
     w.epsilon *= epsilon;

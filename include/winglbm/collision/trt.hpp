@@ -24,13 +24,9 @@ struct TRT {
 
   template <class V>
   void apply(V (&f)[d3q15::Q]) const {
-    const d3q15::Velocity<V> u = d3q15::velocity(f);
-    V s = f[0];
-#pragma GCC unroll 15
-    for (int i = 1; i < d3q15::Q; ++i) s += f[i];
-    const V uu15 = T(1.5) * (u.x * u.x + u.y * u.y + u.z * u.z);
-    f[0] += omega_plus * (d3q15::equilibrium_from<0, T>(s, u, uu15) - f[0]);
-    relax_pairs(f, s, u, uu15, std::integer_sequence<int, 1, 2, 3, 7, 8, 9, 10>{});
+    const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
+    f[0] += omega_plus * (d3q15::equilibrium_from<0, T>(m.three_p, m.u, m.uu15) - f[0]);
+    relax_pairs(f, m.three_p, m.u, m.uu15, std::integer_sequence<int, 1, 2, 3, 7, 8, 9, 10>{});
   }
 
  private:

@@ -42,4 +42,25 @@ inline void for_each_node(const Box& b, Fn&& fn) {
       for (int x = b.lo[0]; x < b.hi[0]; ++x) fn(x, y, z);
 }
 
+// Calls fn(m, dx, dy, dz) for each of the 27 nodes m = p + (dx, dy, dz), dx, dy, dz in
+// {-1, 0, 1} (z slowest, x fastest), on a grid of n nodes per axis: wrapped on a periodic
+// axis, skipped where they fall outside a non-periodic one.
+template <class Fn>
+inline void for_each_neighbour(const Index3& p, const Index3& n,
+                               const std::array<bool, 3>& periodic, Fn&& fn) {
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        Index3 m{p[0] + dx, p[1] + dy, p[2] + dz};
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) {
+          if (periodic[a])
+            m[a] = (m[a] + n[a]) % n[a];
+          else if (m[a] < 0 || m[a] >= n[a])
+            inside = false;
+        }
+        if (inside) fn(m, dx, dy, dz);
+      }
+}
+
 }  // namespace winglbm

@@ -1,6 +1,6 @@
 // A field of `components` values per node on one rank's box, in structure-of-arrays order
 // (component-major, x fastest) with one ghost layer on every side. It knows nothing of MPI:
-// the halo exchange (parallel/halo.hpp) reads and writes its ghost and boundary layers.
+// the halo exchange (parallel/population_halo.hpp) reads and writes its ghost and boundary layers.
 #pragma once
 
 #include <cstddef>

@@ -2,12 +2,9 @@
 //
 // Why: the grid interface visits nodes one by one in all 15 components. On the block's
 // x-faces consecutive nodes lie in different rows, so each node needs its own cache line in
-// each component (15 lines for at most 3 useful values each), and the hardware prefetchers do
-// not follow the pattern: measured on this project's machine (AMD EPYC, fine level 61^3),
-// reading f - f^eq of the x-face stencil nodes took 100 ns per node against 25 ns for the
-// same number of nodes on a z-face. Asking for the lines of the node `ahead` places later
-// keeps ~16 nodes' lines in flight: 35 ns per node (61^3) and 55 ns (121^3) in the same
-// measurement. tests/bench has nothing to do with it: it changes no value.
+// each component, and the hardware prefetchers do not follow the pattern; asking for the
+// lines of the node `ahead` places later keeps them in flight (docs/design/kernel.md has the
+// measurements). It changes no value.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +13,7 @@
 
 namespace winglbm {
 
-// How many nodes ahead the interface loops ask for: 12-48 measured alike (61^3), 6 slower.
+// How many nodes ahead the interface loops ask for (docs/design/kernel.md).
 inline constexpr std::size_t prefetch_ahead = 16;
 
 template <class T>

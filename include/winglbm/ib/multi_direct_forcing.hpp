@@ -4,8 +4,9 @@
 //
 // Parallel scheme (DESIGN.md section 4): each rank evaluates the delta sums only over the
 // nodes it owns; the per-point partial sums of interpolated velocity are added up over all
-// ranks with one MPI_Allreduce of 3N doubles per iteration. Spreading then needs no ghost
-// nodes: every rank adds to its own nodes the share of every point's force.
+// ranks by a Reducer (one sum of 3N doubles per iteration; sum_over_ranks in a run, anything
+// that sums in a unit test). Spreading then needs no ghost nodes: every rank adds to its own
+// nodes the share of every point's force. The class itself does no communication.
 //
 // Units: the level's lattice units with node spacing 1 (the fine level), positions measured
 // from the level's global node (0, 0, 0). Sh/dt = 1/dx = 1, so eq. (A.13) is g = U - u* and
@@ -16,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
@@ -31,16 +33,27 @@ struct ForcingResult {
   double max_slip = 0;
 };
 
+// total[0 .. count) = the sum over every rank of partial[0 .. count) (collective where the
+// points are shared among ranks).
+using Reducer = std::function<void(const double* partial, double* total, int count)>;
+
+// The sum over the ranks of `comm` (MPI_Allreduce).
+Reducer sum_over_ranks(MPI_Comm comm);
+
 template <class T>
 class MultiDirectForcing {
  public:
   // `iterations`: the corrections of eqs. (A.14)-(A.17) after the initial force (A.13); the
-  // paper uses 5. Zero gives plain direct forcing.
-  MultiDirectForcing(const Decomposition& decomposition, int iterations);
+  // paper uses 5. Zero gives plain direct forcing. `owned`: this rank's nodes (global
+  // indices); `reduce` sums the per-point partial sums over the ranks.
+  MultiDirectForcing(const Box& owned, int iterations, Reducer reduce);
+  // The sum over the decomposition's communicator.
+  MultiDirectForcing(const Decomposition& decomposition, int iterations)
+      : MultiDirectForcing(decomposition.box, iterations, sum_over_ranks(decomposition.comm)) {}
 
   // `f`: this rank's populations after streaming and walls (eq. (A.8)): u* = sum c_i f_i.
   // Adds the forcing term of eq. (A.9) to them and returns force and power. `points.X` in
-  // the level's node coordinates. Collective over the decomposition's communicator.
+  // the level's node coordinates. Collective where the reducer is.
   ForcingResult apply(Field<T>& f, const LagrangianPoints& points);
 
   // True when every point's 4 x 4 x 4 support lies inside the level's nodes [0, n) on every
@@ -51,10 +64,15 @@ class MultiDirectForcing {
   // For the nodes of this rank that some support touches: their local index and u*; per
   // point, the (slot, weight) pairs of its owned support nodes.
   void build_stencils(const Field<T>& f, const LagrangianPoints& points);
+  // u(X_k) = sum_x u(x) W(x - X_k) (eqs. A.10, A.16): this rank's partial sums, then reduced.
   void interpolate(const std::vector<double>& node_u, std::vector<double>& point_u) const;
+  // g(x) = sum_k g(X_k) W(x - X_k) dV_k (eq. A.14) on this rank's touched nodes.
+  void spread(const std::vector<double>& g_points, const Eigen::VectorXd& dV,
+              std::vector<double>& g_nodes) const;
 
-  const Decomposition& dec_;
+  Box owned_;
   int iterations_;
+  Reducer reduce_;
   std::vector<std::int64_t> node_index_;  // local linear index of each touched owned node
   std::vector<double> node_u_star_;       // 3 per touched node
   std::vector<std::int32_t> stencil_slot_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 
 namespace winglbm::d3q15 {
 
@@ -23,22 +24,17 @@ inline constexpr double E[Q] = {2.0 / 9,  1.0 / 9,  1.0 / 9,  1.0 / 9,  1.0 / 9,
 // opposite[i]: the index of -c_i (bounce-back, eq. (A.19)).
 inline constexpr int opposite[Q] = {0, 4, 5, 6, 1, 2, 3, 11, 12, 13, 14, 7, 8, 9, 10};
 
-// He & Luo incompressible equilibrium, eq. (A.4).
-template <class T>
-inline T equilibrium(int i, T p, T ux, T uy, T uz) {
-  const T cu = T(cx[i]) * ux + T(cy[i]) * uy + T(cz[i]) * uz;
-  const T uu = ux * ux + uy * uy + uz * uz;
-  return T(E[i]) * (T(3) * p + T(3) * cu + T(4.5) * cu * cu - T(1.5) * uu);
-}
-
-// The kernels' forms of eqs. (A.4) and (A.6), for a scalar or a SIMD vector V of lanes:
-// written per velocity at compile time, so that no multiplication by a zero component of c_i
-// is left for the processor to do.
+// The equilibrium and the moments, eqs. (A.4)-(A.6), written once for a scalar or a SIMD
+// vector V of lanes (GCC vector extension; S is the scalar type of its lanes). Every form
+// below calls these, so a lane of a vector gets the scalar result to the last bit. The
+// equilibrium is written per velocity at compile time, so that no multiplication by a zero
+// component of c_i is left for the processor to do.
 template <class V>
 struct Velocity {
   V x, y, z;
 };
 
+// u = sum c_i f_i (eq. A.6), grouped as the kernels sum it.
 template <class V>
 inline Velocity<V> velocity(const V (&f)[Q]) {
   return {(f[1] + f[7] + f[9] + f[10] + f[12]) - (f[4] + f[8] + f[11] + f[13] + f[14]),
@@ -70,30 +66,91 @@ inline V c_dot(const Velocity<V>& u) {
            signed_component<cz[i]>(u.z);
 }
 
-// eq. (A.4) given 3p and (3/2) u.u; S is the scalar type of the lanes of V.
-template <int i, class S, class V>
-inline V equilibrium_from(V three_p, const Velocity<V>& u, V uu15) {
-  const V cu = c_dot<i>(u);
-  return S(E[i]) * (three_p + S(3) * cu + S(4.5) * cu * cu - uu15);
+// He & Luo incompressible equilibrium, eq. (A.4), given 3p, c_i . u and (3/2) u.u.
+template <class S, class V>
+inline V equilibrium_of(S e_i, V three_p, V cu, V uu15) {
+  return e_i * (three_p + S(3) * cu + S(4.5) * cu * cu - uu15);
 }
 
-struct Moments {
-  double p = 0, ux = 0, uy = 0, uz = 0;
+// The same for a velocity i known at compile time.
+template <int i, class S, class V>
+inline V equilibrium_from(V three_p, const Velocity<V>& u, V uu15) {
+  return equilibrium_of(S(E[i]), three_p, c_dot<i>(u), uu15);
+}
+
+// What the collision needs of a node: 3p = sum f_i (eq. A.5), u (eq. A.6) and (3/2) u.u.
+template <class V>
+struct KernelMoments {
+  V three_p;
+  Velocity<V> u;
+  V uu15;
 };
 
-// p = (1/3) sum f_i (eq. A.5), u = sum c_i f_i (eq. A.6).
+template <class S, class V>
+inline KernelMoments<V> kernel_moments(const V (&f)[Q]) {
+  const Velocity<V> u = velocity(f);
+  V s = f[0];
+#pragma GCC unroll 15
+  for (int i = 1; i < Q; ++i) s += f[i];
+  return {s, u, S(1.5) * (u.x * u.x + u.y * u.y + u.z * u.z)};
+}
+
+// p and u of a node, summed velocity by velocity in the order of c_i (the interface's and
+// the diagnostics' form).
+template <class V>
+struct MomentsOf {
+  V p{}, ux{}, uy{}, uz{};
+};
+using Moments = MomentsOf<double>;
+
+// p = (1/3) sum f_i (eq. A.5), u = sum c_i f_i (eq. A.6); V: double or a vector of doubles,
+// T: the stored type (float populations are summed in double).
+template <class V, class T>
+inline MomentsOf<V> moments_of(const T* f) {
+  V s{}, ux{}, uy{}, uz{};
+#pragma GCC unroll 15
+  for (int i = 0; i < Q; ++i) {
+    s += V(f[i]);
+    ux += double(cx[i]) * V(f[i]);
+    uy += double(cy[i]) * V(f[i]);
+    uz += double(cz[i]) * V(f[i]);
+  }
+  return {s / 3.0, ux, uy, uz};
+}
+
 template <class T>
 inline Moments moments(const T* f) {
-  Moments m;
-  double s = 0;
-  for (int i = 0; i < Q; ++i) {
-    s += f[i];
-    m.ux += cx[i] * double(f[i]);
-    m.uy += cy[i] * double(f[i]);
-    m.uz += cz[i] * double(f[i]);
-  }
-  m.p = s / 3.0;
-  return m;
+  return moments_of<double>(f);
+}
+
+// All 15 equilibria of eq. (A.4) given 3p, u and (3/2) u.u.
+template <class S, class V, int... I>
+inline void equilibria_from(V three_p, const Velocity<V>& u, V uu15, V (&eq)[Q],
+                            std::integer_sequence<int, I...>) {
+  ((eq[I] = equilibrium_from<I, S>(three_p, u, uu15)), ...);
+}
+
+// All 15 equilibria of eq. (A.4) for the moments m.
+template <class V>
+inline void equilibria(const MomentsOf<V>& m, V (&eq)[Q]) {
+  const V three_p = 3 * m.p, uu15 = 1.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz);
+  equilibria_from<double>(three_p, Velocity<V>{m.ux, m.uy, m.uz}, uu15, eq,
+                          std::make_integer_sequence<int, Q>{});
+}
+
+// The same for one velocity chosen at run time (initial states).
+template <class T>
+inline T equilibrium(int i, T p, T ux, T uy, T uz) {
+  const T cu = T(cx[i]) * ux + T(cy[i]) * uy + T(cz[i]) * uz;
+  return equilibrium_of(T(E[i]), T(3) * p, cu, T(1.5) * (ux * ux + uy * uy + uz * uz));
+}
+
+// f_i - f^eq_i(p, u) with (p, u) the moments of f; eq: the equilibria.
+template <class V>
+inline void non_equilibrium(const V (&f)[Q], V (&eq)[Q], V (&neq)[Q]) {
+  equilibria(moments_of<V>(f), eq);
+#pragma GCC unroll 15
+  for (int i = 0; i < Q; ++i) neq[i] = f[i] - eq[i];
 }
 
 // The forcing step, eq. (A.9) with dx = 1: f_i += 3 E_i c_i . g. It changes u by g and

@@ -11,11 +11,9 @@
 //
 // The production sweep works on whole 64-byte lines: it relaxes a line of nodes at a time as
 // one SIMD vector and writes each population's destination line with a non-temporal store,
-// so the destination is never read into the cache first. That saves the third of the memory
-// traffic that ordinary stores spend on reading lines they then overwrite (the bandwidth
-// ceiling of ../shared/tools/roofline counts 2 x 15 values per node). Populations that move
-// along x land one lane to the side; a lane shift across two consecutive vectors re-aligns
-// them to the destination lines.
+// so the destination is never read into the cache first (a third less memory traffic:
+// docs/design/kernel.md). Populations that move along x land one lane to the side; a lane
+// shift across two consecutive vectors re-aligns them to the destination lines.
 #pragma once
 
 #include <cstdint>

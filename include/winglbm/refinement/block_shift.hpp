@@ -5,13 +5,10 @@
 // The fine populations of the shifted block (`to`) come from two places:
 //  * a node the old block (`from`) covered keeps its populations, moved bit for bit to its new
 //    index (a copy on this rank, or a message from the rank that owned it);
-//  * a node the old block did not cover is filled from the coarse level as the interface
-//    is: cubic 4-point Lagrange interpolation of the coarse populations along each axis on
-//    which it lies between coarse nodes (tensor product, up to 4 x 4 x 4 coarse nodes,
-//    one-sided next to a wall, wrapped on a periodic axis: lagrange.hpp), then the change of
-//    lattice f = f^eq + tau_f / (2 tau_c) (f_I - f^eq) (rescale.hpp; per moment group for
-//    MRT, as the interface does). Error O(dx^4) in space;
-//    no time interpolation, since both levels are at the same time between coarse steps.
+//  * a node the old block did not cover is filled from the coarse level by the interface's
+//    prolongation (prolongation.hpp): the spatial interpolation (up to 4 x 4 x 4 coarse
+//    nodes) and the change of lattice; no time interpolation, since both levels are at the
+//    same time between coarse steps.
 // The caller restricts the whole old block to the coarse level first (the coarse nodes it
 // uncovers then hold the fine solution) and rebuilds the interface plans afterwards.
 #pragma once
@@ -21,10 +18,10 @@
 #include <array>
 #include <cstdint>
 
-#include "winglbm/collision/spec.hpp"
 #include "winglbm/grid/field.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/refinement/block_geometry.hpp"
+#include "winglbm/refinement/prolongation.hpp"
 
 namespace winglbm {
 
@@ -43,8 +40,8 @@ template <class T>
 BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from,
                                         const BlockGeometry& to, const Decomposition& coarse_dec,
                                         const Field<T>& coarse, const Decomposition& fine_dec,
-                                        const Field<T>& now, Field<T>& next, double tau_fine,
-                                        double tau_coarse, const CollisionSpec& collision = {});
+                                        const Field<T>& now, Field<T>& next,
+                                        const Prolongation& prolongation);
 
 // The shift (fine cells per axis, even) that brings the block of `block` back around
 // `centre` (domain fine positions): zero on an axis where the centre is within one coarse

@@ -13,8 +13,22 @@
 #include "winglbm/grid/field.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/parallel/index_exchange.hpp"
+#include "winglbm/refinement/block_geometry.hpp"
 
 namespace winglbm {
+
+// What the plans of both interface directions are built from: the block, the levels'
+// decompositions and field layouts, and `comm`, a communicator over the ranks of both
+// decompositions in their rank numbering.
+template <class T>
+struct InterfaceLevels {
+  MPI_Comm comm;
+  const BlockGeometry& block;
+  const Decomposition& coarse;
+  const Decomposition& fine;
+  const Field<T>& coarse_layout;
+  const Field<T>& fine_layout;
+};
 
 // Global linear index of node p on a level of n nodes per axis (x fastest), and back.
 inline std::int64_t linear_index(const Index3& p, const Index3& n) {

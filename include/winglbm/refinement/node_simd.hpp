@@ -1,13 +1,10 @@
-// The grid interface's per-node work (moments, equilibria, non-equilibrium parts) done for a
-// SIMD vector of nodes at once, one lane per node. The interface nodes lie on faces of the
-// block, scattered through the fields, so the kernel's line-at-a-time sweep does not apply:
-// here the lanes are any `lanes` listed nodes, gathered in and scattered out. Every operation
-// is the one of the scalar forms (d3q15::moments, equilibria in rescale.hpp) in the same
-// order, so each lane gets the scalar result to the last bit, whichever nodes share a vector
-// (and so whatever the decomposition).
-//
-// Why: per node the interface does ~100 flops of scalar code; measured on the fine 61^3
-// block (1 rank), f - f^eq of the restriction's 56,502 stencil nodes took 1.49 ms scalar.
+// The grid interface's per-node work done for a SIMD vector of nodes at once, one lane per
+// node: the vector type, and the gathers that bring listed nodes into lanes. The interface
+// nodes lie on faces of the block, scattered through the fields, so the kernel's
+// line-at-a-time sweep does not apply: here the lanes are any `lanes` listed nodes, gathered
+// in and scattered out, and the operators of prolongation.hpp and restriction.hpp run on
+// them as on one node (the equilibrium and moments of lattice/d3q15.hpp are templates over
+// scalar and vector types).
 #pragma once
 
 #include <algorithm>
@@ -19,35 +16,6 @@ namespace winglbm::node_simd {
 
 inline constexpr int lanes = 8;
 typedef double Vec __attribute__((vector_size(lanes * sizeof(double))));
-
-struct VecMoments {
-  Vec p, ux, uy, uz;
-};
-
-// d3q15::moments (eqs. A.5, A.6), lane by lane.
-inline VecMoments moments(const Vec (&f)[d3q15::Q]) {
-  using namespace d3q15;
-  Vec s{}, ux{}, uy{}, uz{};
-#pragma GCC unroll 15
-  for (int i = 0; i < Q; ++i) {
-    s += f[i];
-    ux += double(cx[i]) * f[i];
-    uy += double(cy[i]) * f[i];
-    uz += double(cz[i]) * f[i];
-  }
-  return {s / 3.0, ux, uy, uz};
-}
-
-// equilibria (rescale.hpp, eq. A.4), lane by lane.
-inline void equilibria(const VecMoments& m, Vec (&eq)[d3q15::Q]) {
-  using namespace d3q15;
-  const Vec three_p = 3 * m.p, uu15 = 1.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz);
-#pragma GCC unroll 15
-  for (int i = 0; i < Q; ++i) {
-    const Vec cu = double(cx[i]) * m.ux + double(cy[i]) * m.uy + double(cz[i]) * m.uz;
-    eq[i] = E[i] * (three_p + 3 * cu + 4.5 * cu * cu - uu15);
-  }
-}
 
 // Lane offsets for the nodes offsets[0 .. count) (count <= lanes); unused lanes repeat the
 // last node, so that they read valid memory; they are not stored.

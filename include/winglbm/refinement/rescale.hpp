@@ -19,11 +19,8 @@
 // The odd moments (q, m_xyz: TRT's antisymmetric half) are rescaled as the stress, not by
 // their own tau-: their first-order part is, to linear order, -(7/3) tau- (d_t u + grad p),
 // which the Euler equations cancel, so what reaches the interface is mostly what the
-// interpolation itself leaves in these weakly relaxed modes (tau- = 1/2 + Lambda/(tau - 1/2)
-// is ~19 on the coarse level at tau_f = 0.52), not a Chapman-Enskog part that scales with
-// tau-. Rescaled by tau-_f / (2 tau-_c) (-> 1/4 near tau = 1/2, 4 towards the coarse level)
-// the two-level Taylor-Green error doubled against the stress factor (docs/design/
-// collision-operators.md); with the stress factor TRT's interface is BGK's.
+// interpolation itself leaves in these weakly relaxed modes, not a Chapman-Enskog part that
+// scales with tau- (docs/design/refinement.md).
 #pragma once
 
 #include "winglbm/collision/moments.hpp"
@@ -31,18 +28,6 @@
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
-
-// All 15 equilibria of eq. (A.4) at once; with the loop unrolled the compiler folds the
-// constant c_i and E_i, which makes the interface's per-node work a few dozen flops.
-inline void equilibria(const d3q15::Moments& m, double (&eq)[d3q15::Q]) {
-  using namespace d3q15;
-  const double three_p = 3 * m.p, uu15 = 1.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz);
-#pragma GCC unroll 15
-  for (int i = 0; i < Q; ++i) {
-    const double cu = cx[i] * m.ux + cy[i] * m.uy + cz[i] * m.uz;
-    eq[i] = E[i] * (three_p + 3 * cu + 4.5 * cu * cu - uu15);
-  }
-}
 
 struct NonEquilibriumRescale {
   double factor;  // tau_f / (2 tau_c) towards the fine level, its inverse towards the coarse
@@ -67,9 +52,17 @@ struct NonEquilibriumRescale {
 
   bool by_moment() const { return bulk != 0 || ghost != 0; }
 
-  // f += sum_k (factor_k - factor) P_k neq over the groups other than the stress, P_k the
-  // projection on row k of the moment basis: with f = f^eq + factor neq beforehand, f then
-  // carries every group's rescaled non-equilibrium part. V: a double or a vector of doubles.
+  // f = f^eq + sum_k factor_k P_k neq, P_k the projection on the moment group k: the stress
+  // factor on every population, then the other groups' differences (by_moment: by_moment(),
+  // a template argument so that BGK's is the plain loop). V: a double or a vector of doubles.
+  template <bool by_moment, class V>
+  void apply(const V (&eq)[d3q15::Q], const V (&neq)[d3q15::Q], V (&f)[d3q15::Q]) const {
+#pragma GCC unroll 15
+    for (int i = 0; i < d3q15::Q; ++i) f[i] = eq[i] + factor * neq[i];
+    if constexpr (by_moment) add_moment_terms(f, neq);
+  }
+
+  // f += sum_k (factor_k - factor) P_k neq over the groups other than the stress.
   template <class V>
   void add_moment_terms(V (&f)[d3q15::Q], const V (&neq)[d3q15::Q]) const {
     moment_basis::NonConserved<V> w = moment_basis::non_conserved<double>(neq);
@@ -77,17 +70,6 @@ struct NonEquilibriumRescale {
     w.epsilon *= -ghost;
     w.qx = w.qy = w.qz = w.m = w.pxx = w.pww = w.pxy = w.pyz = w.pxz = V{};
     moment_basis::subtract_rows<double>(f, w);
-  }
-
-  void apply(double (&f)[d3q15::Q]) const {
-    double eq[d3q15::Q], neq[d3q15::Q];
-    equilibria(d3q15::moments(f), eq);
-#pragma GCC unroll 15
-    for (int i = 0; i < d3q15::Q; ++i) {
-      neq[i] = f[i] - eq[i];
-      f[i] = eq[i] + factor * (f[i] - eq[i]);
-    }
-    if (by_moment()) add_moment_terms(f, neq);
   }
 
  private:

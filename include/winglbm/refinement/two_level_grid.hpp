@@ -27,7 +27,7 @@ struct TwoLevelSpec {
   BlockGeometry block;
   double tau_fine = 0.6, tau_coarse = 0.55;
   // Linear: quadratic feeds the fine level the period-2 oscillations that BGK barely damps
-  // near tau = 1/2, and is unstable at tau_f <= 0.52 (coarse_to_fine.hpp).
+  // near tau = 1/2 (prolongation.hpp).
   TimeInterpolation time_interpolation = TimeInterpolation::linear;
   RestrictionFilter restriction_filter = RestrictionFilter::full_weighting;
   LevelSpec coarse, fine;  // resolved shapes, taus, rank grids and body forces
@@ -75,7 +75,7 @@ class TwoLevelGrid {
   // after fine sub-step s = 1, 2 has its interface layer: the place of the immersed boundary,
   // which forces the fine level at fine time t + s. The restriction of the state at t into
   // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
-  // steps that layer is one step behind: restrict_all() before reading the coarse level there.
+  // steps the coarse nodes under the block lag behind the fine level until coarse() is read.
   void step(const std::function<void(int)>& after_fine_substep = {});
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
   void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
@@ -85,9 +85,9 @@ class TwoLevelGrid {
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
   // Replaces the coarse nodes under the block from the fine level. step() restricts only the
   // border layer, the only one that reaches the coarse solution outside (fine_to_coarse.hpp),
-  // and does so at the start of the next step; call this before the coarse level under the
-  // block is read (field output, checkpoints). It changes nothing else: the next step
-  // restricts the border layer again to the same values. Collective.
+  // and does so at the start of the next step; reading the coarse level (coarse()) calls this
+  // when anything changed since. It changes nothing else: the next step restricts the border
+  // layer again to the same values. Collective.
   void restrict_all();
   // Moves the fine block by `by` fine cells per axis (even: whole coarse cells), keeping its
   // shape: the whole block restricted to the coarse level, the fine populations moved or
@@ -107,9 +107,14 @@ class TwoLevelGrid {
 
   const TwoLevelSpec& spec() const { return spec_; }
   const BlockGeometry& block() const { return spec_.block; }
-  Level<T>& coarse() { return coarse_; }
-  Level<T>& fine() { return fine_; }
-  const Level<T>& coarse() const { return coarse_; }
+  // The coarse level, its nodes under the block restricted from the fine level first if
+  // anything changed since the last restriction: no caller reads stale values there.
+  // Collective (every rank reads it together).
+  const Level<T>& coarse();
+  // The same, for a caller that may change it (the restriction is redone at the next read).
+  Level<T>& coarse_for_update();
+  // The fine level; the non-const form marks the coarse level for restriction.
+  Level<T>& fine();
   const Level<T>& fine() const { return fine_; }
   const CoarseToFine<T>& coarse_to_fine() const { return *c2f_; }
   const FineToCoarse<T>& fine_to_coarse() const { return *f2c_; }
@@ -120,6 +125,7 @@ class TwoLevelGrid {
  private:
   template <class Fn>
   double weighted_sum(Fn&& per_node) const;
+  Prolongation prolongation() const;  // the interface's and the block shift's
 
   TwoLevelSpec spec_;
   MPI_Comm comm_ = MPI_COMM_NULL;  // for the interface messages (owned)
@@ -127,6 +133,7 @@ class TwoLevelGrid {
   std::unique_ptr<CoarseToFine<T>> c2f_;
   std::unique_ptr<FineToCoarse<T>> f2c_;
   TwoLevelProfile* profile_ = nullptr;
+  bool coarse_stale_ = true;  // the coarse nodes under the block wait for restrict_all()
 };
 
 }  // namespace winglbm

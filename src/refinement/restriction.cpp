@@ -1,0 +1,30 @@
+#include "winglbm/refinement/restriction.hpp"
+
+#include "winglbm/refinement/interface_plan.hpp"
+
+namespace winglbm {
+
+Index3 twin_of(const BlockGeometry& block, const Index3& c) {
+  Index3 q;
+  for (int a = 0; a < 3; ++a) q[a] = block.fine_index(a, 2 * c[a]);
+  return q;
+}
+
+std::vector<StencilNode> full_weighting_stencil(const BlockGeometry& block, const Index3& q) {
+  const Index3 nf = block.fine_nodes();
+  const double w1[3] = {0.25, 0.5, 0.25};
+  std::array<bool, 3> periodic;
+  for (int a = 0; a < 3; ++a) periodic[a] = block.faces[a][0] == FaceKind::periodic;
+  std::vector<StencilNode> stencil;
+  double total = 0;
+  // Interface faces are >= 2 nodes away from a twin; beyond a wall face neighbours are missing.
+  for_each_neighbour(q, nf, periodic, [&](const Index3& m, int dx, int dy, int dz) {
+    const double w = w1[dx + 1] * w1[dy + 1] * w1[dz + 1];
+    stencil.push_back({linear_index(m, nf), w});
+    total += w;
+  });
+  for (StencilNode& e : stencil) e.weight /= total;
+  return stencil;
+}
+
+}  // namespace winglbm
