@@ -158,12 +158,14 @@ void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, std::size_t to) {
                      std::min<std::size_t>(lanes, to - k - 2 * lanes));
     std::int64_t off[lanes];
     lane_offsets(offsets + k, n, off);
-    Vec f[d3q15::Q], eq[d3q15::Q], vneq[d3q15::Q];
+    Vec f[d3q15::Q], eq[d3q15::Q];
     gather(base, stride, off, f);
-    d3q15::non_equilibrium(f, eq, vneq);
+    d3q15::equilibria(d3q15::moments_of<Vec>(f), eq);
     for (int l = 0; l < n; ++l) {
+      // Lane by lane: f - f^eq of whole vectors would let the compiler fuse the product of
+      // f^eq into the difference, which rounds differently from the stored results.
       alignas(64) double neq[neq_values];
-      for (int i = 0; i < d3q15::Q; ++i) neq[i] = vneq[i][l];
+      for (int i = 0; i < d3q15::Q; ++i) neq[i] = f[i][l] - eq[i][l];
       neq[d3q15::Q] = 0;
       for (std::int64_t s = first_share[k + l]; s < first_share[k + l + 1]; ++s)
         Restriction::add_filtered(partial.data() + shares[s].partial * neq_values,
@@ -223,16 +225,16 @@ void FineToCoarse<T>::Set::store(Field<T>& coarse, const Restriction& restrictio
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + lanes; a < std::min(nodes, k + 2 * lanes); ++a)
       prefetch_node_write(coarse, coarse_offset[a]);
-    Vec f[Q], veq[Q], vneq[Q];
+    Vec f[Q], veq[Q];
     for (int i = 0; i < Q; ++i)
       for (int l = 0; l < lanes; ++l) f[i][l] = double(in[twin[k + std::min(l, n - 1)] * Q + i]);
-    d3q15::non_equilibrium(f, veq, vneq);
+    d3q15::equilibria(d3q15::moments_of<Vec>(f), veq);
     for (int l = 0; l < n; ++l) {
       const std::size_t c = k + l;
       double eq[Q], neq[Q], g[Q];
       for (int i = 0; i < Q; ++i) eq[i] = veq[i][l];
-      if (first_entry[c + 1] == first_entry[c]) {  // the twin's own f - f^eq
-        for (int i = 0; i < Q; ++i) neq[i] = vneq[i][l];
+      if (first_entry[c + 1] == first_entry[c]) {  // the twin's own f - f^eq, lane by lane
+        for (int i = 0; i < Q; ++i) neq[i] = f[i][l] - veq[i][l];
       } else {  // F[f - f^eq]: the fine ranks' partial sums, in rank order
         alignas(64) double sum[neq_values] = {};
         for (std::int64_t e = first_entry[c]; e < first_entry[c + 1]; ++e) {

@@ -123,19 +123,16 @@ inline Moments moments(const T* f) {
   return moments_of<double>(f);
 }
 
-// All 15 equilibria of eq. (A.4) given 3p, u and (3/2) u.u.
-template <class S, class V, int... I>
-inline void equilibria_from(V three_p, const Velocity<V>& u, V uu15, V (&eq)[Q],
-                            std::integer_sequence<int, I...>) {
-  ((eq[I] = equilibrium_from<I, S>(three_p, u, uu15)), ...);
-}
-
-// All 15 equilibria of eq. (A.4) for the moments m.
+// All 15 equilibria of eq. (A.4) for the moments m, in a loop the compiler unrolls (the
+// interface's form).
 template <class V>
 inline void equilibria(const MomentsOf<V>& m, V (&eq)[Q]) {
   const V three_p = 3 * m.p, uu15 = 1.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz);
-  equilibria_from<double>(three_p, Velocity<V>{m.ux, m.uy, m.uz}, uu15, eq,
-                          std::make_integer_sequence<int, Q>{});
+#pragma GCC unroll 15
+  for (int i = 0; i < Q; ++i) {
+    const V cu = double(cx[i]) * m.ux + double(cy[i]) * m.uy + double(cz[i]) * m.uz;
+    eq[i] = equilibrium_of(E[i], three_p, cu, uu15);
+  }
 }
 
 // The same for one velocity chosen at run time (initial states).
