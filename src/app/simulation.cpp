@@ -1,9 +1,9 @@
 #include "winglbm/app/simulation.hpp"
 
-#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "winglbm/app/plan.hpp"
 
@@ -206,10 +206,9 @@ template <class T>
 std::vector<LevelView<T>> Simulation<T>::levels() const {
   if (!grid_) return {{"coarse", single_.get(), LevelPlacement{{0, 0, 0}, 1.0}}};
   const Index3& o = grid_->block().origin;
-  return {
-      {"coarse", &grid_->coarse(), LevelPlacement{{0, 0, 0}, 2.0}},
-      {"fine", &std::as_const(*grid_).fine(),
-       LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
+  return {{"coarse", &grid_->coarse(), LevelPlacement{{0, 0, 0}, 2.0}},
+          {"fine", &std::as_const(*grid_).fine(),
+           LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
 }
 
 template <class T>

@@ -36,7 +36,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
   //    or new (an interpolation stencil over coarse nodes, in an order fixed by the geometry
   //    alone, so that the sums do not depend on the decomposition).
   std::vector<std::int64_t> moved_from, moved_to;  // old global index, new local offset
-  std::vector<StencilNode> stencil;  // node: global coarse index
+  std::vector<StencilNode> stencil;                // node: global coarse index
   std::vector<std::int64_t> filled_to, first_entry{0};
   const std::int64_t stride_now = now.stride(), stride_next = next.stride();
   for_each_node(Box{{0, 0, 0}, next.interior()}, [&](int x, int y, int z) {

@@ -168,8 +168,8 @@ void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, std::size_t to) {
       for (int i = 0; i < d3q15::Q; ++i) neq[i] = f[i][l] - eq[i][l];
       neq[d3q15::Q] = 0;
       for (std::int64_t s = first_share[k + l]; s < first_share[k + l + 1]; ++s)
-        Restriction::add_filtered(partial.data() + shares[s].partial * neq_values,
-                                  shares[s].weight, neq);
+        Restriction::add_filtered(partial.data() + shares[s].partial * neq_values, shares[s].weight,
+                                  neq);
     }
   }
   accumulated = to;

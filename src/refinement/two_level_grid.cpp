@@ -73,8 +73,8 @@ void TwoLevelGrid<T>::rebuild_interface() {
 // The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.
 // The restriction of the state at t (DESIGN.md's step 3 of the previous coarse step) is done
 // here, at the start of the next one: the same numbers, since nothing changes the levels in
-// between (reading the coarse level restricts on demand, coarse()), but the fine nodes it needs are packed
-// while the first fine sweep reads them, so their lines come from the cache, not from memory
+// between (reading the coarse level restricts on demand, coarse()), but the fine nodes it needs are
+// packed while the first fine sweep reads them, so their lines come from the cache, not from memory
 // a second time (on the block's x-faces each node has its own line in every component).
 template <class T>
 void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {

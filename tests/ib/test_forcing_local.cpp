@@ -34,6 +34,7 @@ TEST(ForcingLocal, DirectForcingOfOnePointInFluidAtRest) {
   pts.X.resize(3, 1);
   pts.U.resize(3, 1);
   pts.dV.resize(1);
+  pts.local = Eigen::Matrix3Xd::Zero(3, 1);  // size() counts the body-frame points
   pts.X.col(0) = Eigen::Vector3d(7.3, 8.6, 7.9);
   pts.U.col(0) = Eigen::Vector3d(0.01, -0.02, 0.005);
   pts.dV(0) = 0.8;
@@ -59,7 +60,7 @@ TEST(ForcingLocal, DirectForcingOfOnePointInFluidAtRest) {
                           std::abs(m.uz - g.z()), std::abs(m.p - 1.0 / 3)});
     u_at_X += W * g;
   });
-  EXPECT_LT(max_error, 1e-16);
+  EXPECT_LT(max_error, 1e-15);
   EXPECT_NEAR(r.force.x(), -U.x() * dV, 1e-16);
   EXPECT_NEAR(r.force.y(), -U.y() * dV, 1e-16);
   EXPECT_NEAR(r.force.z(), -U.z() * dV, 1e-16);

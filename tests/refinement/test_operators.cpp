@@ -123,7 +123,9 @@ TEST(Restriction, FilteredNonEquilibriumIsRescaled) {
 }
 
 // A block in a 64^3 domain with walls on y (a wall-adjacent stencil is one-sided there).
-BlockGeometry test_block() { return place_block({64, 64, 64}, {true, false, true}, {8, 0, 16}, {24, 20, 16}); }
+BlockGeometry test_block() {
+  return place_block({64, 64, 64}, {true, false, true}, {8, 0, 16}, {24, 20, 16});
+}
 
 double cubic(double x, double y, double z) {
   return 1 + 0.1 * x - 0.02 * y + 0.03 * z + 1e-3 * x * y * z + 2e-4 * x * x * x -
@@ -166,7 +168,11 @@ TEST(Prolongation, TimeWeightsInterpolateTheHistory) {
       for (int i = 0; i < Q; ++i)
         h[k][i] = a + b * (2 * k - 2) + quad * c * (2 * k - 2) * (2 * k - 2);
     Prolongation::interpolate_time(
-        w, [&](int k, double(&v)[Q]) { for (int i = 0; i < Q; ++i) v[i] = h[k][i]; }, out);
+        w,
+        [&](int k, double(&v)[Q]) {
+          for (int i = 0; i < Q; ++i) v[i] = h[k][i];
+        },
+        out);
     return out[0];
   };
   const TimeWeights quadratic = time_weights(TimeInterpolation::quadratic, 1, 2);

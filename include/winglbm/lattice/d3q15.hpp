@@ -142,14 +142,6 @@ inline T equilibrium(int i, T p, T ux, T uy, T uz) {
   return equilibrium_of(T(E[i]), T(3) * p, cu, T(1.5) * (ux * ux + uy * uy + uz * uz));
 }
 
-// f_i - f^eq_i(p, u) with (p, u) the moments of f; eq: the equilibria.
-template <class V>
-inline void non_equilibrium(const V (&f)[Q], V (&eq)[Q], V (&neq)[Q]) {
-  equilibria(moments_of<V>(f), eq);
-#pragma GCC unroll 15
-  for (int i = 0; i < Q; ++i) neq[i] = f[i] - eq[i];
-}
-
 // The forcing step, eq. (A.9) with dx = 1: f_i += 3 E_i c_i . g. It changes u by g and
 // leaves p unchanged.
 template <class T>

@@ -61,8 +61,8 @@ struct Prolongation {
   // I = sum_k w_k f_k over stencil nodes [first, last), whose `node` is the position of its
   // 15 populations in `values`.
   template <class T>
-  static void interpolate_space(const StencilNode* first, const StencilNode* last,
-                                const T* values, double (&I)[d3q15::Q]) {
+  static void interpolate_space(const StencilNode* first, const StencilNode* last, const T* values,
+                                double (&I)[d3q15::Q]) {
     for (int i = 0; i < d3q15::Q; ++i) I[i] = 0;
     for (const StencilNode* e = first; e != last; ++e) {
       const T* f = values + e->node * d3q15::Q;
@@ -91,11 +91,18 @@ struct Prolongation {
 
   // The change of lattice of interpolated populations f, in place (by_moment:
   // rescale.by_moment(), fixed at compile time so that BGK's is the plain loop).
+  // The split and the rescale are one loop, as the results are checked against bit for bit
+  // (the compiler's fusing of multiply-adds depends on the form).
   template <bool by_moment, class V>
   void change_lattice(V (&f)[d3q15::Q]) const {
     V eq[d3q15::Q], neq[d3q15::Q];
-    d3q15::non_equilibrium(f, eq, neq);
-    rescale.apply<by_moment>(eq, neq, f);
+    d3q15::equilibria(d3q15::moments_of<V>(f), eq);
+#pragma GCC unroll 15
+    for (int i = 0; i < d3q15::Q; ++i) {
+      neq[i] = f[i] - eq[i];
+      f[i] = eq[i] + rescale.factor * neq[i];
+    }
+    if constexpr (by_moment) rescale.add_moment_terms(f, neq);
   }
   template <class V>
   void change_lattice(V (&f)[d3q15::Q]) const {

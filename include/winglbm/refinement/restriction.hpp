@@ -65,7 +65,8 @@ struct Restriction {
   template <bool by_moment>
   void coarse_node(const double (&fine)[d3q15::Q], double (&f)[d3q15::Q]) const {
     double eq[d3q15::Q], neq[d3q15::Q];
-    d3q15::non_equilibrium(fine, eq, neq);
+    d3q15::equilibria(d3q15::moments(fine), eq);
+    for (int i = 0; i < d3q15::Q; ++i) neq[i] = fine[i] - eq[i];
     coarse_node<by_moment>(eq, neq, f);
   }
 };

@@ -101,8 +101,8 @@ class TwoLevelGrid {
 
   // Sums over both levels, each point of the domain counted once (BlockGeometry weights, in
   // fine cell volumes). Collective.
-  double mass() const;            // sum of p
-  double kinetic_energy() const;  // sum of |u|^2 / 2
+  double mass() const;                     // sum of p
+  double kinetic_energy() const;           // sum of |u|^2 / 2
   std::array<double, 3> momentum() const;  // sum of u (rho_0 = 1, eq. A.6)
 
   const TwoLevelSpec& spec() const { return spec_; }
