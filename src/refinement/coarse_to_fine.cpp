@@ -79,10 +79,8 @@ void CoarseToFine<T>::complete() {
 template <class T>
 void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
   const TimeWeights w = time_weights(time_, substep, levels_);
-  if (prolongation_.rescale.by_moment())
-    fill_weighted<true>(fine, w);
-  else
-    fill_weighted<false>(fine, w);
+  prolongation_.rescale.with_form(
+      [&](auto form) { fill_weighted<decltype(form)::value>(fine, w); });
 }
 
 template <class T>

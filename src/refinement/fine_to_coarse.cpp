@@ -203,11 +203,8 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse,
       });
   transfer.wait();
   partial_transfer.wait();
-  // One instance per form of the rescaling, so that BGK's is the plain loop.
-  if (restriction.rescale.by_moment())
-    store<true>(coarse, restriction);
-  else
-    store<false>(coarse, restriction);
+  restriction.rescale.with_form(
+      [&](auto form) { store<decltype(form)::value>(coarse, restriction); });
 }
 
 template <class T>

@@ -106,10 +106,7 @@ struct Prolongation {
   }
   template <class V>
   void change_lattice(V (&f)[d3q15::Q]) const {
-    if (rescale.by_moment())
-      change_lattice<true>(f);
-    else
-      change_lattice<false>(f);
+    rescale.with_form([&](auto form) { change_lattice<decltype(form)::value>(f); });
   }
 };
 

@@ -23,6 +23,8 @@
 // scales with tau- (docs/design/refinement.md).
 #pragma once
 
+#include <type_traits>
+
 #include "winglbm/collision/moments.hpp"
 #include "winglbm/collision/spec.hpp"
 #include "winglbm/lattice/d3q15.hpp"
@@ -51,6 +53,14 @@ struct NonEquilibriumRescale {
   }
 
   bool by_moment() const { return bulk != 0 || ghost != 0; }
+  // fn(std::bool_constant<by_moment()>): one instance per form, so that BGK's is the plain loop.
+  template <class Fn>
+  void with_form(Fn&& fn) const {
+    if (by_moment())
+      fn(std::true_type{});
+    else
+      fn(std::false_type{});
+  }
 
   // f = f^eq + sum_k factor_k P_k neq, P_k the projection on the moment group k: the stress
   // factor on every population, then the other groups' differences (by_moment: by_moment(),
