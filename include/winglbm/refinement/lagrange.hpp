@@ -1,8 +1,8 @@
 // Cubic (4-point) Lagrange interpolation from the coarse nodes of one axis to a fine node on
-// it, for the coarse-to-fine interface (refinement/coarse_to_fine.hpp). Fine positions are in
+// it, for the coarse-to-fine interface (refinement/prolongation.hpp). Fine positions are in
 // fine lattice units; coarse node j sits at fine position 2j. Interpolating the populations
 // with 4 points is exact for cubic profiles, so its error, O(dx^4), stays far below the
-// O(dx^2) of the lattice Boltzmann solution itself (the issue asks for at least second order).
+// O(dx^2) of the lattice Boltzmann solution itself (the interface must be at least second order).
 #pragma once
 
 #include <array>

@@ -1,7 +1,8 @@
 // The multi-block grid of the paper (section 4; Inamuro 2012): a coarse level of spacing 2 on
 // the whole domain and a fine level of spacing 1 on the block around the body, both split
 // over all ranks (each level has its own Cartesian communicator and rank grid, for load
-// balance), coupled by the interface of coarse_to_fine.hpp and fine_to_coarse.hpp.
+// balance), coupled by the interface of coarse_to_fine.hpp and fine_to_coarse.hpp (their
+// numerics, per node: prolongation.hpp and restriction.hpp).
 //
 // Units: fine lattice units everywhere (dx = dt = 1 on the fine level); the coarse level has
 // dx = dt = 2, and with c = 1 on both, p and u are the same numbers on both levels.
