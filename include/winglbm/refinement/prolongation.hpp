@@ -106,7 +106,10 @@ struct Prolongation {
   }
   template <class V>
   void change_lattice(V (&f)[d3q15::Q]) const {
-    rescale.with_form([&](auto form) { change_lattice<decltype(form)::value>(f); });
+    if (rescale.by_moment())
+      change_lattice<true>(f);
+    else
+      change_lattice<false>(f);
   }
 };
 
