@@ -35,7 +35,9 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
   double mass = 0, speed2 = -1;
   int bad_level = -1, fast_level = 0;
   Index3 bad_node{0, 0, 0}, fast_node{0, 0, 0};
-  for (std::size_t l = 0; l < levels.size(); ++l) {
+  // Finest level first: the coarse nodes under the block are restricted from the fine level,
+  // so a fault there is named on the level that computed it.
+  for (std::size_t l = levels.size(); l-- > 0;) {
     const Level<T>& level = *levels[l].level;
     const Field<T>& f = level.populations();
     const Index3& lo = level.decomposition().box.lo;

@@ -286,7 +286,6 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   if (!restart) history->start(series.get());
 
   auto write_fields = [&](long long step) {
-    sim.prepare_output();
     fs::create_directories(dir / "fields");
     FieldFileInfo info;
     info.step = step;
@@ -329,7 +328,6 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       cp.flight = flight.save();
     }
     if (series) series->flush();
-    sim.prepare_output();
     const double t0 = MPI_Wtime();
     const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
                                                  c.output.keep_checkpoints);

@@ -37,7 +37,7 @@ class UniformGrid final : public SolverGrid<T> {
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) override {
     level_.set_equilibrium(state);
   }
-  std::vector<LevelView<T>> levels() const override {
+  std::vector<LevelView<T>> levels() override {
     return {{"coarse", &level_, LevelPlacement{{0, 0, 0}, 1.0}}};
   }
   std::vector<CheckpointLevel<T>> checkpoint_levels() override { return {{"coarse", &level_}}; }
@@ -77,15 +77,14 @@ class RefinedGrid final : public SolverGrid<T> {
     grid_.set_equilibrium(state);
   }
   void restore_interface() override { grid_.rebuild_interface(); }
-  void prepare_output() override { grid_.restrict_all(); }
-  std::vector<LevelView<T>> levels() const override {
+  std::vector<LevelView<T>> levels() override {
     const Index3& o = grid_.block().origin;
     return {
         {"coarse", &grid_.coarse(), LevelPlacement{{0, 0, 0}, 2.0}},
         {"fine", &grid_.fine(), LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
   }
   std::vector<CheckpointLevel<T>> checkpoint_levels() override {
-    return {{"coarse", &grid_.coarse()}, {"fine", &grid_.fine()}};
+    return {{"coarse", &grid_.coarse_for_update()}, {"fine", &grid_.fine()}};
   }
 
  private:

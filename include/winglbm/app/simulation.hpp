@@ -81,10 +81,10 @@ class Simulation {
   // After populations were read from a checkpoint: the interface history restarts from the
   // current coarse state (exact for the linear time interpolation, the default).
   void restore_interface() { grid_->restore_interface(); }
-  // Before output: the coarse nodes deep under the fine block are restricted only on demand.
-  void prepare_output() { grid_->prepare_output(); }
   double updates_per_advance() const { return grid_->updates_per_step(); }
-  std::vector<LevelView<T>> levels() const { return grid_->levels(); }
+  // The levels for output, each read as it stands (the two-level grid restricts the coarse
+  // nodes under the block on demand). Collective.
+  std::vector<LevelView<T>> levels() { return grid_->levels(); }
   std::vector<CheckpointLevel<T>> checkpoint_levels() { return grid_->checkpoint_levels(); }
   std::array<int, 3> block_origin() const;
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
