@@ -19,6 +19,27 @@ NodePlace share(const std::vector<LevelView<T>>& levels, int owner, int level, c
   return {levels.at(std::size_t(buffer[0])).name, {buffer[1], buffer[2], buffer[3]}};
 }
 
+// Whether node `g` of level `l` lies within a finer level's nodes: its values there are
+// restricted from that level (refinement/restriction.hpp), so a fault is named where it was
+// computed.
+template <class T>
+bool covered_by_finer(const std::vector<LevelView<T>>& levels, std::size_t l, const Index3& g) {
+  const LevelPlacement& at = levels[l].placement;
+  for (const LevelView<T>& finer : levels) {
+    const LevelPlacement& p = finer.placement;
+    if (p.spacing >= at.spacing) continue;
+    const Index3& n = finer.level->decomposition().global;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      const double position = at.origin[a] + at.spacing * g[a];
+      inside =
+          inside && position >= p.origin[a] && position <= p.origin[a] + p.spacing * (n[a] - 1);
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 double FlowHealth::max_mach() const { return max_speed * std::sqrt(3.0); }  // c_s = 1/sqrt(3)
@@ -35,9 +56,7 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
   double mass = 0, speed2 = -1;
   int bad_level = -1, fast_level = 0;
   Index3 bad_node{0, 0, 0}, fast_node{0, 0, 0};
-  // Finest level first: the coarse nodes under the block are restricted from the fine level,
-  // so a fault there is named on the level that computed it.
-  for (std::size_t l = levels.size(); l-- > 0;) {
+  for (std::size_t l = 0; l < levels.size(); ++l) {
     const Level<T>& level = *levels[l].level;
     const Field<T>& f = level.populations();
     const Index3& lo = level.decomposition().box.lo;
@@ -46,6 +65,7 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
       double node_mass = 0;
       for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = f(i, x, y, z);
       mass += node_mass;
+      if (covered_by_finer(levels, l, {lo[0] + x, lo[1] + y, lo[2] + z})) return;
       const d3q15::Moments m = d3q15::moments(fi);
       const double u2 = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
       if (!std::isfinite(node_mass) || !std::isfinite(u2)) {

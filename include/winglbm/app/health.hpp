@@ -20,10 +20,10 @@ struct NodePlace {
 
 struct FlowHealth {
   bool finite = true;
-  NodePlace first_non_finite;  // the lowest rank's first such node, finest level first
+  NodePlace first_non_finite;  // the lowest rank's first such node (none under a finer level)
   double mass = 0;             // sum of every population of every level over all ranks
   double max_speed = 0;        // max |u| over all nodes (lattice units, the same on each level)
-  NodePlace fastest;
+  NodePlace fastest;           // likewise
   double max_mach() const;
 };
 
