@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <locale>
 #include <map>
@@ -329,167 +330,139 @@ std::string toml_integers3(const std::array<int, 3>& x) {
 struct KeySpec {
   const char* name;
   bool takes_string;  // a --set value for it may be a bare word, even `2024` or `true`
-  void (*read)(Checker&, Config&);
-  std::string (*write)(const Config&);
+  std::function<void(Checker&, Config&)> read;
+  std::function<std::string(const Config&)> write;
 };
+
+// One key per kind of value: `at(config)` names the member it reads into and writes from, so
+// reading and writing a key cannot disagree. `at` is a generic lambda
+// `MEMBER(section.member)`, called on Config& and const Config&.
+template <class At>
+KeySpec number_key(const char* name, Range range, At at) {
+  return {name, false, [=](Checker& k, Config& c) { k.number(range, at(c)); },
+          [=](const Config& c) { return toml_number(at(c)); }};
+}
+template <class At>
+KeySpec integer_key(const char* name, long long lo, long long hi, At at) {
+  return {name, false, [=](Checker& k, Config& c) { k.integer(lo, hi, at(c)); },
+          [=](const Config& c) { return toml_integer(at(c)); }};
+}
+template <class At>
+KeySpec boolean_key(const char* name, At at) {
+  return {name, false, [=](Checker& k, Config& c) { k.boolean(at(c)); },
+          [=](const Config& c) { return toml_bool(at(c)); }};
+}
+template <class At>
+KeySpec numbers3_key(const char* name, At at) {
+  return {name, false, [=](Checker& k, Config& c) { k.numbers3(at(c)); },
+          [=](const Config& c) { return toml_numbers3(at(c)); }};
+}
+template <class At>
+KeySpec number_list_key(const char* name, double lo, At at) {
+  return {name, false, [=](Checker& k, Config& c) { k.number_list(lo, at(c)); },
+          [=](const Config& c) { return toml_number_list(at(c)); }};
+}
+template <class At>
+KeySpec integers3_key(const char* name, long long lo, const char* note, At at) {
+  return {name, false, [=](Checker& k, Config& c) { k.integers3(lo, note, at(c)); },
+          [=](const Config& c) { return toml_integers3(at(c)); }};
+}
+template <class At>
+KeySpec text_key(const char* name, bool non_empty, At at) {
+  return {name, true, [=](Checker& k, Config& c) { k.text(non_empty, at(c)); },
+          [=](const Config& c) { return quote(at(c)); }};
+}
+template <class E, std::size_t N, class At>
+KeySpec word_key(const char* name, const Word<E> (&words)[N], At at) {
+  return {name, true, [=, &words](Checker& k, Config& c) { k.word(words, at(c)); },
+          [=](const Config& c) { return quote(to_string(at(c))); }};
+}
 
 struct SectionSpec {
   const char* name;
   std::vector<KeySpec> keys;
 };
 
+// The member of Config that a key reads into and writes from.
+#define MEMBER(path) \
+  [](auto& c) -> auto& { return c.path; }
+
 const std::vector<SectionSpec>& schema() {
-  using C = const Config&;
   static const std::vector<SectionSpec> sections = {
       {"case",
-       {{"name", true, [](Checker& k, Config& c) { k.text(false, c.case_.name); },
-         [](C c) { return quote(c.case_.name); }},
-        {"model", true, [](Checker& k, Config& c) { k.word(kModels, c.case_.model); },
-         [](C c) { return quote(to_string(c.case_.model)); }}}},
+       {text_key("name", false, MEMBER(case_.name)),
+        word_key("model", kModels, MEMBER(case_.model))}},
       {"flow",
-       {{"Re", false, [](Checker& k, Config& c) { k.number(above(0), c.flow.Re); },
-         [](C c) { return toml_number(c.flow.Re); }},
-        {"initial", true, [](Checker& k, Config& c) { k.word(kInitialFlows, c.flow.initial); },
-         [](C c) { return quote(to_string(c.flow.initial)); }},
-        {"body_force", false, [](Checker& k, Config& c) { k.numbers3(c.flow.body_force); },
-         [](C c) { return toml_numbers3(c.flow.body_force); }}}},
+       {number_key("Re", above(0), MEMBER(flow.Re)),
+        word_key("initial", kInitialFlows, MEMBER(flow.initial)),
+        numbers3_key("body_force", MEMBER(flow.body_force))}},
       {"grid",
-       {{"L_cells", false, [](Checker& k, Config& c) { k.integer(4, 4096, c.grid.L_cells); },
-         [](C c) { return toml_integer(c.grid.L_cells); }},
-        {"domain_L", false,
-         [](Checker& k, Config& c) { k.number(left_open(0, 1000), c.grid.domain_L); },
-         [](C c) { return toml_number(c.grid.domain_L); }},
+       {integer_key("L_cells", 4, 4096, MEMBER(grid.L_cells)),
+        number_key("domain_L", left_open(0, 1000), MEMBER(grid.domain_L)),
         // The bounds against domain_L are checked once domain_L is known (check_cross_keys).
-        {"fine_L", false, [](Checker& k, Config& c) { k.number(at_least(0), c.grid.fine_L); },
-         [](C c) { return toml_number(c.grid.fine_L); }},
-        {"height_L", false, [](Checker& k, Config& c) { k.number(above(0), c.grid.height_L); },
-         [](C c) { return toml_number(c.grid.height_L); }},
-        {"follow_body", false, [](Checker& k, Config& c) { k.boolean(c.grid.follow_body); },
-         [](C c) { return toml_bool(c.grid.follow_body); }}}},
+        number_key("fine_L", at_least(0), MEMBER(grid.fine_L)),
+        number_key("height_L", above(0), MEMBER(grid.height_L)),
+        boolean_key("follow_body", MEMBER(grid.follow_body))}},
       {"time",
-       {{"period_steps", false,
-         [](Checker& k, Config& c) { k.integer(1, INT_MAX, c.time.period_steps); },
-         [](C c) { return toml_integer(c.time.period_steps); }},
-        {"periods", false, [](Checker& k, Config& c) { k.number(above(0), c.time.periods); },
-         [](C c) { return toml_number(c.time.periods); }}}},
-      {"revolving",
-       {{"alpha_deg", false,
-         [](Checker& k, Config& c) { k.number(closed(0, 90), c.revolving.alpha_deg); },
-         [](C c) { return toml_number(c.revolving.alpha_deg); }}}},
+       {integer_key("period_steps", 1, INT_MAX, MEMBER(time.period_steps)),
+        number_key("periods", above(0), MEMBER(time.periods))}},
+      {"revolving", {number_key("alpha_deg", closed(0, 90), MEMBER(revolving.alpha_deg))}},
       {"flapping",
-       {{"alpha_m_deg", false,
-         [](Checker& k, Config& c) { k.number(closed(0, 90), c.flapping.alpha_m_deg); },
-         [](C c) { return toml_number(c.flapping.alpha_m_deg); }},
+       {number_key("alpha_m_deg", closed(0, 90), MEMBER(flapping.alpha_m_deg)),
         // theta_m = 0 would make U_ref = 4 theta_m L / T vanish.
-        {"theta_m_deg", false,
-         [](Checker& k, Config& c) { k.number(open(0, 90), c.flapping.theta_m_deg); },
-         [](C c) { return toml_number(c.flapping.theta_m_deg); }},
-        {"gamma_deg", false,
-         [](Checker& k, Config& c) { k.number(closed(0, 180), c.flapping.gamma_deg); },
-         [](C c) { return toml_number(c.flapping.gamma_deg); }}}},
+        number_key("theta_m_deg", open(0, 90), MEMBER(flapping.theta_m_deg)),
+        number_key("gamma_deg", closed(0, 180), MEMBER(flapping.gamma_deg))}},
       {"body",
-       {{"free", false, [](Checker& k, Config& c) { k.boolean(c.body.free); },
-         [](C c) { return toml_bool(c.body.free); }},
-        {"N_M", false, [](Checker& k, Config& c) { k.number(above(0), c.body.N_M); },
-         [](C c) { return toml_number(c.body.N_M); }},
-        {"gravity", false, [](Checker& k, Config& c) { k.boolean(c.body.gravity); },
-         [](C c) { return toml_bool(c.body.gravity); }},
-        {"Fr", false, [](Checker& k, Config& c) { k.number(at_least(0), c.body.Fr); },
-         [](C c) { return toml_number(c.body.Fr); }},
-        {"release_periods", false,
-         [](Checker& k, Config& c) { k.number(at_least(0), c.body.release_periods); },
-         [](C c) { return toml_number(c.body.release_periods); }},
-        {"velocity", false, [](Checker& k, Config& c) { k.numbers3(c.body.velocity); },
-         [](C c) { return toml_numbers3(c.body.velocity); }}}},
+       {boolean_key("free", MEMBER(body.free)), number_key("N_M", above(0), MEMBER(body.N_M)),
+        boolean_key("gravity", MEMBER(body.gravity)),
+        number_key("Fr", at_least(0), MEMBER(body.Fr)),
+        number_key("release_periods", at_least(0), MEMBER(body.release_periods)),
+        numbers3_key("velocity", MEMBER(body.velocity))}},
       {"sphere",
-       {{"diameter_cells", false,
-         [](Checker& k, Config& c) { k.number(closed(4, 1024), c.sphere.diameter_cells); },
-         [](C c) { return toml_number(c.sphere.diameter_cells); }},
+       {number_key("diameter_cells", closed(4, 1024), MEMBER(sphere.diameter_cells)),
         // The rigid-body approximation of the internal fluid (body/free_body.hpp) is stable
         // only above about 1.2 (Uhlmann 2005).
-        {"density_ratio", false,
-         [](Checker& k, Config& c) { k.number(closed(1.2, 1e6), c.sphere.density_ratio); },
-         [](C c) { return toml_number(c.sphere.density_ratio); }},
+        number_key("density_ratio", closed(1.2, 1e6), MEMBER(sphere.density_ratio)),
         // Checked against diameter_cells in check_cross_keys.
-        {"retraction_cells", false,
-         [](Checker& k, Config& c) { k.number(at_least(0), c.sphere.retraction_cells); },
-         [](C c) { return toml_number(c.sphere.retraction_cells); }},
-        {"galileo", false,
-         [](Checker& k, Config& c) { k.number(left_open(0, 1e5), c.sphere.galileo); },
-         [](C c) { return toml_number(c.sphere.galileo); }},
-        {"gravity_lattice", false,
-         [](Checker& k, Config& c) { k.number(left_open(0, 0.01), c.sphere.gravity_lattice); },
-         [](C c) { return toml_number(c.sphere.gravity_lattice); }},
-        {"box_D", false, [](Checker& k, Config& c) { k.numbers3(c.sphere.box_D); },
-         [](C c) { return toml_numbers3(c.sphere.box_D); }},
-        {"start_D", false, [](Checker& k, Config& c) { k.numbers3(c.sphere.start_D); },
-         [](C c) { return toml_numbers3(c.sphere.start_D); }}}},
+        number_key("retraction_cells", at_least(0), MEMBER(sphere.retraction_cells)),
+        number_key("galileo", left_open(0, 1e5), MEMBER(sphere.galileo)),
+        number_key("gravity_lattice", left_open(0, 0.01), MEMBER(sphere.gravity_lattice)),
+        numbers3_key("box_D", MEMBER(sphere.box_D)),
+        numbers3_key("start_D", MEMBER(sphere.start_D))}},
       {"ib",
-       {{"iterations", false, [](Checker& k, Config& c) { k.integer(0, 100, c.ib.iterations); },
-         [](C c) { return toml_integer(c.ib.iterations); }},
-        {"body_points", false, [](Checker& k, Config& c) { k.boolean(c.ib.body_points); },
-         [](C c) { return toml_bool(c.ib.body_points); }},
-        {"retraction_cells", false,
-         [](Checker& k, Config& c) { k.number(at_least(0), c.ib.retraction_cells); },
-         [](C c) { return toml_number(c.ib.retraction_cells); }}}},
+       {integer_key("iterations", 0, 100, MEMBER(ib.iterations)),
+        boolean_key("body_points", MEMBER(ib.body_points)),
+        number_key("retraction_cells", at_least(0), MEMBER(ib.retraction_cells))}},
       {"output",
-       {{"dir", true, [](Checker& k, Config& c) { k.text(true, c.output.dir); },
-         [](C c) { return quote(c.output.dir); }},
-        {"forces_every_steps", false,
-         [](Checker& k, Config& c) { k.integer(1, INT_MAX, c.output.forces_every_steps); },
-         [](C c) { return toml_integer(c.output.forces_every_steps); }},
-        {"fields_every_periods", false,
-         [](Checker& k, Config& c) { k.number(at_least(0), c.output.fields_every_periods); },
-         [](C c) { return toml_number(c.output.fields_every_periods); }},
-        {"fields_at", false, [](Checker& k, Config& c) { k.number_list(0, c.output.fields_at); },
-         [](C c) { return toml_number_list(c.output.fields_at); }},
-        {"checkpoint_every_steps", false,
-         [](Checker& k, Config& c) { k.integer(0, INT_MAX, c.output.checkpoint_every_steps); },
-         [](C c) { return toml_integer(c.output.checkpoint_every_steps); }},
-        {"keep_checkpoints", false,
-         [](Checker& k, Config& c) { k.integer(1, INT_MAX, c.output.keep_checkpoints); },
-         [](C c) { return toml_integer(c.output.keep_checkpoints); }},
-        {"progress_seconds", false,
-         [](Checker& k, Config& c) { k.number(above(0), c.output.progress_seconds); },
-         [](C c) { return toml_number(c.output.progress_seconds); }}}},
-      {"parallel",
-       {{"ranks", false,
-         [](Checker& k, Config& c) { k.integers3(0, " (0: automatic)", c.parallel.ranks); },
-         [](C c) { return toml_integers3(c.parallel.ranks); }}}},
+       {text_key("dir", true, MEMBER(output.dir)),
+        integer_key("forces_every_steps", 1, INT_MAX, MEMBER(output.forces_every_steps)),
+        number_key("fields_every_periods", at_least(0), MEMBER(output.fields_every_periods)),
+        number_list_key("fields_at", 0, MEMBER(output.fields_at)),
+        integer_key("checkpoint_every_steps", 0, INT_MAX, MEMBER(output.checkpoint_every_steps)),
+        integer_key("keep_checkpoints", 1, INT_MAX, MEMBER(output.keep_checkpoints)),
+        number_key("progress_seconds", above(0), MEMBER(output.progress_seconds))}},
+      {"parallel", {integers3_key("ranks", 0, " (0: automatic)", MEMBER(parallel.ranks))}},
       {"boundary",
-       {{"x", true, [](Checker& k, Config& c) { k.word(kBoundaries, c.boundary.kind[0]); },
-         [](C c) { return quote(to_string(c.boundary.kind[0])); }},
-        {"y", true, [](Checker& k, Config& c) { k.word(kBoundaries, c.boundary.kind[1]); },
-         [](C c) { return quote(to_string(c.boundary.kind[1])); }},
-        {"z", true, [](Checker& k, Config& c) { k.word(kBoundaries, c.boundary.kind[2]); },
-         [](C c) { return quote(to_string(c.boundary.kind[2])); }}}},
+       {word_key("x", kBoundaries, MEMBER(boundary.kind[0])),
+        word_key("y", kBoundaries, MEMBER(boundary.kind[1])),
+        word_key("z", kBoundaries, MEMBER(boundary.kind[2]))}},
       {"lattice",
-       {{"precision", true, [](Checker& k, Config& c) { k.word(kPrecisions, c.lattice.precision); },
-         [](C c) { return quote(to_string(c.lattice.precision)); }},
-        {"collision", true,
-         [](Checker& k, Config& c) { k.word(kCollisions, c.lattice.collision.kind); },
-         [](C c) { return quote(to_string(c.lattice.collision.kind)); }},
+       {word_key("precision", kPrecisions, MEMBER(lattice.precision)),
+        word_key("collision", kCollisions, MEMBER(lattice.collision.kind)),
         // TRT: Lambda = (tau+ - 1/2)(tau- - 1/2) of the odd moments.
-        {"trt_magic", false,
-         [](Checker& k, Config& c) { k.number(above(0), c.lattice.collision.trt_magic); },
-         [](C c) { return toml_number(c.lattice.collision.trt_magic); }},
+        number_key("trt_magic", above(0), MEMBER(lattice.collision.trt_magic)),
         // MRT and BGK_BULK: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2).
-        {"bulk_viscosity_ratio", false,
-         [](Checker& k, Config& c) {
-           k.number(above(0), c.lattice.collision.bulk_viscosity_ratio);
-         },
-         [](C c) { return toml_number(c.lattice.collision.bulk_viscosity_ratio); }},
+        number_key("bulk_viscosity_ratio", above(0),
+                   MEMBER(lattice.collision.bulk_viscosity_ratio)),
         // MRT: the rates of the ghost moments (epsilon, m_xyz) and of the energy fluxes (q);
         // a rate of 2 or more is unstable.
-        {"ghost_rate", false,
-         [](Checker& k, Config& c) { k.number(open(0, 2), c.lattice.collision.ghost_rate); },
-         [](C c) { return toml_number(c.lattice.collision.ghost_rate); }},
-        {"energy_flux_rate", false,
-         [](Checker& k, Config& c) { k.number(open(0, 2), c.lattice.collision.energy_flux_rate); },
-         [](C c) { return toml_number(c.lattice.collision.energy_flux_rate); }}}},
+        number_key("ghost_rate", open(0, 2), MEMBER(lattice.collision.ghost_rate)),
+        number_key("energy_flux_rate", open(0, 2), MEMBER(lattice.collision.energy_flux_rate))}},
   };
   return sections;
 }
+
+#undef MEMBER
 
 const SectionSpec* find_section(const std::string& name) {
   for (const auto& s : schema()) {

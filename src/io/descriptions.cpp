@@ -14,14 +14,9 @@ const std::string kVelocity = "lattice: dx/dt (fine level)";
 const std::string kForce = "lattice: rho dx^4/dt^2 (rho = 1, fine dx = dt = 1)";
 const std::string kPower = "lattice: rho dx^5/dt^3 (rho = 1, fine dx = dt = 1)";
 
-Description lookup(const std::map<std::string, Description>& table, const std::string& name) {
-  const auto it = table.find(name);
-  return it != table.end() ? it->second : Description{"unknown", name};
-}
-
-}  // namespace
-
-Description describe_column(const std::string& name) {
+// Every dataset name winglbm writes: the time-series columns (forces.h5, history.h5) and the
+// field files' datasets share none.
+const std::map<std::string, Description>& datasets() {
   static const std::map<std::string, Description> table{
       {"step", {"fine time steps", "fine-level time step"}},
       {"t_over_T", {kDimensionless, "time over the period T"}},
@@ -41,12 +36,6 @@ Description describe_column(const std::string& name) {
       {"body_vx", {kVelocity, "body velocity x"}},
       {"body_vy", {kVelocity, "body velocity y"}},
       {"body_vz", {kVelocity, "body velocity z"}},
-  };
-  return lookup(table, name);
-}
-
-Description describe_field(const std::string& name) {
-  static const std::map<std::string, Description> table{
       {"u", {kVelocity, "flow velocity (x, y, z components; units of the lattice speed c)"}},
       {"p", {"lattice: rho dx^2/dt^2 (rho = 1, fine dx = dt = 1)", "pressure (eq. A.5)"}},
       {"Q", {"lattice: fine dt^-2", "Q criterion (eq. 13)"}},
@@ -64,8 +53,19 @@ Description describe_field(const std::string& name) {
       {"points_part",
        {kDimensionless, "body part of a point: 0 wing 1, 1 wing 2, 2 body, 3 sphere"}},
   };
-  return lookup(table, name);
+  return table;
 }
+
+Description lookup(const std::string& name) {
+  const auto it = datasets().find(name);
+  return it != datasets().end() ? it->second : Description{"unknown", name};
+}
+
+}  // namespace
+
+Description describe_column(const std::string& name) { return lookup(name); }
+
+Description describe_field(const std::string& name) { return lookup(name); }
 
 const char* code_version() { return WINGLBM_CODE_VERSION; }
 
