@@ -11,14 +11,11 @@
 #             exit status 1, the reason on stderr and in summary.json, a checkpoint written.
 # Usage: free_flight.sh WINGLBM_BINARY INPUT WORKDIR TEST
 set -euo pipefail
-bin=$1
-input=$2
-work=$3
-test=$4
+source "$(dirname "$0")/case_args.sh" "$@"
 run() {  # run NP ARGS...
   local np=$1
   shift
-  mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$np" "$bin" run "$input" \
+  winglbm_run "$np" \
     --set grid.L_cells=8 --set grid.fine_L=4 --set time.period_steps=400 --set flow.Re=200 \
     --set body.Fr=0.6 --set grid.height_L=6 --set output.fields_every_periods=0 --set output.checkpoint_every_steps=0 \
     --set output.progress_seconds=1000 --set lattice.collision=bgk "$@"

@@ -11,14 +11,11 @@
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
 set -euo pipefail
-bin=$1
-input=$2
-work=$3
-test=$4
+source "$(dirname "$0")/case_args.sh" "$@"
 run() {  # run NP ARGS...
   local np=$1
   shift
-  mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$np" "$bin" run "$input" \
+  winglbm_run "$np" \
     --set grid.L_cells=8 --set time.period_steps=600 --set output.fields_every_periods=0 \
     --set output.checkpoint_every_steps=0 --set output.progress_seconds=1000 "$@"
 }
