@@ -15,6 +15,7 @@
 
 #include "support/gather.hpp"
 #include "support/mpi_world.hpp"
+#include "support/taylor_green.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
@@ -26,7 +27,7 @@ struct Errors {
 };
 
 Errors taylor_green(int w, double tau_fine, double u0, CollisionKind kind) {
-  const double nu = (tau_fine - 0.5) / 3, k = 2 * M_PI / w;
+  const test::TaylorGreen2D flow(w, tau_fine, u0);
   const BlockGeometry block =
       place_block({w, w, w / 2}, {true, true, true}, {w / 4, w / 4, w / 8}, {w / 2, w / 2, w / 4});
   CollisionSpec c;
@@ -34,36 +35,20 @@ Errors taylor_green(int w, double tau_fine, double u0, CollisionKind kind) {
   TwoLevelSpec spec =
       make_two_level_spec(block, tau_fine, {0, 0, 0}, test::world_size(), {0, 0, 0}, c);
   TwoLevelGrid<double> grid(MPI_COMM_WORLD, spec);
-  auto analytic = [=](double x, double y, double t) {
-    const double d = std::exp(-2 * nu * k * k * t);
-    return d3q15::Moments{
-        1.0 / 3 + u0 * u0 / 4 * (std::cos(2 * k * x) + std::cos(2 * k * y)) * d * d,
-        u0 * std::sin(k * x) * std::cos(k * y) * d, -u0 * std::cos(k * x) * std::sin(k * y) * d,
-        0.0};
-  };
-  grid.set_equilibrium([&](int x, int y, int) { return analytic(x, y, 0.0); });
-  const int coarse_steps = int(std::round(1.0 / (2 * nu * k * k) / 2));
+  grid.set_equilibrium([&](int x, int y, int) { return flow.at(x, y, 0.0); });
+  const int coarse_steps = flow.coarse_steps();
   for (int s = 0; s < coarse_steps; ++s) grid.step();
   const double t = 2.0 * coarse_steps;
-  grid.restrict_all();
   const auto coarse = test::gather_state(grid.coarse());
   const auto fine = test::gather_state(grid.fine());
   Errors r;
   if (test::world_rank() == 0) {
-    auto error = [&](const test::GlobalState& s, auto pos) {
-      double e2 = 0, n2 = 0;
-      for (int z = 0; z < s.nodes[2]; ++z)
-        for (int y = 0; y < s.nodes[1]; ++y)
-          for (int x = 0; x < s.nodes[0]; ++x) {
-            const auto a = analytic(pos(0, x), pos(1, y), t);
-            const std::size_t g = s.at(x, y, z);
-            e2 += std::pow(s.ux[g] - a.ux, 2) + std::pow(s.uy[g] - a.uy, 2) + std::pow(s.uz[g], 2);
-            n2 += a.ux * a.ux + a.uy * a.uy;
-          }
-      return std::sqrt(e2 / n2);
-    };
-    r.coarse = error(coarse, [](int, int i) { return 2.0 * i; });
-    r.fine = error(fine, [&](int a, int i) { return double(block.fine_position(a, i)); });
+    r.coarse = flow.error(
+                       coarse, [](int, int i) { return 2.0 * i; }, t)
+                   .velocity;
+    r.fine = flow.error(
+                     fine, [&](int a, int i) { return double(block.fine_position(a, i)); }, t)
+                 .velocity;
     std::printf("%s W = %d: velocity error coarse %.4e, fine %.4e\n",
                 kind == CollisionKind::bgk   ? "BGK"
                 : kind == CollisionKind::trt ? "TRT"

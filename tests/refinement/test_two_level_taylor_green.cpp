@@ -19,6 +19,7 @@
 
 #include "support/gather.hpp"
 #include "support/mpi_world.hpp"
+#include "support/taylor_green.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
@@ -33,46 +34,28 @@ struct Result {
 };
 
 Result taylor_green(int w, double tau_fine, double u0, TimeInterpolation time) {
-  const double nu = (tau_fine - 0.5) / 3, k = 2 * M_PI / w;
+  const test::TaylorGreen2D flow(w, tau_fine, u0);
   const BlockGeometry block =
       place_block({w, w, w / 2}, {true, true, true}, {w / 4, w / 4, w / 8}, {w / 2, w / 2, w / 4});
   TwoLevelSpec spec = make_two_level_spec(block, tau_fine, {0, 0, 0}, world_size());
   spec.time_interpolation = time;
   TwoLevelGrid<double> grid(MPI_COMM_WORLD, spec);
-  auto analytic = [=](double x, double y, double t) {
-    const double d = std::exp(-2 * nu * k * k * t);
-    return d3q15::Moments{
-        1.0 / 3 + u0 * u0 / 4 * (std::cos(2 * k * x) + std::cos(2 * k * y)) * d * d,
-        u0 * std::sin(k * x) * std::cos(k * y) * d, -u0 * std::cos(k * x) * std::sin(k * y) * d,
-        0.0};
-  };
-  grid.set_equilibrium([&](int x, int y, int) { return analytic(x, y, 0.0); });
-  const int coarse_steps = int(std::round(1.0 / (2 * nu * k * k) / 2));
+  grid.set_equilibrium([&](int x, int y, int) { return flow.at(x, y, 0.0); });
+  const int coarse_steps = flow.coarse_steps();
   for (int s = 0; s < coarse_steps; ++s) grid.step();
   const double t = 2.0 * coarse_steps;
-  grid.restrict_all();  // the coarse level under the block is read below
   const auto coarse = test::gather_state(grid.coarse());
   const auto fine = test::gather_state(grid.fine());
   Result r;
   if (grid.coarse().decomposition().rank == 0) {
-    double dot = 0, norm = 0;
-    auto error = [&](const test::GlobalState& s, auto pos) {
-      double e2 = 0, n2 = 0;
-      for (int z = 0; z < s.nodes[2]; ++z)
-        for (int y = 0; y < s.nodes[1]; ++y)
-          for (int x = 0; x < s.nodes[0]; ++x) {
-            const auto a = analytic(pos(0, x), pos(1, y), t);
-            const std::size_t g = s.at(x, y, z);
-            e2 += std::pow(s.ux[g] - a.ux, 2) + std::pow(s.uy[g] - a.uy, 2) + std::pow(s.uz[g], 2);
-            n2 += a.ux * a.ux + a.uy * a.uy;
-            dot += s.ux[g] * a.ux + s.uy[g] * a.uy;
-            norm += a.ux * a.ux + a.uy * a.uy;
-          }
-      return std::sqrt(e2 / n2);
-    };
-    r.coarse = error(coarse, [](int, int i) { return 2.0 * i; });
-    r.fine = error(fine, [&](int a, int i) { return double(block.fine_position(a, i)); });
-    r.amplitude = dot / norm;
+    // The amplitude over both levels together: sum(u . a) / sum(a . a) of the two.
+    const auto c = flow.error(
+        coarse, [](int, int i) { return 2.0 * i; }, t);
+    const auto f = flow.error(
+        fine, [&](int a, int i) { return double(block.fine_position(a, i)); }, t);
+    r.coarse = c.velocity;
+    r.fine = f.velocity;
+    r.amplitude = (c.dot + f.dot) / (c.norm + f.norm);
   }
   MPI_Bcast(&r, 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   if (grid.coarse().decomposition().rank == 0)
@@ -85,36 +68,21 @@ Result taylor_green(int w, double tau_fine, double u0, TimeInterpolation time) {
 
 // The same flow on one uniform level of spacing `dx` (1 or 2) over the whole domain.
 double uniform_error(int w, double tau_fine, double u0, int dx) {
-  const double nu = (tau_fine - 0.5) / 3, k = 2 * M_PI / w;
+  const test::TaylorGreen2D flow(w, tau_fine, u0);
   LevelSpec spec;
   spec.nodes = {w / dx, w / dx, w / 2 / dx};
   spec.tau = 0.5 + (tau_fine - 0.5) / dx;
   spec.rank_grid = choose_rank_grid(world_size(), spec.nodes, {0, 0, 0});
   Level<double> level(MPI_COMM_WORLD, spec);
-  auto analytic = [=](double x, double y, double t) {
-    const double d = std::exp(-2 * nu * k * k * t);
-    return d3q15::Moments{
-        1.0 / 3 + u0 * u0 / 4 * (std::cos(2 * k * x) + std::cos(2 * k * y)) * d * d,
-        u0 * std::sin(k * x) * std::cos(k * y) * d, -u0 * std::cos(k * x) * std::sin(k * y) * d,
-        0.0};
-  };
-  level.set_equilibrium([&](int x, int y, int) { return analytic(dx * x, dx * y, 0.0); });
-  const int coarse_steps = int(std::round(1.0 / (2 * nu * k * k) / 2));
+  level.set_equilibrium([&](int x, int y, int) { return flow.at(dx * x, dx * y, 0.0); });
+  const int coarse_steps = flow.coarse_steps();
   for (int s = 0; s < coarse_steps * 2 / dx; ++s) level.step();
   const auto st = test::gather_state(level);
   double e = 0;
-  if (level.decomposition().rank == 0) {
-    double e2 = 0, n2 = 0;
-    for (int z = 0; z < st.nodes[2]; ++z)
-      for (int y = 0; y < st.nodes[1]; ++y)
-        for (int x = 0; x < st.nodes[0]; ++x) {
-          const auto a = analytic(dx * x, dx * y, 2.0 * coarse_steps);
-          const std::size_t g = st.at(x, y, z);
-          e2 += std::pow(st.ux[g] - a.ux, 2) + std::pow(st.uy[g] - a.uy, 2) + std::pow(st.uz[g], 2);
-          n2 += a.ux * a.ux + a.uy * a.uy;
-        }
-    e = std::sqrt(e2 / n2);
-  }
+  if (level.decomposition().rank == 0)
+    e = flow.error(
+                st, [&](int, int i) { return double(dx * i); }, 2.0 * coarse_steps)
+            .velocity;
   MPI_Bcast(&e, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   if (level.decomposition().rank == 0)
     std::printf("W = %d uniform spacing %d: velocity error %.3e\n", w, dx, e);
