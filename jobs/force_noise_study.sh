@@ -11,9 +11,9 @@
 #   bgk_bulk10  BGK with only its bulk viscosity raised 10 x (collision = "bgk_bulk")
 #   mrt30       MRT, bulk viscosity 30 x (L = 20 only: the remedy that meets the target)
 #   bgk_bulk30  BGK with its bulk viscosity 30 x (diverged at step 412)
-# L40 (not in `all`): the paper's resolution (T = 6000, 2 periods), BGK against MRT 30 x, and
-# the two C_L/C_P histories drawn into OUT/L40_histories.png: 4 GiB, about 6 minutes per period
-# on 2 quiet ranks (RANKS=2).
+# L40 (not in `all`): the paper's resolution (T = 6000, L40_PERIODS periods, default 2), BGK
+# against MRT 30 x, and the two C_L/C_P histories drawn into OUT/L40_histories.png: 4 GiB,
+# about 6 minutes per period on 2 quiet ranks (RANKS=2), 30 on one.
 # Results of 2026-12-16: docs/force-noise.md. About 30 minutes on one core (RANKS=1).
 # Usage: jobs/force_noise_study.sh [OUT] [L12|L20|L40|all]   (default output/force_noise_study all)
 set -euo pipefail
@@ -54,8 +54,9 @@ if [ "$which" = L20 ] || [ "$which" = all ]; then
     --set lattice.bulk_viscosity_ratio=30
 fi
 if [ "$which" = L40 ]; then
-  run_case bgk 40 6000 2
-  run_case mrt30 40 6000 2 --set 'lattice.collision="mrt"' --set lattice.bulk_viscosity_ratio=30
+  periods=${L40_PERIODS:-2}
+  run_case bgk 40 6000 "$periods"
+  run_case mrt30 40 6000 "$periods" --set 'lattice.collision="mrt"' --set lattice.bulk_viscosity_ratio=30
   PYTHONPATH=$root /usr/bin/python3 -m postprocess.plot_history --all -o "$out/L40_histories.png" \
     "$out/L40_bgk/forces.h5" "$out/L40_mrt30/forces.h5"
 fi
