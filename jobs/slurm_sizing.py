@@ -5,10 +5,13 @@
 
 prints the sbatch options (`--ntasks=64 --mem-per-cpu=2400M --time=10:30:00`) or, with
 --write, a job script for that one run with the options as #SBATCH lines, which runs
-jobs/slurm_run.sh and resubmits itself (same resources) until the run is complete.
+jobs/slurm_run.sh and resubmits itself (same resources) until the run is complete. The per-rank
+rate the time is sized for, and where it came from (--mlups-per-rank, check's calibrated rate
+from `winglbm bench --calibrate`, or check's assumed one), goes to stderr and into the job
+script's comment, so that stdout stays the options alone (`sbatch $(jobs/slurm_sizing.py ...)`).
 
 Without --ranks the rank count is the smallest power of two whose estimated run time
-(check's core-hours, rescaled from the per-rank rate check assumes, `assumed_mlups_per_rank`
+(check's core-hours, rescaled from the per-rank rate check uses, `assumed_mlups_per_rank`
 of its JSON, to --mlups-per-rank where given) fits in
 --target-hours and whose memory per rank fits in --max-mem-mib. The time limit is the
 estimate plus a quarter and 20 minutes, at most --max-hours; a longer run continues in
@@ -57,15 +60,18 @@ def hhmmss(hours):
 
 def size(config, sets=(), ranks=None, mlups_per_rank=None, target_hours=12.0,
          max_hours=24.0, max_mem_mib=4000.0, max_ranks=1024, binary=None):
-    """{ranks, mem_per_cpu_mib, time, hours, core_hours, mib_per_rank} for one input;
-    `mlups_per_rank`: the cluster's rate (default: the rate check assumes)."""
+    """{ranks, mem_per_cpu_mib, time, hours, core_hours, mib_per_rank, mlups_per_rank,
+    rate_source} for one input; `mlups_per_rank`: the cluster's rate (default: the rate check
+    uses for the chosen rank count, calibrated or assumed)."""
+    def core_hours_of(plan):
+        scale = plan["assumed_mlups_per_rank"] / mlups_per_rank if mlups_per_rank else 1.0
+        return plan["core_hours"] * scale
+
     first = check(config, sets, 1, binary)
-    scale = first["assumed_mlups_per_rank"] / mlups_per_rank if mlups_per_rank else 1.0
-    core_hours = first["core_hours"] * scale
     plan = first
     if ranks is None:
         # From the one-rank plan (time and memory scale about as 1/ranks), then confirmed.
-        need = max(core_hours / target_hours, first["mib_per_rank"] / max_mem_mib, 1.0)
+        need = max(core_hours_of(first) / target_hours, first["mib_per_rank"] / max_mem_mib, 1.0)
         ranks = min(max_ranks, 2 ** math.ceil(math.log2(need) - 1e-9))
         while True:
             plan = first if ranks == 1 else check(config, sets, ranks, binary)
@@ -74,11 +80,21 @@ def size(config, sets=(), ranks=None, mlups_per_rank=None, target_hours=12.0,
             ranks *= 2
     elif ranks != 1:
         plan = check(config, sets, ranks, binary)
+    # The plan of the chosen rank count: a calibration file may hold a rate for it.
+    core_hours = core_hours_of(plan)
+    rate = mlups_per_rank or plan["assumed_mlups_per_rank"]
+    source = ("given (--mlups-per-rank)" if mlups_per_rank else
+              f"winglbm check: {plan.get('rate_source', 'assumed')}")
     hours = core_hours / ranks
     return {"ranks": ranks, "mib_per_rank": plan["mib_per_rank"],
             "mem_per_cpu_mib": math.ceil(plan["mib_per_rank"] * 1.25 + 256),
             "hours": hours, "time": hhmmss(min(max_hours, hours * 1.25 + 1 / 3)),
-            "core_hours": core_hours, "output_dir": plan["output_dir"]}
+            "core_hours": core_hours, "output_dir": plan["output_dir"],
+            "mlups_per_rank": rate, "rate_source": source}
+
+
+def rate_line(s):
+    return f"rate {s['mlups_per_rank']:.4g} MLUPS per rank: {s['rate_source']}"
 
 
 def sbatch_options(s):
@@ -110,7 +126,8 @@ def single_run_script(config, sets, s, path, binary=None):
             f"exec bash \"$root/jobs/slurm_run.sh\" {shlex.quote(str(config))} {args}")
     comment = (f"One winglbm run of {config.name}, sized by winglbm check: about "
                f"{s['core_hours']:.3g} core-hours, {s['hours']:.3g} h on {s['ranks']} ranks, "
-               f"{s['mib_per_rank']:.0f} MiB per rank.\nSubmit with: sbatch {path}")
+               f"{s['mib_per_rank']:.0f} MiB per rank.\n{rate_line(s)}\n"
+               f"Submit with: sbatch {path}")
     options = sbatch_options(s) + [f"--output={path.parent}/{path.stem}-%j.out"]
     return job_script(config.stem, options, body, comment)
 
@@ -136,6 +153,7 @@ def main(argv=None):
     except RuntimeError as e:
         print(e, file=sys.stderr)
         return 2
+    print(rate_line(s), file=sys.stderr)
     if a.write:
         pathlib.Path(a.write).write_text(single_run_script(a.config, a.set, s, a.write, a.binary))
         print(f"wrote {a.write}: {' '.join(sbatch_options(s))}")

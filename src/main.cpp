@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--fine-fraction", bench.fine_fraction,
                         "time the two-level grid: fine block side / cube side (e.g. 0.25); "
                         "MLUPS count coarse + 2 x fine nodes per coarse step");
+  bench_cmd->add_flag("--calibrate", bench.calibrate,
+                      "time the kernel and the two-level step (fine fraction 0.25 unless "
+                      "given) and keep their per-rank rates for check's estimates "
+                      "($WINGLBM_CALIBRATION, else ~/.config/winglbm/calibration.json)");
 
   int status = 0;
   try {

@@ -6,14 +6,21 @@
 // own cost) and one uniform level of as many updates per step (the multi-block overhead as
 // the issue defines it, which also holds the kernel's dependence on box shapes), timed in
 // turn within each repeat, and where the two-level step spends its time, phase by phase.
+// With --calibrate, both on the ranks running, kept for check's time estimates.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <stdexcept>
 #include <vector>
 
+#include "winglbm/app/calibration.hpp"
 #include "winglbm/app/commands.hpp"
+#include "winglbm/io/descriptions.hpp"
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
@@ -36,25 +43,45 @@ double timed(MPI_Comm world, int steps, const std::function<void()>& step) {
   return t;
 }
 
-// Best of several timed repeats, as STREAM (and so ../shared/tools/roofline) does: on a
-// shared machine the fastest repeat is the one least disturbed by other work.
-double best_seconds(const BenchOptions& o, MPI_Comm world, int rank, double updates_per_step,
-                    const char* what, const std::function<void()>& step) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Seconds of the timed repeats: the best, as STREAM (and so ../shared/tools/roofline) reports
+// (on a shared machine the fastest repeat is the one least disturbed by other work), and the
+// median, the typical repeat (what --calibrate keeps for estimates of whole runs).
+struct RepeatSeconds {
+  double best = 1e300, median = 0;
+};
+
+RepeatSeconds repeat_seconds(const BenchOptions& o, MPI_Comm world, int rank,
+                             double updates_per_step, const char* what,
+                             const std::function<void()>& step) {
   for (int s = 0; s < o.warmup; ++s) step();
-  double seconds = 1e300;
+  RepeatSeconds out;
+  std::vector<double> all;
   for (int r = 0; r < o.repeats; ++r) {
     const double t = timed(world, o.steps, step);
     if (rank == 0)
       std::printf("bench: %s repeat %d: %.2f MLUPS\n", what, r + 1,
                   updates_per_step * o.steps / t / 1e6);
-    seconds = std::min(seconds, t);
+    out.best = std::min(out.best, t);
+    all.push_back(t);
   }
-  return seconds;
+  out.median = median(all);
+  return out;
 }
 
+// MLUPS of the best and of the median repeat.
+struct Mlups {
+  double best = 0, median = 0;
+};
+
 template <class T>
-double bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, const Index3& n,
-                   const char* what) {
+Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, const Index3& n,
+                  const char* what) {
   LevelSpec spec;
   spec.nodes = n;
   spec.periodic = {true, true, true};
@@ -63,7 +90,8 @@ double bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, co
   Level<T> level(world, spec);
   level.set_equilibrium(bench_flow);
   const double updates = double(n[0]) * n[1] * n[2];
-  const double seconds = best_seconds(o, world, rank, updates, what, [&] { level.step(); });
+  const RepeatSeconds t = repeat_seconds(o, world, rank, updates, what, [&] { level.step(); });
+  const double seconds = t.best;
   if (rank == 0) {
     std::printf("bench: %s: %d x %d x %d periodic nodes, %d steps, %d ranks as %d x %d x %d, %s\n",
                 what, n[0], n[1], n[2], o.steps, size, spec.rank_grid[0], spec.rank_grid[1],
@@ -73,13 +101,7 @@ double bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, co
         "written)\n",
         what, seconds, 2.0 * d3q15::Q * sizeof(T));
   }
-  return updates * o.steps / seconds / 1e6;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return {updates * o.steps / t.best / 1e6, updates * o.steps / t.median / 1e6};
 }
 
 // The two-level step against (a) its own levels stepped without the coupling and (b) one
@@ -87,7 +109,7 @@ double median(std::vector<double> v) {
 // so that a change of the machine's load hits all three alike: on a shared machine the
 // ratios of one repeat are steadier than ratios of best times taken minutes apart.
 template <class T>
-double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
+Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   const int w = o.cells - o.cells % 2;
   const int d = std::max(8, 2 * int(std::lround(o.fine_fraction * w / 2)));
   const BlockGeometry block =
@@ -134,7 +156,7 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
     uncoupled();
     uniform();
   }
-  std::vector<double> coupling, multi_block;
+  std::vector<double> coupling, multi_block, two_level_seconds;
   double best_two = 1e300, best_uncoupled = 1e300, best_one = 1e300;
   TwoLevelProfile best_profile;
   for (int r = 0; r < o.repeats; ++r) {
@@ -147,6 +169,7 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
     const double mlups2 = updates * o.steps / t2 / 1e6, mlups1 = one_updates * o.steps / t1 / 1e6;
     coupling.push_back(100.0 * (t2 / tu - 1));
     multi_block.push_back(100.0 * (mlups1 / mlups2 - 1));
+    two_level_seconds.push_back(t2);
     if (t2 < best_two) best_profile = profile;
     best_two = std::min(best_two, t2);
     best_uncoupled = std::min(best_uncoupled, tu);
@@ -183,7 +206,59 @@ double bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size
         "multi-block overhead %.1f %% of the best times, median of the repeats %.1f %%\n",
         mlups, reference, 100.0 * (reference / mlups - 1), median(multi_block));
   }
-  return mlups;
+  return {mlups, updates * o.steps / median(two_level_seconds) / 1e6};
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm t{};
+  gmtime_r(&now, &t);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &t);
+  return text;
+}
+
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+// --calibrate: the kernel and the two-level step on the ranks running, their median repeats
+// per rank kept in the calibration file for check's estimates (app/calibration.hpp).
+int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
+  const std::string path = calibration_path();
+  read_calibration(path);  // a malformed file is refused before minutes of timing, not after
+  BenchOptions two = o;
+  two.fine_fraction = o.fine_fraction > 0 ? o.fine_fraction : 0.25;
+  const bool dp = o.precision == "double";
+  const Index3 cube{o.cells, o.cells, o.cells};
+  const Mlups kernel = dp ? bench_level<double>(o, world, rank, size, cube, "level")
+                          : bench_level<float>(o, world, rank, size, cube, "level");
+  const Mlups two_level = dp ? bench_two_level<double>(two, world, rank, size)
+                             : bench_two_level<float>(two, world, rank, size);
+  if (rank != 0) return 0;
+  CalibrationEntry e;
+  e.precision = o.precision;
+  e.ranks = size;
+  e.kernel_mlups_per_rank = kernel.median / size;
+  e.two_level_mlups_per_rank = two_level.median / size;
+  e.date = utc_now();
+  e.host = host_name();
+  e.code_version = code_version();
+  e.kernel_cells = e.two_level_cells = o.cells;
+  e.fine_fraction = two.fine_fraction;
+  e.steps = o.steps;
+  e.repeats = o.repeats;
+  double load[1] = {-1};
+  if (getloadavg(load, 1) == 1) e.load_average = load[0];
+  write_calibration(path, e);
+  std::printf(
+      "calibration %s: %d ranks, %s, median repeats: kernel %.2f MLUPS per rank (%d^3), "
+      "two-level step %.2f MLUPS per rank (%d^3, fine fraction %g); 1-minute load %.2f\n",
+      path.c_str(), size, o.precision.c_str(), e.kernel_mlups_per_rank, o.cells,
+      e.two_level_mlups_per_rank, o.cells, two.fine_fraction, e.load_average);
+  return 0;
 }
 
 }  // namespace
@@ -194,29 +269,31 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
   MPI_Comm_size(world, &size);
   if (o.cells < 4 || o.steps < 1 || o.repeats < 1 ||
       (o.precision != "double" && o.precision != "float") || o.fine_fraction < 0 ||
-      o.fine_fraction >= 1 || (o.fine_fraction > 0 && o.cells < 16)) {
+      o.fine_fraction >= 1 || ((o.fine_fraction > 0 || o.calibrate) && o.cells < 16)) {
     if (rank == 0)
       std::fprintf(stderr,
-                   "winglbm: error: bench needs --cells >= 4 (>= 16 with --fine-fraction; got "
+                   "winglbm: error: bench needs --cells >= 4 (>= 16 with --fine-fraction or "
+                   "--calibrate; got "
                    "%d), --steps >= 1 (got %d), --repeat >= 1 (got %d), --precision double or "
                    "float (got %s), --fine-fraction in [0, 1) (got %g)\n",
                    o.cells, o.steps, o.repeats, o.precision.c_str(), o.fine_fraction);
     return 2;
   }
-  double mlups = 0;
   try {
+    if (o.calibrate) return calibrate(o, world, rank, size);
     const Index3 cube{o.cells, o.cells, o.cells};
+    Mlups mlups;
     if (o.fine_fraction > 0)
       mlups = o.precision == "double" ? bench_two_level<double>(o, world, rank, size)
                                       : bench_two_level<float>(o, world, rank, size);
     else
       mlups = o.precision == "double" ? bench_level<double>(o, world, rank, size, cube, "level")
                                       : bench_level<float>(o, world, rank, size, cube, "level");
+    if (rank == 0) std::printf("mlups=%.2f\n", mlups.best);
   } catch (const std::exception& e) {
     if (rank == 0) std::fprintf(stderr, "winglbm: error: %s\n", e.what());
     return 2;
   }
-  if (rank == 0) std::printf("mlups=%.2f\n", mlups);
   return 0;
 }
 

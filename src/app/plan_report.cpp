@@ -55,12 +55,7 @@ std::string travel(const FreeFlightPlan& f, double length, const char* unit) {
 
 }  // namespace
 
-// The per-rank rate check's time estimates assume: lattice updates per second measured for a
-// two-level run with wings on one core of a 2-core laptop (jobs/bench_local.sh gives the
-// kernel alone).
-constexpr double assumed_updates_per_rank_second = 15e6;
-
-std::string describe(const RunPlan& p) {
+std::string describe(const RunPlan& p, const EstimateRate& r) {
   const Config& c = p.config;
   const Derived& d = p.derived;
   std::ostringstream s;
@@ -121,22 +116,23 @@ std::string describe(const RunPlan& p) {
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
     << to_string(c.lattice.precision) << "\n";
-  // Time: the whole run's lattice updates at the assumed per-rank rate.
+  // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate.
   const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = assumed_updates_per_rank_second;
+  const double rate = r.updates_per_rank_second;
   s << "work        " << updates / 1e9 << " G lattice updates: about " << updates / rate / 3600.0
     << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks << " ranks at "
     << rate / 1e6 << " MLUPS per rank\n"
+    << "rate        " << r.source << "\n"
     << "output dir  " << c.output.dir << "\n";
   for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
   return s.str();
 }
 
-std::string describe_json(const RunPlan& p) {
+std::string describe_json(const RunPlan& p, const EstimateRate& r) {
   const Config& c = p.config;
   const Derived& d = p.derived;
   const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = assumed_updates_per_rank_second;
+  const double rate = r.updates_per_rank_second;
   using json::number, json::numbers, json::quote;
   std::vector<std::string> levels;
   for (const LevelPlan& l : p.levels)
@@ -180,6 +176,8 @@ std::string describe_json(const RunPlan& p) {
              .add("precision", quote(to_string(c.lattice.precision)))
              .add("total_updates", number(updates))
              .add("assumed_mlups_per_rank", number(rate / 1e6))
+             .add("rate_calibrated", json::boolean(r.calibrated))
+             .add("rate_source", quote(r.source))
              .add("core_hours", number(updates / rate / 3600.0))
              .add("hours", number(updates / rate / p.ranks / 3600.0))
              .add("output_dir", quote(c.output.dir))

@@ -524,7 +524,7 @@ int run_command(const RunOptions& options, MPI_Comm world) {
   if (refused) return 2;
   if (rank == 0) {
     std::ofstream(dir / "config.toml") << to_toml(plan.config);
-    std::printf("%s", describe(plan).c_str());
+    std::printf("%s", describe(plan, estimate_rate_or_assumed(plan)).c_str());
     std::fflush(stdout);
   }
   MPI_Barrier(world);

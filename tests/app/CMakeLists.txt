@@ -37,3 +37,10 @@ foreach(t period_means kill_midrun kill_checkpoint full_checkpoint full_fields f
   set_tests_properties(app_long_runs_${t} PROPERTIES PROCESSORS 2 LABELS "mpi;verification"
                                                      TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+
+# bench --calibrate's file and check's estimate from it (jobs/slurm_sizing.py's rate).
+add_test(NAME app_calibration
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration.py
+                 $<TARGET_FILE:winglbm>)
+set_tests_properties(app_calibration PROPERTIES LABELS unit TIMEOUT 300
+                                                ENVIRONMENT OMPI_MCA_mpi_yield_when_idle=1)

@@ -4,7 +4,8 @@
 - jobs/slurm_sizing.py: its --ranks 2 sbatch options and --write job script against the
   numbers of `winglbm check --json --ranks 2` and the rule its docstring states (memory per
   rank x 1.25 + 256 MiB; time: check's core-hours / ranks, rescaled from check's assumed
-  per-rank rate to --mlups-per-rank, plus a quarter and 20 minutes, in whole minutes);
+  per-rank rate to --mlups-per-rank, plus a quarter and 20 minutes, in whole minutes); with a
+  calibration file, the time follows its rate and the rate's source is printed;
 - jobs/slurm_run.sh with `srun` and `sbatch` replaced on PATH by recorders: a real tiny run
   (a 16^3 Taylor-Green box for 40 steps) completes and is not resubmitted; a run whose
   summary.json says interrupted is resubmitted with WINGLBM_RESUBMIT; with a checkpoint in
@@ -37,12 +38,12 @@ def check_json(config, *args):
     return json.loads(out)
 
 
-def sizing(*args):
+def sizing(*args, env=None, stderr=False):
     proc = subprocess.run([sys.executable, str(REPO / "jobs" / "slurm_sizing.py"), str(INPUT),
-                           "--binary", BINARY, *args], capture_output=True, text=True)
+                           "--binary", BINARY, *args], capture_output=True, text=True, env=env)
     if proc.returncode != 0:
         raise AssertionError(proc.stdout + proc.stderr)
-    return proc.stdout
+    return (proc.stdout, proc.stderr) if stderr else proc.stdout
 
 
 def expected_options(plan, ranks, mlups=None):
@@ -83,6 +84,33 @@ class SlurmSizing(unittest.TestCase):
         self.assertIn(f"--job-name={INPUT.stem}", sbatch)
         # The comment's estimate is check's.
         self.assertIn(f"{plan['core_hours']:.3g} core-hours", text)
+
+
+class SlurmSizingRate(unittest.TestCase):
+    """The rate the time is sized for and its source: a calibration file's entry (check's
+    rate_source), or --mlups-per-rank; on stderr and in the job script, stdout unchanged."""
+
+    def test_the_calibrated_rate_and_its_source(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = pathlib.Path(tmp) / "calibration.json"
+            path.write_text(json.dumps({"format": "winglbm calibration", "entries": [
+                {"precision": "double", "ranks": 2, "kernel_mlups_per_rank": 80.0,
+                 "two_level_mlups_per_rank": 60.0, "date": "2026-01-02T03:04:05Z",
+                 "host": "testhost", "code_version": "test"}]}))
+            env = dict(os.environ, WINGLBM_CALIBRATION=str(path))
+            plan = json.loads(subprocess.run(
+                [BINARY, "check", str(INPUT), "--json", "--ranks", "2"], capture_output=True,
+                text=True, check=True, env=env).stdout)
+            self.assertEqual(plan["assumed_mlups_per_rank"], 60.0)
+            out, err = sizing("--ranks", "2", env=env, stderr=True)
+            self.assertEqual(out.split(), expected_options(plan, 2))
+            self.assertIn("rate 60 MLUPS per rank: winglbm check: calibrated two-level step, "
+                          f"2 ranks, double, on testhost at 2026-01-02T03:04:05Z ({path})", err)
+            job = pathlib.Path(tmp) / "job.sh"
+            sizing("--ranks", "2", "--write", str(job), env=env)
+            self.assertIn(f"# rate 60 MLUPS per rank: winglbm check: calibrated", job.read_text())
+            _, err = sizing("--ranks", "2", "--mlups-per-rank", "7", env=env, stderr=True)
+            self.assertIn("rate 7 MLUPS per rank: given (--mlups-per-rank)", err)
 
 
 RECORDER = """#!/bin/sh

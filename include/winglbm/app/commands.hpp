@@ -32,6 +32,9 @@ struct BenchOptions {
   // > 0: time the two-level grid instead, a fine block of this fraction of the cube's side
   // (the paper's D / W = 0.25) centred in it, and beside it one level of the same updates.
   double fine_fraction = 0;
+  // Time the kernel (--cells) and the two-level step (--fine-fraction, default 0.25) and keep
+  // their per-rank rates in the calibration file (app/calibration.hpp).
+  bool calibrate = false;
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);

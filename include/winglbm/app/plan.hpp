@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "winglbm/app/calibration.hpp"
 #include "winglbm/app/derived.hpp"
 #include "winglbm/grid/box.hpp"
 #include "winglbm/io/config.hpp"
@@ -62,10 +63,10 @@ struct RunPlan {
 RunPlan plan_run(const Config& config, int ranks);
 
 // A human-readable account of the plan for `winglbm check` and the start of a run
-// (app/plan_report.cpp).
-std::string describe(const RunPlan& plan);
+// (app/plan_report.cpp), its time estimate at the per-rank rate `rate` (app/calibration.hpp).
+std::string describe(const RunPlan& plan, const EstimateRate& rate);
 // The same as one JSON object (`winglbm check --json`, for scripts such as
 // jobs/slurm_sizing.py): every number of describe(), unrounded.
-std::string describe_json(const RunPlan& plan);
+std::string describe_json(const RunPlan& plan, const EstimateRate& rate);
 
 }  // namespace winglbm
