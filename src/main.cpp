@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override an input key: section.key=value");
   run_cmd->add_option("--out", run.out_dir, "output directory (overrides output.dir)");
   run_cmd->add_option("--restart", run.restart, "restart from a checkpoint: latest or FILE");
+  run_cmd->add_flag("--profile", run.profile,
+                    "print where the wall time went at the end (always in summary.json)");
 
   winglbm::CheckOptions check;
   auto* check_cmd = app.add_subcommand(

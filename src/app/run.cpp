@@ -22,6 +22,7 @@
 #include "winglbm/app/commands.hpp"
 #include "winglbm/app/health.hpp"
 #include "winglbm/app/plan.hpp"
+#include "winglbm/app/run_profile.hpp"
 #include "winglbm/app/simulation.hpp"
 #include "winglbm/app/step_history.hpp"
 #include "winglbm/io/checkpoint.hpp"
@@ -107,7 +108,7 @@ struct FlightColumns {
 
 void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
                    const std::vector<PeriodMean>& periods, const RunState& r,
-                   const FlightColumns& flight = {}) {
+                   const RunProfile& profile, const FlightColumns& flight = {}) {
   const Config& c = plan.config;
   const Dimensional air;
   using json::number, json::quote;
@@ -173,6 +174,7 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
     rows.push_back(m.inline_text());
   }
   o.add("periods", json::block_array(rows, 1));
+  o.add("profile", profile.json());  // so far, at a checkpoint before the end
   std::ofstream(dir / "summary.json.tmp") << o.block_text(0) << "\n";
   fs::rename(dir / "summary.json.tmp", dir / "summary.json");
 }
@@ -206,7 +208,7 @@ std::map<std::string, double> with_model_parameters(std::map<std::string, double
 
 template <class T>
 int run_with(const RunPlan& input_plan, const std::optional<std::string>& restart, MPI_Comm world,
-             int rank) {
+             int rank, bool print_profile) {
   const Config& c = input_plan.config;
   const fs::path dir = c.output.dir;
 
@@ -220,6 +222,8 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     b = place_block(b.domain_cells, b.periodic, Index3{cp->block_origin}, b.extent);
   }
   Simulation<T> sim(world, plan);
+  RunProfile profile(plan.two_level.has_value());  // where the time goes (app/run_profile.hpp)
+  sim.set_profile(&profile);
   const bool free_flight = sim.free_body() != nullptr;
   PeriodAverager averager(c.time.period_steps);
   FlightAverager flight(c.time.period_steps, sim.has_wings() ? sim.body()->state().centre.y() : 0);
@@ -286,6 +290,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   if (!restart) history->start(series.get());
 
   auto write_fields = [&](long long step) {
+    const double begin = MPI_Wtime();
     sim.prepare_output();
     fs::create_directories(dir / "fields");
     FieldFileInfo info;
@@ -301,13 +306,20 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     info.number_attributes = with_model_parameters(attributes, c);
     char name[64];
     std::snprintf(name, sizeof name, "fields_%08lld.h5", step);
+    const double t0 = MPI_Wtime();
     write_field_file<T>((dir / "fields" / name).string(), world, sim.levels(), info);
-    if (rank == 0) write_temporal_xdmf(dir.string(), step);  // fields.xmf: every snapshot so far
+    const double written = MPI_Wtime() - t0;
+    if (rank == 0) {
+      write_temporal_xdmf(dir.string(), step);  // fields.xmf: every snapshot so far
+      profile.add_field_file(double(fs::file_size(dir / "fields" / name)), written);
+    }
+    profile.add(RunProfile::fields, MPI_Wtime() - begin);
   };
   std::string last_checkpoint;  // and the step it holds: the end writes none if this is it
   long long last_checkpoint_step = -1;
   auto checkpoint = [&](long long step) {
     if (step == last_checkpoint_step) return last_checkpoint;
+    const double begin = MPI_Wtime();
     CheckpointState cp;
     cp.step = step;
     cp.config_toml = to_toml(c);
@@ -333,12 +345,16 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     const double t0 = MPI_Wtime();
     const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
                                                  c.output.keep_checkpoints);
-    if (rank == 0)
+    const double written = MPI_Wtime() - t0;
+    if (rank == 0) {
       std::printf("checkpoint  %s: %.1f MiB in %.2f s\n", path.c_str(),
-                  double(fs::file_size(path)) / (1 << 20), MPI_Wtime() - t0);
-    if (rank == 0) write_summary(dir, plan, step, averager.periods(), state, flight_columns);
+                  double(fs::file_size(path)) / (1 << 20), written);
+      profile.add_checkpoint(double(fs::file_size(path)), written);
+      write_summary(dir, plan, step, averager.periods(), state, profile, flight_columns);
+    }
     last_checkpoint = path;
     last_checkpoint_step = step;
+    profile.add(RunProfile::checkpoint, MPI_Wtime() - begin);
     return path;
   };
 
@@ -369,6 +385,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   };
 
   // 3. The time loop.
+  profile.start();  // before progress's clock: the profile holds the run's wall_seconds
   Progress progress(plan.derived.total_steps - state.start_step, c.time.period_steps,
                     plan.updates_per_fine_step, c.output.progress_seconds, rank == 0);
   std::signal(SIGTERM, request_stop);
@@ -393,7 +410,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       break;
     }
     const long long step = sim.step();
-    history->record(sim, before, series.get());
+    profile.timed(RunProfile::history, [&] { history->record(sim, before, series.get()); });
     bool fields_due = fields_every > 0 && step / fields_every != before / fields_every;
     for (double t : c.output.fields_at) {  // explicit times, at the first step reaching them
       const long long at = std::llround(t * c.time.period_steps);
@@ -412,7 +429,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     // a blow-up stops the run within one progress interval and no file holds its state.
     const bool last_step = step >= plan.derived.total_steps;
     if (any[0] || any[1] || any[2] || fields_due || checkpoint_due || last_step)
-      any[1] = !flow_is_sound(step) || any[1];
+      any[1] = !profile.timed(RunProfile::health, [&] { return flow_is_sound(step); }) || any[1];
     if (any[1]) {
       state.diverged = true;
       state.diverged_step = step;
@@ -425,8 +442,10 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       break;
     }
     if (any[2]) {
-      progress.report(step - state.start_step, history->progress());
-      if (series) series->flush();
+      profile.timed(RunProfile::history, [&] {
+        progress.report(step - state.start_step, history->progress());
+        if (series) series->flush();
+      });
     }
   }
   const long long step = sim.step();
@@ -437,8 +456,9 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   // 4. What it writes at the end.
   if (series) series->flush();
   if (!state.diverged) checkpoint(step);
+  profile.stop();
   if (rank == 0) {
-    write_summary(dir, plan, step, averager.periods(), state, flight_columns);
+    write_summary(dir, plan, step, averager.periods(), state, profile, flight_columns);
     print_periods(plan, averager.periods(), flight_columns);
     if (sim.body_moves() && plan.two_level) {
       const BlockShiftLog& log = sim.block_shifts();
@@ -456,6 +476,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
                                     : "finished",
                 step, double(step) / c.time.period_steps, format_duration(state.seconds).c_str(),
                 state.mlups);
+    if (print_profile) std::printf("%s", profile.table().c_str());
     std::printf("output in %s: config.toml, %s, summary.json%s%s\n", fs::absolute(dir).c_str(),
                 fs::path(series_path).filename().c_str(), fields_every > 0 ? ", fields/" : "",
                 last_checkpoint.empty() ? "" : ", checkpoints/");
@@ -529,8 +550,8 @@ int run_command(const RunOptions& options, MPI_Comm world) {
   }
   MPI_Barrier(world);
   return plan.config.lattice.precision == Precision::double_
-             ? run_with<double>(plan, restart, world, rank)
-             : run_with<float>(plan, restart, world, rank);
+             ? run_with<double>(plan, restart, world, rank, options.profile)
+             : run_with<float>(plan, restart, world, rank, options.profile);
 }
 
 }  // namespace winglbm

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "winglbm/app/plan.hpp"
+#include "winglbm/app/run_profile.hpp"
 
 namespace winglbm {
 
@@ -136,11 +137,30 @@ void Simulation<T>::immersed_boundary(Level<T>& level, long long step,
 }
 
 template <class T>
+void Simulation<T>::set_profile(RunProfile* profile) {
+  profile_ = profile;
+  grid_->set_profile(profile);
+}
+
+template <class T>
 void Simulation<T>::advance() {
   samples_.clear();
+  const double t0 = MPI_Wtime();
   follow_body();
+  const double t1 = MPI_Wtime();
   const std::array<int, 3> origin = level_origin();
-  grid_->step([&](int substep) { immersed_boundary(grid_->finest(), step_ + substep, origin); });
+  double ib_seconds = 0;
+  grid_->step([&](int substep) {
+    const double s = MPI_Wtime();
+    immersed_boundary(grid_->finest(), step_ + substep, origin);
+    ib_seconds += MPI_Wtime() - s;
+  });
+  if (profile_) {
+    profile_->add(RunProfile::body_follow, t1 - t0);
+    profile_->add(RunProfile::grid_step, MPI_Wtime() - t1);
+    profile_->add(RunProfile::ib, ib_seconds);
+    profile_->count_steps(1);
+  }
   step_ += grid_->fine_steps_per_step();
 }
 

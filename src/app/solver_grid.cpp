@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "winglbm/app/plan.hpp"
+#include "winglbm/app/run_profile.hpp"
 
 namespace winglbm {
 
@@ -41,6 +42,9 @@ class UniformGrid final : public SolverGrid<T> {
     return {{"coarse", &level_, LevelPlacement{{0, 0, 0}, 1.0}}};
   }
   std::vector<CheckpointLevel<T>> checkpoint_levels() override { return {{"coarse", &level_}}; }
+  void set_profile(RunProfile* p) override {
+    level_.set_halo_timer(p ? p->halo_seconds(false) : nullptr);
+  }
 
  private:
   double cells() const {
@@ -86,6 +90,11 @@ class RefinedGrid final : public SolverGrid<T> {
   }
   std::vector<CheckpointLevel<T>> checkpoint_levels() override {
     return {{"coarse", &grid_.coarse()}, {"fine", &grid_.fine()}};
+  }
+  void set_profile(RunProfile* p) override {
+    grid_.set_profile(p ? p->two_level() : nullptr);
+    grid_.coarse().set_halo_timer(p ? p->halo_seconds(true) : nullptr);
+    grid_.fine().set_halo_timer(p ? p->halo_seconds(false) : nullptr);
   }
 
  private:

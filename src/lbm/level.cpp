@@ -28,7 +28,9 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
           stream_collide(f_, f_next_, collision);
       },
       collision_);
+  const double t0 = halo_timer_ ? MPI_Wtime() : 0;
   halo_.exchange(f_next_);
+  if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
   walls_.apply(f_next_);    // eq. (A.19) and the slip-cancelling force
   add_body_force(f_next_);  // eq. (A.9)
   f_.swap(f_next_);

@@ -44,3 +44,10 @@ add_test(NAME app_calibration
                  $<TARGET_FILE:winglbm>)
 set_tests_properties(app_calibration PROPERTIES LABELS unit TIMEOUT 300
                                                 ENVIRONMENT OMPI_MCA_mpi_yield_when_idle=1)
+
+# run --profile's phase table and summary.json's "profile": a partition of the run's time.
+add_test(NAME app_run_profile
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_run_profile.py
+                 $<TARGET_FILE:winglbm> ${WINGLBM_MPIEXEC} ${WINGLBM_MPIEXEC_FLAGS})
+set_tests_properties(app_run_profile PROPERTIES PROCESSORS 2 LABELS "mpi;unit" TIMEOUT 300
+                                                ENVIRONMENT OMPI_MCA_mpi_yield_when_idle=1)

@@ -14,6 +14,7 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set section.key=value
   std::string out_dir;                 // --out, overrides output.dir when not empty
   std::string restart;                 // --restart latest|FILE (issue #5)
+  bool profile = false;                // --profile: print where the wall time went at the end
 };
 
 struct CheckOptions {

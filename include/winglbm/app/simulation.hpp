@@ -19,6 +19,7 @@
 namespace winglbm {
 
 struct RunPlan;
+class RunProfile;
 
 struct StepSample {
   long long step = 0;  // fine step the sample belongs to (time t = step)
@@ -90,6 +91,8 @@ class Simulation {
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
     grid_->set_equilibrium(state);
   }
+  // advance() adds its phases to `profile` (run --profile; nullptr: none).
+  void set_profile(RunProfile* profile);
 
  private:
   void immersed_boundary(Level<T>& level, long long step, const std::array<int, 3>& origin);
@@ -109,6 +112,7 @@ class Simulation {
   std::unique_ptr<ib::MultiDirectForcing<T>> ib_;
   long long step_ = 0;
   std::vector<StepSample> samples_;
+  RunProfile* profile_ = nullptr;
 };
 
 }  // namespace winglbm

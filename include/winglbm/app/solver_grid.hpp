@@ -19,6 +19,7 @@
 namespace winglbm {
 
 struct RunPlan;
+class RunProfile;
 
 template <class T>
 class SolverGrid {
@@ -51,6 +52,9 @@ class SolverGrid {
   virtual void prepare_output() {}
   virtual std::vector<LevelView<T>> levels() const = 0;
   virtual std::vector<CheckpointLevel<T>> checkpoint_levels() = 0;
+  // The clocks of run --profile: the levels' halo exchanges and the two-level phases
+  // (nullptr: none).
+  virtual void set_profile(RunProfile* profile) = 0;
 };
 
 // The grid of the plan: two levels when it has a fine block, else one.

@@ -60,6 +60,8 @@ class Level {
   // during the sweep once plane z of the state at the start of the step has been read
   // (stream_collide.hpp).
   void step(const std::function<void(int)>& after_plane = {});
+  // With a clock set, step() adds the seconds of its halo exchange to it (run --profile).
+  void set_halo_timer(double* seconds) { halo_timer_ = seconds; }
 
   // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
@@ -95,6 +97,7 @@ class Level {
   PopulationHalo<T> halo_;
   Walls<T> walls_;
   AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau
+  double* halo_timer_ = nullptr;
 };
 
 }  // namespace winglbm

@@ -1,0 +1,102 @@
+#include "winglbm/app/run_profile.hpp"
+
+#include <cstdio>
+
+#include "winglbm/io/json.hpp"
+
+namespace winglbm {
+
+double RunProfile::total_seconds() const {
+  return (stop_ >= start_ ? stop_ : MPI_Wtime()) - start_;
+}
+
+std::vector<RunProfile::Row> RunProfile::rows() const {
+  using P = TwoLevelProfile;
+  const double* t = two_level_phases_.seconds;
+  std::vector<Row> r;
+  if (two_level_) {
+    // The grid step's phases less each level's halo exchange, which its step holds.
+    r.push_back({"coarse_sweep", "coarse sweep", t[P::coarse_step] - halo_coarse_});
+    r.push_back({"fine_sweep", "fine sweeps (+ restriction packing)",
+                 t[P::fine_step_1] + t[P::fine_step_2] - halo_fine_});
+    r.push_back({"interface_c2f", "interface coarse->fine",
+                 t[P::post_complete] + t[P::fill_1] + t[P::fill_2]});
+    r.push_back({"interface_f2c", "interface fine->coarse", t[P::restrict_]});
+  } else {
+    r.push_back({"fine_sweep", "sweep", seconds_[grid_step] - seconds_[ib] - halo_fine_});
+  }
+  r.push_back({"halo_exchange", "halo exchange (pack, wait, unpack)", halo_coarse_ + halo_fine_});
+  r.push_back({"immersed_boundary", "immersed boundary", seconds_[ib]});
+  r.push_back({"body_follow", "body and block following", seconds_[body_follow]});
+  r.push_back({"history", "history rows, progress", seconds_[history]});
+  r.push_back({"field_files", "field files", seconds_[fields]});
+  r.push_back({"checkpoints", "checkpoints", seconds_[checkpoint]});
+  r.push_back({"health_checks", "health checks", seconds_[health]});
+  double named = 0;
+  for (const Row& row : r) named += row.seconds;
+  r.push_back({"other", "other", total_seconds() - named});
+  return r;
+}
+
+double RunProfile::ib_share_of_step() const {
+  return seconds_[grid_step] > 0 ? seconds_[ib] / seconds_[grid_step] : 0;
+}
+
+std::string RunProfile::table() const {
+  const double total = total_seconds();
+  const double per_step = steps_ > 0 ? 1e3 / double(steps_) : 0;
+  std::string s;
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "profile     where the wall time went (rank 0): %.3f s, %lld steps%s\n", total,
+                steps_, two_level_ ? " (coarse steps of 2 fine steps)" : "");
+  s += line;
+  std::snprintf(line, sizeof line, "            %-36s %10s %7s %9s\n", "phase", "seconds", "share",
+                "ms/step");
+  s += line;
+  auto add = [&](const std::string& name, double seconds) {
+    std::snprintf(line, sizeof line, "            %-36s %10.3f %5.1f %% %9.3f\n", name.c_str(),
+                  seconds, total > 0 ? 100 * seconds / total : 0.0, seconds * per_step);
+    s += line;
+  };
+  for (const Row& r : rows()) add(r.name, r.seconds);
+  add("total", total);
+  std::snprintf(line, sizeof line,
+                "            immersed boundary: %.1f %% of the time step (the grid step with it)\n",
+                100 * ib_share_of_step());
+  s += line;
+  auto files = [&](const char* what, const Files& f) {
+    if (f.count == 0) return;
+    std::snprintf(line, sizeof line, "            %s: %d written, %.1f MB in %.3f s: %.0f MB/s\n",
+                  what, f.count, f.bytes / 1e6, f.seconds, f.mb_per_s());
+    s += line;
+  };
+  files("checkpoints", checkpoints_);
+  files("field files", field_files_);
+  return s;
+}
+
+std::string RunProfile::json() const {
+  using json::number;
+  json::Object phases;
+  for (const Row& r : rows()) phases.add(r.key, number(r.seconds));
+  auto files = [](const Files& f) {
+    return json::Object()
+        .add("count", number(f.count))
+        .add("bytes", number(f.bytes))
+        .add("write_seconds", number(f.seconds))
+        .add("MB_per_s", number(f.mb_per_s()))
+        .inline_text();
+  };
+  return json::Object()
+      .add("clock", json::quote("rank 0, MPI_Wtime"))
+      .add("total_seconds", number(total_seconds()))
+      .add("steps", number(steps_))
+      .add("phases", phases.inline_text())
+      .add("ib_share_of_step", number(ib_share_of_step()))
+      .add("checkpoints", files(checkpoints_))
+      .add("field_files", files(field_files_))
+      .block_text(1);
+}
+
+}  // namespace winglbm
