@@ -64,8 +64,11 @@ def size(config, sets=(), ranks=None, mlups_per_rank=None, target_hours=12.0,
     rate_source} for one input; `mlups_per_rank`: the cluster's rate (default: the rate check
     uses for the chosen rank count, calibrated or assumed)."""
     def core_hours_of(plan):
+        # --mlups-per-rank rescales the lattice updates' part; the immersed boundary's
+        # calibrated forcing time (ib_core_hours, 0 without one) stays.
         scale = plan["assumed_mlups_per_rank"] / mlups_per_rank if mlups_per_rank else 1.0
-        return plan["core_hours"] * scale
+        ib = plan.get("ib_core_hours", 0.0)
+        return (plan["core_hours"] - ib) * scale + ib
 
     first = check(config, sets, 1, binary)
     plan = first

@@ -20,6 +20,7 @@
 
 #include "winglbm/app/calibration.hpp"
 #include "winglbm/app/commands.hpp"
+#include "winglbm/ib/multi_direct_forcing.hpp"
 #include "winglbm/io/descriptions.hpp"
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
@@ -30,6 +31,16 @@ namespace {
 
 d3q15::Moments bench_flow(int x, int y, int z) {
   return d3q15::Moments{1.0 / 3, 0.01 * ((x * 7 + y * 3 + z) % 5) / 5.0, 0.0, 0.0};
+}
+
+// A periodic box of `n` nodes at tau = 0.6, split over `size` ranks.
+LevelSpec periodic_box(const Index3& n, int size) {
+  LevelSpec spec;
+  spec.nodes = n;
+  spec.periodic = {true, true, true};
+  spec.tau = 0.6;
+  spec.rank_grid = choose_rank_grid(size, spec.nodes, {0, 0, 0});
+  return spec;
 }
 
 // Seconds of `steps` calls of `step` on all ranks (rank 0's clock, between barriers).
@@ -64,9 +75,11 @@ RepeatSeconds repeat_seconds(const BenchOptions& o, MPI_Comm world, int rank,
   std::vector<double> all;
   for (int r = 0; r < o.repeats; ++r) {
     const double t = timed(world, o.steps, step);
-    if (rank == 0)
+    if (rank == 0 && updates_per_step > 0)
       std::printf("bench: %s repeat %d: %.2f MLUPS\n", what, r + 1,
                   updates_per_step * o.steps / t / 1e6);
+    else if (rank == 0)
+      std::printf("bench: %s repeat %d: %.3f ms per call\n", what, r + 1, 1e3 * t / o.steps);
     out.best = std::min(out.best, t);
     all.push_back(t);
   }
@@ -82,11 +95,7 @@ struct Mlups {
 template <class T>
 Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, const Index3& n,
                   const char* what) {
-  LevelSpec spec;
-  spec.nodes = n;
-  spec.periodic = {true, true, true};
-  spec.tau = 0.6;
-  spec.rank_grid = choose_rank_grid(size, spec.nodes, {0, 0, 0});
+  const LevelSpec spec = periodic_box(n, size);
   Level<T> level(world, spec);
   level.set_equilibrium(bench_flow);
   const double updates = double(n[0]) * n[1] * n[2];
@@ -121,11 +130,8 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
 
   // One level with the same updates per step (a box of about as many nodes).
   const int m = int(std::lround(std::cbrt(updates)));
-  LevelSpec one;
-  one.nodes = {m, m, std::max(4, int(std::lround(updates / (double(m) * m))))};
-  one.periodic = {true, true, true};
-  one.tau = 0.6;
-  one.rank_grid = choose_rank_grid(size, one.nodes, {0, 0, 0});
+  const LevelSpec one =
+      periodic_box({m, m, std::max(4, int(std::lround(updates / (double(m) * m))))}, size);
   Level<T> level(world, one);
   level.set_equilibrium(bench_flow);
   const double one_updates = double(one.nodes[0]) * one.nodes[1] * one.nodes[2];
@@ -209,6 +215,34 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
   return {mlups, updates * o.steps / median(two_level_seconds) / 1e6};
 }
 
+// The immersed boundary's forcing (the paper's 5 iterations) of a sphere of points centred in
+// a periodic level of side `side`, on the ranks running, for two sphere sizes: the seconds of
+// one forcing as fixed + per point (its collectives, waits included), each from the median
+// repeat.
+template <class T>
+std::pair<double, double> bench_ib(const BenchOptions& o, MPI_Comm world, int rank, int size,
+                                   int side) {
+  Level<T> level(world, periodic_box({side, side, side}, size));
+  level.set_equilibrium(bench_flow);
+  ib::MultiDirectForcing<T> forcing(level.decomposition(), 5);
+  double points[2], seconds[2];
+  const double diameters[2] = {0.25 * side, 0.75 * side};
+  for (int k = 0; k < 2; ++k) {
+    ib::LagrangianPoints p = ib::make_sphere_points(diameters[k], 1.0);
+    p.X = p.local.colwise() + Eigen::Vector3d::Constant(side / 2.0);
+    points[k] = double(p.size());
+    char what[64];
+    std::snprintf(what, sizeof what, "immersed boundary, %lld points", (long long)p.size());
+    const RepeatSeconds t =
+        repeat_seconds(o, world, rank, 0, what, [&] { forcing.apply(level.populations(), p); });
+    seconds[k] = t.median / o.steps;
+    if (rank == 0)
+      std::printf("bench: %s: %.3f ms per forcing (median repeat)\n", what, 1e3 * seconds[k]);
+  }
+  const double per_point = std::max(0.0, (seconds[1] - seconds[0]) / (points[1] - points[0]));
+  return {std::max(0.0, seconds[0] - per_point * points[0]), per_point};
+}
+
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
   std::tm t{};
@@ -237,6 +271,10 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
                           : bench_level<float>(o, world, rank, size, cube, "level");
   const Mlups two_level = dp ? bench_two_level<double>(two, world, rank, size)
                              : bench_two_level<float>(two, world, rank, size);
+  // The block's side: a level the size of the two-level grid's fine block.
+  const int block = std::max(16, int(std::lround(two.fine_fraction * o.cells)));
+  const auto [ib_fixed, ib_per_point] = dp ? bench_ib<double>(o, world, rank, size, block)
+                                           : bench_ib<float>(o, world, rank, size, block);
   if (rank != 0) return 0;
   CalibrationEntry e;
   e.precision = o.precision;
@@ -250,14 +288,18 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   e.fine_fraction = two.fine_fraction;
   e.steps = o.steps;
   e.repeats = o.repeats;
+  e.ib_seconds_fixed = ib_fixed;
+  e.ib_seconds_per_point = ib_per_point;
   double load[1] = {-1};
   if (getloadavg(load, 1) == 1) e.load_average = load[0];
   write_calibration(path, e);
   std::printf(
       "calibration %s: %d ranks, %s, median repeats: kernel %.2f MLUPS per rank (%d^3), "
-      "two-level step %.2f MLUPS per rank (%d^3, fine fraction %g); 1-minute load %.2f\n",
+      "two-level step %.2f MLUPS per rank (%d^3, fine fraction %g), immersed boundary %.3f ms "
+      "+ %.3f us per point per forcing; 1-minute load %.2f\n",
       path.c_str(), size, o.precision.c_str(), e.kernel_mlups_per_rank, o.cells,
-      e.two_level_mlups_per_rank, o.cells, two.fine_fraction, e.load_average);
+      e.two_level_mlups_per_rank, o.cells, two.fine_fraction, 1e3 * ib_fixed, 1e6 * ib_per_point,
+      e.load_average);
   return 0;
 }
 

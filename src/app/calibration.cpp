@@ -75,6 +75,8 @@ CalibrationEntry entry_of(const std::string& path, std::size_t k, const json::Va
   c.steps = int(number("steps", 0));
   c.repeats = int(number("repeats", 0));
   c.load_average = number("load_average", -1);
+  c.ib_seconds_fixed = number("ib_seconds_fixed", -1);
+  c.ib_seconds_per_point = number("ib_seconds_per_point", -1);
   return c;
 }
 
@@ -94,6 +96,8 @@ std::string entry_json(const CalibrationEntry& c) {
       .add("steps", number(c.steps))
       .add("repeats", number(c.repeats))
       .add("load_average", number(c.load_average))
+      .add("ib_seconds_fixed", number(c.ib_seconds_fixed))
+      .add("ib_seconds_per_point", number(c.ib_seconds_per_point))
       .block_text(2);
 }
 
@@ -190,6 +194,7 @@ EstimateRate estimate_rate(const RunPlan& plan, std::string path) {
                             : "of " + precision + " in " + path)
       << "; `winglbm bench --calibrate` measures this machine)";
     r.source = s.str();
+    if (plan.ib_points > 0) r.ib_source = "not counted (no calibration)";
     return r;
   }
   const double mlups = two_level ? best->two_level_mlups_per_rank : best->kernel_mlups_per_rank;
@@ -198,6 +203,21 @@ EstimateRate estimate_rate(const RunPlan& plan, std::string path) {
   s << "calibrated " << kind << ", " << best->ranks << " rank" << (best->ranks > 1 ? "s" : "")
     << ", " << precision << ", on " << best->host << " at " << best->date << " (" << path << ")";
   r.source = s.str();
+  if (plan.ib_points > 0) {
+    std::ostringstream ib;
+    ib.precision(4);
+    if (best->ib_seconds_fixed >= 0 && best->ib_seconds_per_point >= 0) {
+      const double passes = (plan.config.ib.iterations + 1) / 6.0;
+      r.ib_seconds_per_fine_step =
+          passes * (best->ib_seconds_fixed + best->ib_seconds_per_point * double(plan.ib_points));
+      ib << plan.ib_points << " points, " << plan.config.ib.iterations
+         << " iterations: " << 1e3 * r.ib_seconds_per_fine_step
+         << " ms per fine step (calibrated with the rate)";
+    } else {
+      ib << "not counted (the calibration entry did not time it)";
+    }
+    r.ib_source = ib.str();
+  }
   return r;
 }
 

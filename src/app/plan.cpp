@@ -257,6 +257,9 @@ RunPlan plan_run(const Config& config, int ranks) {
     check_wings_fit(config, plan);
   if (config.body.free) plan.free_flight = plan_free_flight(config, plan);
   if (config.case_.model == Model::sphere) plan.free_flight = plan_falling_sphere(config, plan);
+  const Model m = config.case_.model;
+  if (m == Model::revolving || m == Model::flapping || m == Model::sphere)
+    plan.ib_points = WingBody(config).at(0).size();  // for check's time estimate
   return plan;
 }
 

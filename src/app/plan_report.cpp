@@ -53,6 +53,20 @@ std::string travel(const FreeFlightPlan& f, double length, const char* unit) {
   return s.str();
 }
 
+// The run's wall time: its lattice updates over the ranks' rate, plus the immersed boundary's
+// forcing of every fine step (a collective: the same wall time for every rank).
+struct RunTime {
+  double updates = 0, hours = 0, ib_hours = 0;
+};
+
+RunTime run_time(const RunPlan& p, const EstimateRate& r) {
+  RunTime t;
+  t.updates = p.updates_per_fine_step * double(p.derived.total_steps);
+  t.ib_hours = r.ib_seconds_per_fine_step * double(p.derived.total_steps) / 3600.0;
+  t.hours = t.updates / (r.updates_per_rank_second * p.ranks) / 3600.0 + t.ib_hours;
+  return t;
+}
+
 }  // namespace
 
 std::string describe(const RunPlan& p, const EstimateRate& r) {
@@ -116,14 +130,16 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
     << to_string(c.lattice.precision) << "\n";
-  // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate.
-  const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = r.updates_per_rank_second;
-  s << "work        " << updates / 1e9 << " G lattice updates: about " << updates / rate / 3600.0
-    << " core-hours, " << updates / rate / p.ranks / 3600.0 << " h on " << p.ranks << " ranks at "
-    << rate / 1e6 << " MLUPS per rank\n"
-    << "rate        " << r.source << "\n"
-    << "output dir  " << c.output.dir << "\n";
+  // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate,
+  // and the immersed boundary's forcing of every fine step.
+  const RunTime t = run_time(p, r);
+  s << "work        " << t.updates / 1e9 << " G lattice updates: about " << t.hours * p.ranks
+    << " core-hours, " << t.hours << " h on " << p.ranks << " ranks at "
+    << r.updates_per_rank_second / 1e6 << " MLUPS per rank";
+  if (t.ib_hours > 0) s << " (" << t.ib_hours << " h of it the immersed boundary)";
+  s << "\nrate        " << r.source << "\n";
+  if (!r.ib_source.empty()) s << "ib time     " << r.ib_source << "\n";
+  s << "output dir  " << c.output.dir << "\n";
   for (const std::string& w : d.warnings) s << "warning     " << w << "\n";
   return s.str();
 }
@@ -131,14 +147,18 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
 std::string describe_json(const RunPlan& p, const EstimateRate& r) {
   const Config& c = p.config;
   const Derived& d = p.derived;
-  const double updates = p.updates_per_fine_step * double(d.total_steps);
-  const double rate = r.updates_per_rank_second;
+  const RunTime t = run_time(p, r);
   using json::number, json::numbers, json::quote;
   std::vector<std::string> levels;
-  for (const LevelPlan& l : p.levels)
+  for (const LevelPlan& l : p.levels) {
+    std::vector<std::string> faces;  // per axis, [low, high] (jobs/scaling_model.py's halo)
+    for (int a = 0; a < 3; ++a)
+      faces.push_back(json::inline_array(
+          {quote(face_name(l.spec.face(a, 0))), quote(face_name(l.spec.face(a, 1)))}));
     levels.push_back(json::Object()
                          .add("name", quote(l.name))
                          .add("nodes", numbers(l.spec.nodes))
+                         .add("faces", json::inline_array(faces))
                          .add("cells", number(l.cells))
                          .add("spacing", number(l.spacing))
                          .add("origin", numbers(l.origin))
@@ -146,6 +166,7 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
                          .add("min_nodes_per_rank", number(l.min_cells_per_rank))
                          .add("max_nodes_per_rank", number(l.max_cells_per_rank))
                          .inline_text());
+  }
   std::vector<std::string> warnings;
   for (const std::string& w : d.warnings) warnings.push_back(quote(w));
   const CollisionSpec& k = c.lattice.collision;
@@ -174,12 +195,16 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
              .add("bytes_per_rank", number(p.bytes_per_rank))
              .add("mib_per_rank", number(double(p.bytes_per_rank) / (1 << 20)))
              .add("precision", quote(to_string(c.lattice.precision)))
-             .add("total_updates", number(updates))
-             .add("assumed_mlups_per_rank", number(rate / 1e6))
+             .add("total_updates", number(t.updates))
+             .add("assumed_mlups_per_rank", number(r.updates_per_rank_second / 1e6))
              .add("rate_calibrated", json::boolean(r.calibrated))
              .add("rate_source", quote(r.source))
-             .add("core_hours", number(updates / rate / 3600.0))
-             .add("hours", number(updates / rate / p.ranks / 3600.0))
+             .add("ib_points", number(p.ib_points))
+             .add("ib_seconds_per_fine_step", number(r.ib_seconds_per_fine_step))
+             .add("ib_source", quote(r.ib_source))
+             .add("ib_core_hours", number(t.ib_hours * p.ranks))
+             .add("core_hours", number(t.hours * p.ranks))
+             .add("hours", number(t.hours))
              .add("output_dir", quote(c.output.dir))
              .add("warnings", json::inline_array(warnings))
              .block_text(0) +

@@ -8,7 +8,9 @@
   run's lattice updates over (rate x ranks): the updates counted here from the levels' node
   counts, (coarse nodes + 2 x fine nodes) per coarse step, or the nodes of one level per step,
   times the fine steps (periods x period_steps), so the relation is analytic, not check's own
-  output read back; it names the file and the entry it used, in the text and in --json;
+  output read back; plus, when the entry timed the immersed boundary, fine steps x (fixed +
+  per point x points) x (iterations + 1) / 6, the points counted by hand; it names the file
+  and the entry it used, in the text and in --json;
 - without a file, or without an entry of the plan's precision, check assumes its 15 MLUPS per
   rank and says so; of several entries the one of the nearest rank count is used;
 - a malformed file (not JSON, a missing or mistyped field) is refused by check and by
@@ -36,10 +38,10 @@ FIELDS = {"precision": str, "ranks": int, "kernel_mlups_per_rank": float,
           "two_level_mlups_per_rank": float, "date": str, "host": str, "code_version": str}
 
 
-def entry(precision="double", ranks=2, kernel=40.0, two_level=25.0):
+def entry(precision="double", ranks=2, kernel=40.0, two_level=25.0, **more):
     return {"precision": precision, "ranks": ranks, "kernel_mlups_per_rank": kernel,
             "two_level_mlups_per_rank": two_level, "date": "2026-01-02T03:04:05Z",
-            "host": "testhost", "code_version": "test"}
+            "host": "testhost", "code_version": "test", **more}
 
 
 class Calibration(unittest.TestCase):
@@ -76,6 +78,8 @@ class Calibration(unittest.TestCase):
             self.assertIsInstance(e[key], int if kind is int else (int, float) if kind is float
                                   else str, key)
         self.assertEqual((e["precision"], e["ranks"]), ("double", 1))
+        self.assertGreaterEqual(e["ib_seconds_fixed"], 0)
+        self.assertGreaterEqual(e["ib_seconds_per_point"], 0)
         self.assertGreater(e["kernel_mlups_per_rank"], 0)
         self.assertGreater(e["two_level_mlups_per_rank"], 0)
         self.assertRegex(e["date"], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$")
@@ -104,6 +108,24 @@ class Calibration(unittest.TestCase):
         self.assertRegex(text, r"h on 2 ranks at 25 MLUPS per rank")
         self.assertRegex(text, r"rate\s+calibrated two-level step, 2 ranks, double, on testhost "
                                r"at 2026-01-02T03:04:05Z \(" + re.escape(str(self.path)) + r"\)")
+        self.assertEqual(plan["ib_points"], 300)
+        self.assertIn("not counted", plan["ib_source"])  # the entry did not time the IB
+        # With the immersed boundary timed: its forcing of each fine step on top, at the
+        # input's ib.iterations = 5 (the calibration's). The default wing body, L = 12 fine
+        # cells and points dx = 1 apart: two L x L wings of 12 x 12 points and a rod of 12,
+        # 300 points (ib/lagrangian_points.cpp).
+        self.write(entry(kernel=40.0, two_level=25.0, ib_seconds_fixed=2e-4,
+                         ib_seconds_per_point=3e-6))
+        plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json"))
+        ib = fine_steps * (2e-4 + 3e-6 * 300)
+        self.assertAlmostEqual(plan["hours"], (updates / (25e6 * 2) + ib) / 3600, delta=1e-12)
+        self.assertAlmostEqual(plan["ib_core_hours"], 2 * ib / 3600, delta=1e-12)
+        self.assertIn("300 points, 5 iterations: 1.1 ms per fine step", plan["ib_source"])
+        # ib.iterations = 2: 3 of the calibration's 6 passes.
+        plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json", "--set",
+                                     "ib.iterations=2"))
+        self.assertAlmostEqual(plan["hours"], (updates / (25e6 * 2) + ib / 2) / 3600,
+                               delta=1e-12)
         # One level: the kernel's rate.
         plan = json.loads(self.check(ONE_LEVEL, "--ranks", 2, "--json"))
         [level] = plan["levels"]

@@ -41,6 +41,9 @@ class CheckJson(unittest.TestCase):
             self.assertLessEqual(level["min_nodes_per_rank"], share)
             self.assertGreaterEqual(level["max_nodes_per_rank"], share)
         self.assertEqual(math.prod(coarse["rank_grid"]), 64)
+        # The input's domain: periodic in x, walls in y and z; the block's faces interface.
+        self.assertEqual(coarse["faces"], [["periodic"] * 2, ["wall"] * 2, ["wall"] * 2])
+        self.assertEqual(fine["faces"], [["interface"] * 2] * 3)
         self.assertAlmostEqual(plan["updates_per_fine_step"],
                                (coarse["cells"] + 2 * fine["cells"]) / 2)
         mib = float(re.search(r"^memory\s+([0-9.e+]+) MiB per rank", text, re.M).group(1))

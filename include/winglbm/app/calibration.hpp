@@ -29,6 +29,9 @@ struct CalibrationEntry {
   double fine_fraction = 0;
   int steps = 0, repeats = 0;
   double load_average = -1;  // the 1-minute load when it was measured (-1: unknown)
+  // One immersed-boundary forcing (ib.iterations = 5) on the ranks running, all of its
+  // collectives included: fixed + per_point x points seconds (-1: not measured).
+  double ib_seconds_fixed = -1, ib_seconds_per_point = -1;
 };
 
 // A calibration file that is not one (bad JSON, a missing or mistyped field): the message
@@ -53,12 +56,19 @@ struct EstimateRate {
   double updates_per_rank_second = assumed_updates_per_rank_second;
   bool calibrated = false;
   std::string source;  // one line for a reader: "calibrated ... in FILE" or "assumed ..."
+  // The immersed boundary's wall seconds per fine step of a plan (its points and
+  // iterations), from the same entry; 0 when it has none or the entry did not time it.
+  double ib_seconds_per_fine_step = 0;
+  std::string ib_source;  // "" when the plan has no immersed boundary
 };
 
 // From the entries of `path` (calibration_path() when empty) of the plan's precision: the
 // two-level rate for a two-level plan, the kernel rate for one level, of the entry whose rank
 // count is nearest the plan's (ties: the larger, whose per-rank rate is the lower); the
-// assumed rate when the file or such an entry is missing. Throws CalibrationError.
+// assumed rate when the file or such an entry is missing. The immersed boundary: the entry's
+// forcing time for the plan's points, scaled by (ib.iterations + 1) / 6 (one interpolation
+// and spreading pass each, and the first), the same wall time at any rank count (the
+// points' ranks work while the others wait in its collectives). Throws CalibrationError.
 EstimateRate estimate_rate(const RunPlan& plan, std::string path = "");
 // The same for the start of a run, which a bad calibration file must not stop: the assumed
 // rate, with the file's error in its source line.

@@ -57,6 +57,7 @@ struct RunPlan {
   std::int64_t max_cells_per_rank = 0;  // nodes of all levels on the most loaded rank
   std::size_t bytes_per_rank = 0;       // populations (two copies per level) and interface
                                         // buffers on the most loaded rank
+  std::int64_t ib_points = 0;           // Lagrangian points of the immersed boundary (0: none)
 };
 
 // Throws ConfigError for any input the solver cannot run.
