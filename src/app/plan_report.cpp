@@ -199,6 +199,8 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
              .add("assumed_mlups_per_rank", number(r.updates_per_rank_second / 1e6))
              .add("rate_calibrated", json::boolean(r.calibrated))
              .add("rate_source", quote(r.source))
+             .add("L_cells", number(c.grid.L_cells))
+             .add("ib_iterations", number(c.ib.iterations))
              .add("ib_points", number(p.ib_points))
              .add("ib_seconds_per_fine_step", number(r.ib_seconds_per_fine_step))
              .add("ib_source", quote(r.ib_source))

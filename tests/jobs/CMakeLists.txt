@@ -1,7 +1,8 @@
 # jobs/sweep.py and jobs/slurm_sizing.py (the sweep tooling of issue 6), run by Debian's
 # Python; the binary is passed for `winglbm check` (Slurm sizing, the inputs/sweeps points).
-# job_scripts runs slurm_sizing.py against check --json and jobs/slurm_run.sh for real.
-foreach(script sweep sweep_inputs job_scripts)
+# job_scripts runs slurm_sizing.py against check --json and jobs/slurm_run.sh for real;
+# scaling checks scaling_model.py against hand-computed halos and runs the scaling job scripts.
+foreach(script sweep sweep_inputs job_scripts scaling)
   add_test(NAME jobs_${script}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py
                    $<TARGET_FILE:winglbm>)
