@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override an input key: section.key=value");
   run_cmd->add_option("--out", run.out_dir, "output directory (overrides output.dir)");
   run_cmd->add_option("--restart", run.restart, "restart from a checkpoint: latest or FILE");
+  run_cmd->add_flag("--profile", run.profile,
+                    "print where the wall time went at the end (always in summary.json)");
 
   winglbm::CheckOptions check;
   auto* check_cmd = app.add_subcommand(
@@ -42,6 +44,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--fine-fraction", bench.fine_fraction,
                         "time the two-level grid: fine block side / cube side (e.g. 0.25); "
                         "MLUPS count coarse + 2 x fine nodes per coarse step");
+  bench_cmd->add_flag("--calibrate", bench.calibrate,
+                      "time the kernel and the two-level step (fine fraction 0.25 unless "
+                      "given) and keep their per-rank rates for check's estimates "
+                      "($WINGLBM_CALIBRATION, else ~/.config/winglbm/calibration.json)");
 
   int status = 0;
   try {

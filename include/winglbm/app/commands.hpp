@@ -14,6 +14,7 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set section.key=value
   std::string out_dir;                 // --out, overrides output.dir when not empty
   std::string restart;                 // --restart latest|FILE (issue #5)
+  bool profile = false;                // --profile: print where the wall time went at the end
 };
 
 struct CheckOptions {
@@ -32,6 +33,9 @@ struct BenchOptions {
   // > 0: time the two-level grid instead, a fine block of this fraction of the cube's side
   // (the paper's D / W = 0.25) centred in it, and beside it one level of the same updates.
   double fine_fraction = 0;
+  // Time the kernel (--cells) and the two-level step (--fine-fraction, default 0.25) and keep
+  // their per-rank rates in the calibration file (app/calibration.hpp).
+  bool calibrate = false;
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);

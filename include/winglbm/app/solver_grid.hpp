@@ -19,6 +19,7 @@
 namespace winglbm {
 
 struct RunPlan;
+class RunProfile;
 
 template <class T>
 class SolverGrid {
@@ -52,6 +53,9 @@ class SolverGrid {
   // first when the fine level changed since (collective).
   virtual std::vector<LevelView<T>> levels() = 0;
   virtual std::vector<CheckpointLevel<T>> checkpoint_levels() = 0;
+  // The clocks of run --profile: the levels' halo exchanges and the two-level phases
+  // (nullptr: none).
+  virtual void set_profile(RunProfile* profile) = 0;
 };
 
 // The grid of the plan: two levels when it has a fine block, else one.

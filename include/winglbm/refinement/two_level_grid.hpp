@@ -80,6 +80,11 @@ class TwoLevelGrid {
   void step(const std::function<void(int)>& after_fine_substep = {});
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
   void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
+  // Each level's halo exchange adds its time to these (nullptr: none, the default).
+  void set_halo_timers(double* coarse, double* fine) {
+    coarse_.set_halo_timer(coarse);
+    fine_.set_halo_timer(fine);
+  }
 
   // f = f^eq(p, u) on both levels, with (p, u) given at domain fine positions (coarse node j
   // at 2j); then the interface history starts from this state.
