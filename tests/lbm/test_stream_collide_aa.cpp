@@ -1,0 +1,152 @@
+// In-place streaming (lbm/stream_collide_aa.hpp). Reference: the two-array push sweep
+// (stream_collide.hpp), an independent storage scheme of the same arithmetic. On a periodic
+// box whose ghost layers are filled here by hand (the periodic image, as the halo would),
+// an even and an odd in-place sweep must give bitwise the populations of two push steps, for
+// every collision operator, in double and float, line and node forms alike.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "winglbm/collision/any.hpp"
+#include "winglbm/lbm/stream_collide_aa.hpp"
+
+using namespace winglbm;
+using namespace winglbm::d3q15;
+
+namespace {
+
+int wrap(int x, int n) { return (x + n) % n; }
+
+bool owned(const Index3& p, const Index3& n) {
+  for (int a = 0; a < 3; ++a)
+    if (p[a] < 0 || p[a] >= n[a]) return false;
+  return true;
+}
+
+template <class F>
+void for_each_ghost(const Index3& n, F&& f) {
+  for (int z = -1; z <= n[2]; ++z)
+    for (int y = -1; y <= n[1]; ++y)
+      for (int x = -1; x <= n[0]; ++x)
+        if (!owned({x, y, z}, n)) f(x, y, z);
+}
+
+// After a push (or odd) sweep: what an owned node streamed into the ghost layer belongs to
+// the periodic image of that ghost node.
+template <class T>
+void fold_periodic(Field<T>& f) {
+  const Index3 n = f.interior();
+  for_each_ghost(n, [&](int x, int y, int z) {
+    for (int i = 0; i < Q; ++i)
+      if (owned({x - cx[i], y - cy[i], z - cz[i]}, n))
+        f(i, wrap(x, n[0]), wrap(y, n[1]), wrap(z, n[2])) = f(i, x, y, z);
+  });
+}
+
+// After an even sweep: every ghost slot holds its periodic image's (the pull halo).
+template <class T>
+void pull_periodic(Field<T>& f) {
+  const Index3 n = f.interior();
+  for_each_ghost(n, [&](int x, int y, int z) {
+    for (int i = 0; i < Q; ++i) f(i, x, y, z) = f(i, wrap(x, n[0]), wrap(y, n[1]), wrap(z, n[2]));
+  });
+}
+
+template <class T>
+void fill_random(Field<T>& f, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-0.02, 0.02);
+  for (int i = 0; i < Q; ++i) {
+    T* c = f.component(i);
+    for (std::int64_t k = 0; k < f.stride(); ++k) c[k] = T(E[i] * (1.0 + noise(rng) * 10));
+  }
+}
+
+template <class T>
+bool same_bits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+template <class T, class Collision>
+void compare_with_two_arrays(const Index3& n, const Collision& collision, SweepKernel kernel) {
+  Field<T> a(Q, n), b(Q, n), aa(Q, n);
+  fill_random(a, 21);
+  fill_random(b, 22);
+  fill_random(aa, 23);
+  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+    for (int i = 0; i < Q; ++i) aa(i, x, y, z) = a(i, x, y, z);
+  });
+  for (int pair = 0; pair < 2; ++pair) {
+    stream_collide(a, b, collision, kernel);
+    fold_periodic(b);
+    stream_collide(b, a, collision, kernel);
+    fold_periodic(a);
+
+    collide_swap(aa, collision, kernel);
+    pull_periodic(aa);
+    // Between the two sweeps the swapped state is the first push step's result.
+    const PopulationSlots swapped = PopulationSlots::of(aa, Parity::swapped);
+    for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+      for (int i = 0; i < Q; ++i)
+        ASSERT_TRUE(same_bits(aa.component(0)[swapped.at[i] + aa.index(x, y, z)], b(i, x, y, z)))
+            << "swapped, pair " << pair << " i " << i << " at " << x << "," << y << "," << z;
+    });
+    stream_collide_in_place(aa, collision, kernel);
+    fold_periodic(aa);
+  }
+  int checked = 0;
+  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+    for (int i = 0; i < Q; ++i) {
+      ASSERT_TRUE(same_bits(aa(i, x, y, z), a(i, x, y, z)))
+          << "i " << i << " at " << x << "," << y << "," << z << ": " << aa(i, x, y, z)
+          << " != " << a(i, x, y, z);
+      ++checked;
+    }
+  });
+  EXPECT_EQ(checked, Q * n[0] * n[1] * n[2]);
+}
+
+template <class T>
+void compare_all_operators(const Index3& n) {
+  CollisionSpec mrt;
+  mrt.kind = CollisionKind::mrt;
+  const RelaxationTimes t = relaxation_times(mrt, 0.507);
+  for (SweepKernel k : {SweepKernel::lines, SweepKernel::nodes}) {
+    compare_with_two_arrays<T>(n, BGK<T>(0.56), k);
+    compare_with_two_arrays<T>(n, TRT<T>(t.shear, t.flux), k);
+    compare_with_two_arrays<T>(n, MRT<T>(t), k);
+  }
+}
+
+}  // namespace
+
+TEST(StreamCollideAA, EvenAndOddEqualTwoPushStepsDouble) {
+  compare_all_operators<double>({13, 7, 5});
+  compare_all_operators<double>({6, 3, 4});  // exactly one line per row
+  compare_all_operators<double>({16, 2, 2});
+}
+
+TEST(StreamCollideAA, EvenAndOddEqualTwoPushStepsFloat) {
+  compare_all_operators<float>({13, 7, 5});
+  compare_all_operators<float>({14, 3, 3});  // exactly one line per row
+  compare_all_operators<float>({33, 2, 3});
+}
+
+// The accessor's swapped map is what the even sweep leaves: with tau = 1 and a node-dependent
+// p, f_i(x + c_i) after the even sweep (found through the map) is f^eq_i of node x.
+TEST(StreamCollideAA, SwappedSlotsHoldTheStreamedPopulations) {
+  const Index3 n{9, 4, 3};
+  Field<double> f(Q, n), ref(Q, n);
+  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
+    const double p = 1.0 / 3 + 0.001 * (x + 10 * y + 100 * z);
+    for (int i = 0; i < Q; ++i) f(i, x, y, z) = equilibrium<double>(i, p, 0.01, -0.02, 0.005);
+  });
+  stream_collide(f, ref, BGK<double>(1.0));
+  collide_swap(f, BGK<double>(1.0));
+  const PopulationSlots s = PopulationSlots::of(f, Parity::swapped);
+  for_each_node(Box{{1, 1, 1}, {n[0] - 1, n[1] - 1, n[2] - 1}}, [&](int x, int y, int z) {
+    for (int i = 0; i < Q; ++i)
+      EXPECT_EQ(f.component(0)[s.at[i] + f.index(x, y, z)], ref(i, x, y, z));
+  });
+}
