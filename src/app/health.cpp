@@ -37,12 +37,11 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
   Index3 bad_node{0, 0, 0}, fast_node{0, 0, 0};
   for (std::size_t l = 0; l < levels.size(); ++l) {
     const Level<T>& level = *levels[l].level;
-    const Field<T>& f = level.populations();
     const Index3& lo = level.decomposition().box.lo;
-    for_each_node(Box{{0, 0, 0}, f.interior()}, [&](int x, int y, int z) {
+    for_each_node(Box{{0, 0, 0}, level.populations().interior()}, [&](int x, int y, int z) {
       T fi[d3q15::Q];
       double node_mass = 0;
-      for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = f(i, x, y, z);
+      for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = level.population(i, x, y, z);
       mass += node_mass;
       const d3q15::Moments m = d3q15::moments(fi);
       const double u2 = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;

@@ -87,6 +87,10 @@ TwoLevelSpec plan_two_level(const Config& config, const Derived& derived, long l
   if (!any_interface)
     throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) + ": the fine block covers " +
                       "the whole domain; use grid.fine_L = 0 for one uniform fine level");
+  if (config.lattice.streaming != Streaming::two_array)
+    throw ConfigError(std::string("lattice.streaming = \"") + to_string(config.lattice.streaming) +
+                      "\": in-place streaming is not available on a two-level grid yet "
+                      "(grid.fine_L > 0); use \"two_array\" or grid.fine_L = 0");
   const Index3 requested{config.parallel.ranks[0], config.parallel.ranks[1],
                          config.parallel.ranks[2]};
   return make_two_level_spec(block, derived.tau_fine, config.flow.body_force, ranks, requested,
@@ -240,6 +244,7 @@ RunPlan plan_run(const Config& config, int ranks) {
     level.nodes = plan.domain_nodes;
     level.tau = plan.derived.tau_fine;
     level.collision = config.lattice.collision;
+    level.streaming = config.lattice.streaming;
     level.body_force = config.flow.body_force;
     level.rank_grid = choose_rank_grid(ranks, level.nodes, config.parallel.ranks);
     plan.levels.push_back(summarise("fine", level, 1, {0, 0, 0}, ranks));

@@ -67,16 +67,15 @@ void poison_for_test(Simulation<T>& sim, long long before, long long step) {
   Level<T>& level = *sim.checkpoint_levels().back().level;
   const Decomposition& dec = level.decomposition();
   if (dec.rank != dec.size - 1 || dec.box.empty()) return;
-  Field<T>& f = level.populations();
-  const Index3 n = f.interior();
+  const Index3 n = level.populations().interior();
   const int x = n[0] / 2, y = n[1] / 2, z = n[2] / 2;
   if (!fast) {
-    f(0, x, y, z) = std::numeric_limits<T>::quiet_NaN();
+    level.population(0, x, y, z) = std::numeric_limits<T>::quiet_NaN();
     return;
   }
   for (int i = 0; i < d3q15::Q; ++i)
     if (d3q15::cx[i] == 1 && d3q15::cy[i] == 0 && d3q15::cz[i] == 0)
-      f(i, x, y, z) += T(0.3 - level.moments_at(x, y, z).ux);
+      level.population(i, x, y, z) += T(0.3 - level.moments_at(x, y, z).ux);
 }
 
 struct RunState {

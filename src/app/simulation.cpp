@@ -129,7 +129,7 @@ void Simulation<T>::immersed_boundary(Level<T>& level, long long step,
   move_body(step);
   // The points at the new time t + 1 (eqs. (A.13)-(A.17) use X_k(t + dt), U_k(t + dt)).
   const auto& pts = body_->in_level(double(step), origin);
-  const ib::ForcingResult r = ib_->apply(level.populations(), pts);
+  const ib::ForcingResult r = ib_->apply(level.populations(), level.slots(), pts);
   if (free_) free_->record_force(r.force);
   const kinematics::BodyState& b = body_->state();
   samples_.push_back({step, r.force, r.power, r.power + r.force.dot(b.velocity), r.rms_slip, b});

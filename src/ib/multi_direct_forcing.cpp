@@ -24,7 +24,8 @@ bool MultiDirectForcing<T>::supports_inside(const LagrangianPoints& points, cons
 }
 
 template <class T>
-void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const LagrangianPoints& points) {
+void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSlots& slots,
+                                           const LagrangianPoints& points) {
   const Box& box = dec_.box;
   const Eigen::Index n = points.size();
   // First pass: every (point, owned node, weight) triple, keyed by the node's local index.
@@ -60,11 +61,10 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const LagrangianPo
   std::sort(node_index_.begin(), node_index_.end());
   node_index_.erase(std::unique(node_index_.begin(), node_index_.end()), node_index_.end());
   node_u_star_.assign(3 * node_index_.size(), 0.0);
-  const std::int64_t stride = f.stride();
   const T* base = f.component(0);
   for (std::size_t m = 0; m < node_index_.size(); ++m) {
     T fi[d3q15::Q];
-    for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[i * stride + node_index_[m]];
+    for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[slots.at[i] + node_index_[m]];
     const d3q15::Moments mo = d3q15::moments(fi);
     node_u_star_[3 * m] = mo.ux;
     node_u_star_[3 * m + 1] = mo.uy;
@@ -105,9 +105,10 @@ void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
 }
 
 template <class T>
-ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const LagrangianPoints& points) {
+ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& slots,
+                                           const LagrangianPoints& points) {
   const Eigen::Index n = points.size();
-  build_stencils(f, points);
+  build_stencils(f, slots, points);
   const std::size_t nodes = node_index_.size();
 
   // Step 0, eq. (A.13): g_0(X_k) = U_k - u*(X_k).
@@ -144,14 +145,13 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const LagrangianPoints& 
   // The forcing step, eq. (A.9), on this rank's touched nodes.
   ForcingResult r;
   Eigen::Vector3d local_g(0, 0, 0);
-  const std::int64_t stride = f.stride();
   T* base = f.component(0);
   for (std::size_t m = 0; m < nodes; ++m) {
     T fi[d3q15::Q];
     T* p = base + node_index_[m];
-    for (int i = 0; i < d3q15::Q; ++i) fi[i] = p[i * stride];
+    for (int i = 0; i < d3q15::Q; ++i) fi[i] = p[slots.at[i]];
     d3q15::add_force(fi, g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
-    for (int i = 0; i < d3q15::Q; ++i) p[i * stride] = fi[i];
+    for (int i = 0; i < d3q15::Q; ++i) p[slots.at[i]] = fi[i];
     local_g += Eigen::Vector3d(g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
   }
   Eigen::Vector3d total_g;

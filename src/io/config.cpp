@@ -50,6 +50,8 @@ constexpr Word<CollisionKind> kCollisions[] = {{"bgk", CollisionKind::bgk},
                                                {"trt", CollisionKind::trt},
                                                {"mrt", CollisionKind::mrt},
                                                {"bgk_bulk", CollisionKind::bgk_bulk}};
+constexpr Word<Streaming> kStreamings[] = {{"two_array", Streaming::two_array},
+                                           {"aa", Streaming::aa}};
 constexpr Word<InitialFlow> kInitialFlows[] = {{"rest", InitialFlow::rest},
                                                {"taylor_green", InitialFlow::taylor_green}};
 
@@ -469,6 +471,10 @@ const std::vector<SectionSpec>& schema() {
         {"collision", true,
          [](Checker& k, Config& c) { k.word(kCollisions, c.lattice.collision.kind); },
          [](C c) { return quote(to_string(c.lattice.collision.kind)); }},
+        // Two population arrays, or one streamed in place (the AA pattern); same results.
+        {"streaming", false,
+         [](Checker& k, Config& c) { k.word(kStreamings, c.lattice.streaming); },
+         [](C c) { return quote(to_string(c.lattice.streaming)); }},
         // TRT: Lambda = (tau+ - 1/2)(tau- - 1/2) of the odd moments.
         {"trt_magic", false,
          [](Checker& k, Config& c) { k.number(above(0), c.lattice.collision.trt_magic); },
@@ -786,5 +792,6 @@ const char* to_string(BoundaryKind b) { return word_of(kBoundaries, b); }
 const char* to_string(Precision p) { return word_of(kPrecisions, p); }
 const char* to_string(InitialFlow f) { return word_of(kInitialFlows, f); }
 const char* to_string(CollisionKind k) { return word_of(kCollisions, k); }
+const char* to_string(Streaming s) { return word_of(kStreamings, s); }
 
 }  // namespace winglbm

@@ -73,10 +73,10 @@ void write_level_populations(hid_t file, const std::string& name, const Level<T>
   const Index3& g = level.decomposition().global;
   h5::write_attribute(group, "nodes",
                       std::vector<double>{double(g[0]), double(g[1]), double(g[2])});
-  const Field<T>& f = level.populations();
+  // f_i in canonical order whatever the level's parity, so that any checkpoint reads back.
   h5::write_nodes(group, "f", layout_of(level, d3q15::Q, true),
                   std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT,
-                  [&](int c, int x, int y, int z) { return double(f(c, x, y, z)); });
+                  [&](int c, int x, int y, int z) { return double(level.population(c, x, y, z)); });
 }
 
 template <class T>
@@ -86,9 +86,9 @@ void read_level_populations(hid_t file, const std::string& name, Level<T>& level
   const auto nodes = h5::read_attribute_doubles(group, "nodes");
   if (nodes.size() != 3 || nodes[0] != g[0] || nodes[1] != g[1] || nodes[2] != g[2])
     throw std::runtime_error("checkpoint level " + name + " has another number of nodes");
-  Field<T>& f = level.populations();
-  h5::read_nodes(group, "f", layout_of(level, d3q15::Q, true),
-                 [&](int c, int x, int y, int z, double v) { f(c, x, y, z) = T(v); });
+  h5::read_nodes(
+      group, "f", layout_of(level, d3q15::Q, true),
+      [&](int c, int x, int y, int z, double v) { level.population(c, x, y, z) = T(v); });
 }
 
 template void write_level_fields(hid_t, const std::string&, const Level<double>&,

@@ -98,32 +98,51 @@ PopulationHalo<T>::PopulationHalo(const Decomposition& dec, const Field<T>& layo
 
 template <class T>
 void PopulationHalo<T>::exchange(Field<T>& f) {
+  move(f, false);
+}
+
+template <class T>
+void PopulationHalo<T>::pull(Field<T>& f) {
+  move(f, true);
+}
+
+// Push: ghost slabs `send` go to `to`, into its owned slabs `recv`. Pull: owned slabs `recv`
+// go to `from`, into its ghost slabs `send`.
+template <class T>
+void PopulationHalo<T>::move(Field<T>& f, bool pull) {
   const MPI_Datatype type = mpi_type<T>();
+  auto packed = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.recv : l.send; };
+  auto unpacked = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.send : l.recv; };
   int nreq = 0;
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
-    if (l.recv_count > 0 && l.from != rank_)
-      MPI_Irecv(recv_buf_[k].data(), int(l.recv_count), type, l.from, l.tag, comm_,
-                &requests_[nreq++]);
+    const int source = pull ? l.to : l.from;
+    const std::size_t count = pull ? l.send_count : l.recv_count;
+    std::vector<T>& buf = pull ? send_buf_[k] : recv_buf_[k];
+    if (count > 0 && source != rank_)
+      MPI_Irecv(buf.data(), int(count), type, source, l.tag, comm_, &requests_[nreq++]);
   }
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
-    if (l.send_count == 0 || l.to == rank_) continue;
-    T* out = send_buf_[k].data();
-    for (const Slab& s : l.send) {
+    const int dest = pull ? l.from : l.to;
+    const std::size_t count = pull ? l.recv_count : l.send_count;
+    if (count == 0 || dest == rank_) continue;
+    std::vector<T>& buf = pull ? recv_buf_[k] : send_buf_[k];
+    T* out = buf.data();
+    for (const Slab& s : packed(l)) {
       const T* src = f.component(s.population);
       for_each_node(s.box, [&](int x, int y, int z) { *out++ = src[f.index(x, y, z)]; });
     }
-    MPI_Isend(send_buf_[k].data(), int(l.send_count), type, l.to, l.tag, comm_, &requests_[nreq++]);
+    MPI_Isend(buf.data(), int(count), type, dest, l.tag, comm_, &requests_[nreq++]);
   }
   // A periodic axis with a single rank along it: this rank is its own neighbour, and a
-  // direct copy from the ghost layer to the owned nodes replaces the message.
+  // direct copy between the ghost layer and the owned nodes replaces the message.
   for (const Link& l : links_) {
     if (l.to != rank_ || l.from != rank_) continue;
     for (std::size_t s = 0; s < l.send.size(); ++s) {
       T* data = f.component(l.send[s].population);
-      const Box& from = l.send[s].box;
-      const Box& to = l.recv[s].box;
+      const Box& from = packed(l)[s].box;
+      const Box& to = unpacked(l)[s].box;
       const std::int64_t shift =
           f.index(to.lo[0], to.lo[1], to.lo[2]) - f.index(from.lo[0], from.lo[1], from.lo[2]);
       for_each_node(from, [&](int x, int y, int z) {
@@ -134,9 +153,10 @@ void PopulationHalo<T>::exchange(Field<T>& f) {
   }
   MPI_Waitall(nreq, requests_.data(), MPI_STATUSES_IGNORE);
   for (std::size_t k = 0; k < links_.size(); ++k) {
-    if (links_[k].from == rank_) continue;
-    const T* in = recv_buf_[k].data();
-    for (const Slab& s : links_[k].recv) {
+    const Link& l = links_[k];
+    if ((pull ? l.to : l.from) == rank_) continue;
+    const T* in = (pull ? send_buf_[k] : recv_buf_[k]).data();
+    for (const Slab& s : unpacked(l)) {
       T* dst = f.component(s.population);
       for_each_node(s.box, [&](int x, int y, int z) { dst[f.index(x, y, z)] = *in++; });
     }

@@ -15,7 +15,8 @@ using namespace winglbm;
 
 namespace {
 
-LevelSpec walled_spec(MPI_Comm comm, const Index3& requested) {
+LevelSpec walled_spec(MPI_Comm comm, const Index3& requested,
+                      Streaming streaming = Streaming::two_array) {
   LevelSpec spec;
   spec.nodes = {12, 11, 13};
   spec.periodic = {true, false, false};
@@ -24,18 +25,32 @@ LevelSpec walled_spec(MPI_Comm comm, const Index3& requested) {
   int size = 1;
   MPI_Comm_size(comm, &size);
   spec.rank_grid = choose_rank_grid(size, spec.nodes, requested);
+  spec.streaming = streaming;
   return spec;
 }
 
-test::GlobalState run(MPI_Comm comm, const Index3& requested, int steps) {
-  Level<double> level(comm, walled_spec(comm, requested));
+template <class T = double>
+void start(Level<T>& level) {
   level.set_equilibrium([](int x, int y, int z) {
     const double k = 2 * M_PI / 12;
     return d3q15::Moments{1.0 / 3, 0.02 * std::sin(k * x) * std::sin(0.3 * y),
                           0.01 * std::cos(k * x) * std::sin(0.25 * z), 0.015 * std::sin(0.4 * y)};
   });
+}
+
+test::GlobalState run(MPI_Comm comm, const Index3& requested, int steps) {
+  Level<double> level(comm, walled_spec(comm, requested));
+  start(level);
   for (int s = 0; s < steps; ++s) level.step();
   return test::gather_state(level);
+}
+
+template <class T>
+std::vector<double> run_populations(const Index3& requested, int steps, Streaming streaming) {
+  Level<T> level(MPI_COMM_WORLD, walled_spec(MPI_COMM_WORLD, requested, streaming));
+  start(level);
+  for (int s = 0; s < steps; ++s) level.step();
+  return test::gather_populations(level);
 }
 
 }  // namespace
@@ -83,4 +98,34 @@ TEST(RankInvariance, WallNodesHaveNoVelocity) {
         EXPECT_NEAR(std::abs(state.ux[g]) + std::abs(state.uy[g]) + std::abs(state.uz[g]), 0.0,
                     1e-15);
       }
+}
+
+// In-place streaming (lbm/stream_collide_aa.hpp) against the two-array scheme, the reference:
+// the same arithmetic per node, so every population must be bitwise equal, after an even and
+// after an odd number of steps (the swapped and the canonical storage), on every rank grid
+// (the pull halo across each split), with walls, edges and the body force, double and float.
+template <class T>
+void compare_streaming(int steps) {
+  int size = 1, rank = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  for (int px = 1; px <= size; ++px)
+    for (int py = 1; py <= size / px; ++py) {
+      if (size % (px * py)) continue;
+      const Index3 grid{px, py, size / (px * py)};
+      const auto two = run_populations<T>(grid, steps, Streaming::two_array);
+      const auto aa = run_populations<T>(grid, steps, Streaming::aa);
+      if (rank != 0) continue;
+      ASSERT_EQ(two.size(), aa.size());
+      std::size_t differ = 0;
+      for (std::size_t k = 0; k < two.size(); ++k) differ += two[k] != aa[k];
+      EXPECT_EQ(differ, 0u) << steps << " steps, rank grid " << px << "x" << py << "x" << grid[2];
+    }
+}
+
+TEST(RankInvariance, InPlaceStreamingIsBitwiseTheTwoArrayScheme) {
+  for (int steps : {1, 2, 101}) {
+    compare_streaming<double>(steps);
+    compare_streaming<float>(steps);
+  }
 }

@@ -21,16 +21,20 @@ struct GlobalState {
   }
 };
 
-template <class T>
-GlobalState gather_state(const Level<T>& level) {
+// `values` numbers per owned node, `fill(x, y, z, out)` writing them, gathered on rank 0 in
+// global x-fastest order (empty elsewhere).
+template <class T, class Fill>
+std::vector<double> gather_nodes(const Level<T>& level, int values, Fill&& fill) {
   const Decomposition& dec = level.decomposition();
-  std::vector<double> mine;  // per owned node: global index, p, ux, uy, uz
+  const int per = values + 1;
+  std::vector<double> mine;  // per owned node: global index, the values
   for_each_node(Box{{0, 0, 0}, level.populations().interior()}, [&](int x, int y, int z) {
-    const auto m = level.moments_at(x, y, z);
     const double g =
         (double(dec.box.lo[2] + z) * dec.global[1] + dec.box.lo[1] + y) * dec.global[0] +
         dec.box.lo[0] + x;
-    mine.insert(mine.end(), {g, m.p, m.ux, m.uy, m.uz});
+    mine.push_back(g);
+    mine.resize(mine.size() + values);
+    fill(x, y, z, &mine[mine.size() - values]);
   });
   int count = int(mine.size());
   std::vector<int> counts(dec.size), displs(dec.size);
@@ -43,22 +47,39 @@ GlobalState gather_state(const Level<T>& level) {
   std::vector<double> all(dec.rank == 0 ? total : 0);
   MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
               0, dec.comm);
+  if (dec.rank != 0) return {};
+  std::vector<double> out(std::size_t(dec.global[0]) * dec.global[1] * dec.global[2] * values);
+  for (std::size_t k = 0; k < all.size(); k += per)
+    std::copy(&all[k + 1], &all[k + per], &out[std::size_t(all[k]) * values]);
+  return out;
+}
+
+template <class T>
+GlobalState gather_state(const Level<T>& level) {
+  const std::vector<double> all = gather_nodes(level, 4, [&](int x, int y, int z, double* out) {
+    const auto m = level.moments_at(x, y, z);
+    out[0] = m.p;
+    out[1] = m.ux;
+    out[2] = m.uy;
+    out[3] = m.uz;
+  });
   GlobalState s;
-  s.nodes = dec.global;
-  if (dec.rank != 0) return s;
-  const std::size_t n = std::size_t(s.nodes[0]) * s.nodes[1] * s.nodes[2];
-  s.p.resize(n);
-  s.ux.resize(n);
-  s.uy.resize(n);
-  s.uz.resize(n);
-  for (std::size_t k = 0; k < all.size(); k += 5) {
-    const auto g = std::size_t(all[k]);
-    s.p[g] = all[k + 1];
-    s.ux[g] = all[k + 2];
-    s.uy[g] = all[k + 3];
-    s.uz[g] = all[k + 4];
+  s.nodes = level.decomposition().global;
+  for (std::size_t k = 0; k < all.size(); k += 4) {
+    s.p.push_back(all[k]);
+    s.ux.push_back(all[k + 1]);
+    s.uy.push_back(all[k + 2]);
+    s.uz.push_back(all[k + 3]);
   }
   return s;
+}
+
+// Every population f_i of every node (Q per node), whatever the level's storage.
+template <class T>
+std::vector<double> gather_populations(const Level<T>& level) {
+  return gather_nodes(level, d3q15::Q, [&](int x, int y, int z, double* out) {
+    for (int i = 0; i < d3q15::Q; ++i) out[i] = level.population(i, x, y, z);
+  });
 }
 
 // The largest difference of p, u_x, u_y, u_z between two gathered states (rank 0's copies).

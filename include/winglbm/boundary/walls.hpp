@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 
 namespace winglbm {
@@ -38,24 +39,24 @@ class Walls {
       : Walls(decomposition, layout, walls_on_non_periodic_faces(decomposition)) {}
   // `wall_faces` may mark only faces of non-periodic axes.
   Walls(const Decomposition& decomposition, const Field<T>& layout, const WallFaces& wall_faces);
-  // Bounce-back and slip-cancelling force on every wall node this rank owns.
-  void apply(Field<T>& f) const;
+  // Bounce-back and slip-cancelling force on every wall node this rank owns, on the state
+  // stored with `parity` (lattice/population_slots.hpp). Swapped: after an in-place even sweep
+  // and the pull halo, the bounced-back values go to the ghost slots the odd sweep reads.
+  void apply(Field<T>& f, Parity parity = Parity::canonical) const;
   std::size_t owned_wall_nodes() const { return nodes_.size(); }
   // The owned nodes that are not wall nodes, as a box in local coordinates.
   const Box& fluid_box() const { return fluid_box_; }
 
  private:
-  struct Refill {
-    int population;
-    int from_population;
-    std::int64_t from_offset;  // relative to the node's index
+  struct Refill {  // data[node index + to] = data[node index + from]
+    std::int64_t to, from;
   };
   struct Node {
     std::int64_t index;
     int first, count;  // range in refills_
   };
   std::vector<Node> nodes_;
-  std::vector<Refill> refills_;
+  std::vector<Refill> refills_[2];  // [Parity]
   Box fluid_box_;
 };
 

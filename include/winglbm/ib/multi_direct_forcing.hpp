@@ -20,6 +20,7 @@
 
 #include "winglbm/grid/field.hpp"
 #include "winglbm/ib/lagrangian_points.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 
 namespace winglbm::ib {
@@ -41,7 +42,11 @@ class MultiDirectForcing {
   // `f`: this rank's populations after streaming and walls (eq. (A.8)): u* = sum c_i f_i.
   // Adds the forcing term of eq. (A.9) to them and returns force and power. `points.X` in
   // the level's node coordinates. Collective over the decomposition's communicator.
-  ForcingResult apply(Field<T>& f, const LagrangianPoints& points);
+  // `slots`: where f_i of a node lies in `f` (lattice/population_slots.hpp); canonical if omitted.
+  ForcingResult apply(Field<T>& f, const PopulationSlots& slots, const LagrangianPoints& points);
+  ForcingResult apply(Field<T>& f, const LagrangianPoints& points) {
+    return apply(f, PopulationSlots::of(f, Parity::canonical), points);
+  }
 
   // True when every point's 4 x 4 x 4 support lies inside the level's nodes [0, n) on every
   // axis (margin: nodes that must stay clear of the level's edges, e.g. 1 for an interface).
@@ -50,7 +55,8 @@ class MultiDirectForcing {
  private:
   // For the nodes of this rank that some support touches: their local index and u*; per
   // point, the (slot, weight) pairs of its owned support nodes.
-  void build_stencils(const Field<T>& f, const LagrangianPoints& points);
+  void build_stencils(const Field<T>& f, const PopulationSlots& slots,
+                      const LagrangianPoints& points);
   void interpolate(const std::vector<double>& node_u, std::vector<double>& point_u) const;
 
   const Decomposition& dec_;

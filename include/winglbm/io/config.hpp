@@ -9,6 +9,7 @@
 
 #include "winglbm/collision/spec.hpp"
 #include "winglbm/common/error.hpp"
+#include "winglbm/lbm/streaming.hpp"
 
 namespace winglbm {
 
@@ -117,6 +118,7 @@ struct BoundarySection {
 struct LatticeSection {
   Precision precision = Precision::double_;
   CollisionSpec collision;
+  Streaming streaming = Streaming::two_array;  // one population array in place: "aa"
 };
 
 struct Config {
@@ -153,5 +155,6 @@ const char* to_string(BoundaryKind b);
 const char* to_string(Precision p);
 const char* to_string(InitialFlow f);
 const char* to_string(CollisionKind k);
+const char* to_string(Streaming s);
 
 }  // namespace winglbm

@@ -11,6 +11,8 @@
 #include "winglbm/collision/any.hpp"
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/streaming.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/parallel/population_halo.hpp"
 
@@ -30,6 +32,7 @@ struct LevelSpec {
   CollisionSpec collision;                    // the operator (BGK by default), tau its shear time
   Index3 rank_grid{1, 1, 1};                  // from choose_rank_grid
   std::array<double, 3> body_force{0, 0, 0};  // uniform g on the non-wall nodes
+  Streaming streaming = Streaming::two_array;
 
   FaceKind face(int axis, int side) const {
     if (periodic[axis]) return FaceKind::periodic;
@@ -44,7 +47,9 @@ struct LevelSpec {
 };
 
 // The state held between steps is the post-streaming, post-forcing f(x, t) of eq. (A.9),
-// from which p and u follow by eqs. (A.5), (A.6).
+// from which p and u follow by eqs. (A.5), (A.6). With in-place streaming it is stored
+// swapped after every other step (population_slots.hpp): read and write it through slots()
+// or population(), never by component of populations() alone.
 template <class T>
 class Level {
  public:
@@ -58,40 +63,52 @@ class Level {
   // it next; bounce-back reflects populations whichever operator made them (with TRT and MRT
   // the wall's exact position follows from Lambda, not from tau). `after_plane(z)`, if given, runs
   // during the sweep once plane z of the state at the start of the step has been read
-  // (stream_collide.hpp).
+  // (stream_collide.hpp); with in-place streaming there is no such moment, and it is refused.
   void step(const std::function<void(int)>& after_plane = {});
 
   // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
 
   d3q15::Moments moments_at(int x, int y, int z) const;  // local coordinates
+  // f_i of local node (x, y, z) between steps, whatever the parity.
+  T& population(int i, int x, int y, int z) { return f_.component(0)[slot(i, x, y, z)]; }
+  T population(int i, int x, int y, int z) const { return f_.component(0)[slot(i, x, y, z)]; }
   // sum over all nodes of all ranks of |u|^2 / 2 (collective)
   double kinetic_energy() const;
 
   // Replaces the state: `build(now, next)` writes every owned node of `next` (the level's
   // second copy of the populations, free between steps), which then becomes the state. For
-  // the block shift of free flight (refinement/block_shift.hpp).
-  void replace_populations(const std::function<void(const Field<T>&, Field<T>&)>& build) {
-    build(f_, f_next_);
-    f_.swap(f_next_);
-  }
+  // the block shift of free flight (refinement/block_shift.hpp); two arrays only.
+  void replace_populations(const std::function<void(const Field<T>&, Field<T>&)>& build);
 
   const LevelSpec& spec() const { return spec_; }
   const Decomposition& decomposition() const { return dec_; }
+  // The storage: its layout, and f itself through slots().
   const Field<T>& populations() const { return f_; }
   Field<T>& populations() { return f_; }
+  // Where f_i of a node lies in populations() now: data[slots().at[i] + index].
+  const PopulationSlots& slots() const { return slots_; }
+  Parity parity() const { return parity_; }
   std::size_t bytes() const { return f_.bytes() + f_next_.bytes(); }
   // bytes() of a level of `spec` whose rank owns `box`, before it is allocated.
-  static std::size_t bytes_for(const LevelSpec&, const Box& box) {
-    return 2 * Field<T>::bytes_for(d3q15::Q, {box.size(0), box.size(1), box.size(2)});
+  static std::size_t bytes_for(const LevelSpec& spec, const Box& box) {
+    const int copies = spec.streaming == Streaming::aa ? 1 : 2;
+    return copies * Field<T>::bytes_for(d3q15::Q, {box.size(0), box.size(1), box.size(2)});
   }
 
  private:
-  void add_body_force(Field<T>& f) const;
+  void add_body_force();
+  void set_parity(Parity p) {
+    parity_ = p;
+    slots_ = PopulationSlots::of(f_, p);
+  }
+  std::int64_t slot(int i, int x, int y, int z) const { return slots_.at[i] + f_.index(x, y, z); }
 
   LevelSpec spec_;
   Decomposition dec_;
-  Field<T> f_, f_next_;
+  Field<T> f_, f_next_;  // f_next_: two arrays only
+  Parity parity_ = Parity::canonical;
+  PopulationSlots slots_;
   PopulationHalo<T> halo_;
   Walls<T> walls_;
   AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau

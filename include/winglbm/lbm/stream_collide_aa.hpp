@@ -21,7 +21,7 @@
 
 #include <cstdint>
 
-#include "winglbm/lbm/population_slots.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/lbm/stream_collide.hpp"
 
 namespace winglbm {
@@ -69,8 +69,8 @@ inline void collide_swap_row(T* __restrict row, std::int64_t stride, int n,
 
 // `at[i]` = slot A[i] at offset +shift_i: where g_i goes and where f_{i'} comes from.
 template <class T, class Collision>
-inline void stream_collide_in_place_row_lines(T* row, const std::int64_t (&at)[d3q15::Q],
-                                              int lines, const Collision& collision) {
+inline void stream_collide_in_place_row_lines(T* row, const std::int64_t (&at)[d3q15::Q], int lines,
+                                              const Collision& collision) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;

@@ -7,6 +7,11 @@
 // nodes that an owned node streamed into. Every owned node's population therefore arrives
 // from exactly one place. Beyond a wall (MPI_PROC_NULL) nothing is sent: the ghost values
 // stay where the wall treatment (boundary/walls.hpp) reads them.
+//
+// The pull variant serves in-place streaming (lbm/stream_collide_aa.hpp): after the even
+// sweep nothing has left the box, and the odd sweep reads, in the ghost layer, the slots that
+// the neighbours' boundary nodes hold. It moves the same slots the other way: the owned
+// slabs of the push's receiver to the ghost slabs of the push's sender.
 #pragma once
 
 #include <mpi.h>
@@ -24,9 +29,11 @@ class PopulationHalo {
   PopulationHalo(const Decomposition& decomposition, const Field<T>& layout);
   // Non-blocking: posts all receives, packs and sends, waits, unpacks.
   void exchange(Field<T>& f);
+  void pull(Field<T>& f);
   std::size_t bytes_per_exchange() const;  // sent by this rank
 
  private:
+  void move(Field<T>& f, bool pull);
   struct Slab {
     int population;
     Box box;  // local node coordinates (ghosts at -1 and n)
