@@ -60,14 +60,16 @@ double bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, co
   spec.periodic = {true, true, true};
   spec.tau = 0.6;
   spec.rank_grid = choose_rank_grid(size, spec.nodes, {0, 0, 0});
+  spec.streaming = o.streaming == "aa" ? Streaming::aa : Streaming::two_array;
   Level<T> level(world, spec);
   level.set_equilibrium(bench_flow);
   const double updates = double(n[0]) * n[1] * n[2];
   const double seconds = best_seconds(o, world, rank, updates, what, [&] { level.step(); });
   if (rank == 0) {
-    std::printf("bench: %s: %d x %d x %d periodic nodes, %d steps, %d ranks as %d x %d x %d, %s\n",
-                what, n[0], n[1], n[2], o.steps, size, spec.rank_grid[0], spec.rank_grid[1],
-                spec.rank_grid[2], o.precision.c_str());
+    std::printf(
+        "bench: %s: %d x %d x %d periodic nodes, %d steps, %d ranks as %d x %d x %d, %s, %s\n",
+        what, n[0], n[1], n[2], o.steps, size, spec.rank_grid[0], spec.rank_grid[1],
+        spec.rank_grid[2], o.precision.c_str(), o.streaming.c_str());
     std::printf(
         "bench: %s: best %.3f s, %.1f B moved per update (15 populations read + "
         "written)\n",

@@ -26,7 +26,7 @@ std::map<std::string, std::string> flatten(const Config& c) {
 
 bool may_change(const std::string& key) {
   return key.rfind("output.", 0) == 0 || key.rfind("parallel.", 0) == 0 || key == "time.periods" ||
-         key == "case.name";
+         key == "case.name" || key == "lattice.streaming";
 }
 
 }  // namespace
@@ -40,7 +40,7 @@ void check_restart_compatible(const Config& checkpoint, const Config& now) {
     throw ConfigError(key + " = " + (it == after.end() ? "(missing)" : it->second) +
                       " differs from the checkpoint's " + value +
                       ": a restart may change only output.*, time.periods, parallel.ranks "
-                      "and case.name; start a new run for other physics");
+                      "case.name and lattice.streaming; start a new run for other physics");
   }
 }
 

@@ -42,6 +42,9 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
 template <class T>
 TwoLevelGrid<T>::TwoLevelGrid(MPI_Comm comm, const TwoLevelSpec& spec)
     : spec_(spec), comm_(duplicate(comm)), coarse_(comm, spec.coarse), fine_(comm, spec.fine) {
+  if (spec.coarse.streaming != Streaming::two_array || spec.fine.streaming != Streaming::two_array)
+    throw std::invalid_argument(
+        "in-place streaming (lattice.streaming = \"aa\") is not available on two levels yet");
   rebuild_interface();
 }
 

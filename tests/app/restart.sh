@@ -7,6 +7,9 @@
 #                continues the force series without a gap or a duplicate.
 #   abort        a checkpoint write interrupted (test hook) leaves the previous checkpoint,
 #                which still restarts.
+#   streaming    in-place streaming (lattice.streaming = "aa") on one uniform level: forces.h5
+#                and the final populations bitwise those of two arrays, on 1 and 2 ranks, also
+#                after a restart from a checkpoint written at an odd step (the swapped storage).
 #   mismatch     a restart from another configuration, a missing or a corrupt file: exit
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -79,6 +82,21 @@ fields)
   run 2 --out fields --set time.periods=0.1 --set 'output.fields_at=[0.05, 0.0833]' >/dev/null
   ls fields/fields/fields_00000030.h5 fields/fields/fields_00000050.h5
   /usr/bin/python3 "$here/../io/check_xmf.py" fields/fields/*.xmf
+  ;;
+streaming)
+  # 101 and 200 steps on a 64 x 65 x 65 level (the wing's IB and the walls included).
+  uni=(--set grid.fine_L=0 --set grid.domain_L=8 --set grid.height_L=4)
+  aa=(--set 'lattice.streaming="aa"')
+  run 2 --out two "${uni[@]}" --set time.periods=0.33333333
+  run 2 --out aa "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333
+  /usr/bin/python3 "$compare" two aa 0
+  run 1 --out aa_split "${uni[@]}" "${aa[@]}" --set time.periods=0.16833333
+  run 1 --out aa_split "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333 --restart latest
+  run 1 --out two_one "${uni[@]}" --set time.periods=0.33333333
+  /usr/bin/python3 "$compare" two_one aa_split 0
+  run 2 --out two_to_aa "${uni[@]}" --set time.periods=0.16833333
+  run 2 --out two_to_aa "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" two two_to_aa 0
   ;;
 mismatch)
   # A checkpoint of another configuration is refused, naming the key; so are a missing and a

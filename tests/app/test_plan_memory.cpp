@@ -13,6 +13,7 @@
 
 #include "support/mpi_world.hpp"
 #include "winglbm/app/plan.hpp"
+#include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
@@ -42,4 +43,48 @@ TEST(PlanMemory, EstimateMatchesTheTwoLevelAllocation) {
     EXPECT_GT(estimate, 0.95 * actual) << input;
     EXPECT_LT(estimate, 1.25 * actual) << input;
   }
+}
+
+// One uniform level, with two population arrays and with one in place: the estimate is the
+// allocation (Level::bytes_for is Level::bytes), half of it in place.
+TEST(PlanMemory, EstimateMatchesTheUniformAllocation) {
+  for (const char* streaming : {"two_array", "aa"})
+    for (const char* precision : {"double", "float"}) {
+      const Config config =
+          load_config(std::string(WINGLBM_INPUTS) + "/default_revolving_re100_a45.toml",
+                      {"grid.fine_L=0", "grid.L_cells=8",
+                       std::string("lattice.streaming=\"") + streaming + "\"",
+                       std::string("lattice.precision=\"") + precision + "\""});
+      const RunPlan plan = plan_run(config, test::world_size());
+      ASSERT_FALSE(plan.two_level.has_value());
+      const bool dbl = std::string(precision) == "double";
+      const std::size_t bytes = dbl ? Level<double>(MPI_COMM_WORLD, plan.level).bytes()
+                                    : Level<float>(MPI_COMM_WORLD, plan.level).bytes();
+      const double actual = double(max_over_ranks(bytes));
+      if (test::world_rank() == 0)
+        std::printf("uniform, %s, %s on %d ranks: estimate %.2f MiB, allocated %.2f MiB\n",
+                    streaming, precision, test::world_size(), plan.bytes_per_rank / 1048576.0,
+                    actual / (1 << 20));
+      EXPECT_EQ(double(plan.bytes_per_rank), actual);
+    }
+}
+
+// Bytes per node of a rank's box of 160^3 nodes (bench's default): in place at most 140 in
+// double, 75 in float (issue 15's target; the 15 populations are 120 and 60 B, the rest is the
+// ghost layer and the row padding), two arrays twice that.
+TEST(PlanMemory, InPlaceStreamingHalvesTheBytesPerNode) {
+  LevelSpec spec;
+  const Box box{{0, 0, 0}, {160, 160, 160}};
+  const double nodes = 160.0 * 160 * 160;
+  spec.streaming = Streaming::aa;
+  const double aa_double = Level<double>::bytes_for(spec, box) / nodes;
+  const double aa_float = Level<float>::bytes_for(spec, box) / nodes;
+  spec.streaming = Streaming::two_array;
+  const double two_double = Level<double>::bytes_for(spec, box) / nodes;
+  if (test::world_rank() == 0)
+    std::printf("B per node, 160^3 box: double %.1f (two arrays %.1f), float %.1f\n", aa_double,
+                two_double, aa_float);
+  EXPECT_LE(aa_double, 140);
+  EXPECT_LE(aa_float, 75);
+  EXPECT_EQ(two_double, 2 * aa_double);
 }

@@ -238,6 +238,7 @@ z = "wall"
 [lattice]
 precision = "double"
 collision = "bgk"
+streaming = "two_array"
 trt_magic = 0.1875
 bulk_viscosity_ratio = 10.0
 ghost_rate = 1.2
@@ -451,6 +452,8 @@ TEST(ConfigErrors, BadEnumWord) {
                        "boundary.y = \"Wall\": must be one of periodic, wall"));
   EXPECT_TRUE(Contains(error_of("[lattice]\nprecision = \"half\"\n"),
                        "lattice.precision = \"half\": must be one of double, float"));
+  EXPECT_TRUE(Contains(error_of("[lattice]\nstreaming = \"esoteric\"\n"),
+                       "lattice.streaming = \"esoteric\": must be one of two_array, aa"));
 }
 
 TEST(ConfigErrors, WrongArrayLength) {

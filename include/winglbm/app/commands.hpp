@@ -32,6 +32,7 @@ struct BenchOptions {
   // > 0: time the two-level grid instead, a fine block of this fraction of the cube's side
   // (the paper's D / W = 0.25) centred in it, and beside it one level of the same updates.
   double fine_fraction = 0;
+  std::string streaming = "two_array";  // of the one-level sweep: two_array or aa (in place)
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);

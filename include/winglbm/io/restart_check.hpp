@@ -1,5 +1,6 @@
 // Whether a run may continue from a checkpoint written under another configuration: output
-// cadence, time.periods, the rank grid and the case name may change; anything physical
+// cadence, time.periods, the rank grid, the case name and the population storage
+// (lattice.streaming: checkpoints hold f in canonical order) may change; anything physical
 // (flow, grid, kinematics, body, immersed boundary, boundaries, precision) may not.
 #pragma once
 
