@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "support/populations.hpp"
 #include "winglbm/collision/any.hpp"
 #include "winglbm/lbm/stream_collide.hpp"
 
@@ -21,16 +22,6 @@ void textbook_bgk(T (&f)[Q], double tau) {
   for (int i = 0; i < Q; ++i) {
     const double feq = equilibrium<double>(i, m.p, m.ux, m.uy, m.uz);  // eq. (A.4)
     f[i] = T(f[i] - (f[i] - feq) / tau);                               // eq. (A.3)
-  }
-}
-
-template <class T>
-void fill_random(Field<T>& f, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> noise(-0.02, 0.02);
-  for (int i = 0; i < Q; ++i) {
-    T* c = f.component(i);
-    for (std::int64_t k = 0; k < f.stride(); ++k) c[k] = T(E[i] * (1.0 + noise(rng) * 10));
   }
 }
 
@@ -66,9 +57,9 @@ TEST(BGK, ConservesMassAndMomentum) {
 template <class T, class Collision = BGK<T>>
 void compare_kernels(const Index3& n, double tol, const Collision& collision = BGK<T>(0.56)) {
   Field<T> src(Q, n), by_lines(Q, n), by_nodes(Q, n);
-  fill_random(src, 11);
-  fill_random(by_lines, 12);  // different garbage in the slots the contract leaves undefined
-  fill_random(by_nodes, 13);
+  test::fill_random(src, 11);
+  test::fill_random(by_lines, 12);  // different garbage in the slots the contract leaves undefined
+  test::fill_random(by_nodes, 13);
   stream_collide(src, by_lines, collision, SweepKernel::lines);
   stream_collide(src, by_nodes, collision, SweepKernel::nodes);
   int checked = 0;
@@ -114,10 +105,7 @@ TEST(StreamCollide, PushesEveryPopulationAlongItsVelocity) {
   // node-dependent p and check that population i arrives at x + c_i unchanged.
   const Index3 n{9, 4, 3};
   Field<double> src(Q, n), dst(Q, n);
-  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
-    const double p = 1.0 / 3 + 0.001 * (x + 10 * y + 100 * z);
-    for (int i = 0; i < Q; ++i) src(i, x, y, z) = equilibrium<double>(i, p, 0.01, -0.02, 0.005);
-  });
+  test::set_marked_equilibrium(src);
   stream_collide(src, dst, BGK<double>(1.0));
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     for (int i = 0; i < Q; ++i)

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <random>
 
+#include "support/populations.hpp"
 #include "winglbm/collision/any.hpp"
 #include "winglbm/lbm/stream_collide_aa.hpp"
 
@@ -54,16 +54,6 @@ void pull_periodic(Field<T>& f) {
 }
 
 template <class T>
-void fill_random(Field<T>& f, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> noise(-0.02, 0.02);
-  for (int i = 0; i < Q; ++i) {
-    T* c = f.component(i);
-    for (std::int64_t k = 0; k < f.stride(); ++k) c[k] = T(E[i] * (1.0 + noise(rng) * 10));
-  }
-}
-
-template <class T>
 bool same_bits(T a, T b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
@@ -71,9 +61,9 @@ bool same_bits(T a, T b) {
 template <class T, class Collision>
 void compare_with_two_arrays(const Index3& n, const Collision& collision, SweepKernel kernel) {
   Field<T> a(Q, n), b(Q, n), aa(Q, n);
-  fill_random(a, 21);
-  fill_random(b, 22);
-  fill_random(aa, 23);
+  test::fill_random(a, 21);
+  test::fill_random(b, 22);
+  test::fill_random(aa, 23);
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     for (int i = 0; i < Q; ++i) aa(i, x, y, z) = a(i, x, y, z);
   });
@@ -138,10 +128,7 @@ TEST(StreamCollideAA, EvenAndOddEqualTwoPushStepsFloat) {
 TEST(StreamCollideAA, SwappedSlotsHoldTheStreamedPopulations) {
   const Index3 n{9, 4, 3};
   Field<double> f(Q, n), ref(Q, n);
-  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
-    const double p = 1.0 / 3 + 0.001 * (x + 10 * y + 100 * z);
-    for (int i = 0; i < Q; ++i) f(i, x, y, z) = equilibrium<double>(i, p, 0.01, -0.02, 0.005);
-  });
+  test::set_marked_equilibrium(f);
   stream_collide(f, ref, BGK<double>(1.0));
   collide_swap(f, BGK<double>(1.0));
   const PopulationSlots s = PopulationSlots::of(f, Parity::swapped);

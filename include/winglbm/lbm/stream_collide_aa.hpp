@@ -33,44 +33,37 @@ struct UnalignedLine {
   typedef T type __attribute__((vector_size(64), aligned(sizeof(T))));
 };
 
-// `row` points at the row's ghost node x = -1 (the start of a 64-byte line).
-template <class T, class Collision>
-inline void collide_swap_row_lines(T* __restrict row, std::int64_t stride, int lines,
-                                   const Collision& collision) {
-  using namespace d3q15;
-  using V = typename Line<T>::type;
-  constexpr int lanes = 64 / sizeof(T);
-  for (int j = 0; j < lines; ++j) {
-    T* at = row + std::int64_t(j) * lanes;
-    V f[Q];
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const V*>(at + i * stride);
-    collision.apply(f);
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) *reinterpret_cast<V*>(at + opposite[i] * stride) = f[i];
-  }
-}
+// Where a sweep reads node x's population i (row[load[i] + x]) and writes its g_i
+// (row[store[i] + x]), `row` at the row's node x = 0 (node form) or x = -1 (line form).
+struct InPlaceSlots {
+  std::int64_t load[d3q15::Q], store[d3q15::Q];
 
-// The node-by-node form: the reference of the line form, and the fallback.
-template <class T, class Collision>
-inline void collide_swap_row(T* __restrict row, std::int64_t stride, int n,
-                             const Collision& collision) {
-  using namespace d3q15;
-#pragma omp simd
-  for (int x = 0; x < n; ++x) {
-    T f[Q];
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) f[i] = row[i * stride + x];
-    collision.apply(f);
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) row[opposite[i] * stride + x] = f[i];
+  template <class T>
+  static InPlaceSlots even(const Field<T>& f) {  // A[i](x) -> A[i'](x)
+    InPlaceSlots s;
+    for (int i = 0; i < d3q15::Q; ++i) {
+      s.load[i] = i * f.stride();
+      s.store[i] = d3q15::opposite[i] * f.stride();
+    }
+    return s;
   }
-}
+  template <class T>
+  static InPlaceSlots odd(const Field<T>& f) {  // A[i'](x - c_i) -> A[i](x + c_i)
+    const PopulationSlots pushed = PopulationSlots::pushed(f);
+    InPlaceSlots s;
+    for (int i = 0; i < d3q15::Q; ++i) {
+      s.load[i] = pushed.at[d3q15::opposite[i]];
+      s.store[i] = pushed.at[i];
+    }
+    return s;
+  }
+};
 
-// `at[i]` = slot A[i] at offset +shift_i: where g_i goes and where f_{i'} comes from.
+// One row of 64-byte lines; the loads and stores are aligned in the even sweep and not in
+// the odd one (the processor's unaligned access costs nothing on aligned addresses).
 template <class T, class Collision>
-inline void stream_collide_in_place_row_lines(T* row, const std::int64_t (&at)[d3q15::Q], int lines,
-                                              const Collision& collision) {
+inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
+                                     const Collision& collision) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
@@ -79,76 +72,62 @@ inline void stream_collide_in_place_row_lines(T* row, const std::int64_t (&at)[d
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at[opposite[i]]);
+    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     collision.apply(f);
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at[i]) = f[i];
+    for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
   }
 }
 
+// The node-by-node form: the reference of the line form, and the fallback.
 template <class T, class Collision>
-inline void stream_collide_in_place_row(T* row, const std::int64_t (&at)[d3q15::Q], int n,
-                                        const Collision& collision) {
+inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Collision& collision) {
   using namespace d3q15;
   for (int x = 0; x < n; ++x) {
     T f[Q];
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) f[i] = row[at[opposite[i]] + x];
+    for (int i = 0; i < Q; ++i) f[i] = row[at.load[i] + x];
     collision.apply(f);
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) row[at[i] + x] = f[i];
+    for (int i = 0; i < Q; ++i) row[at.store[i] + x] = f[i];
   }
 }
 
-template <class T>
-bool whole_lines(const Field<T>& f) {
+template <class T, class Collision, class PlaneHook>
+void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
+                    SweepKernel kernel, PlaneHook&& after_plane) {
+  // A local copy: its parameters then cannot alias the stores and stay in registers.
+  const Collision collision = collision_params;
+  const Index3 n = f.interior();
   constexpr int lanes = 64 / sizeof(T);
-  return f.sy() % lanes == 0 && f.stride() % lanes == 0;
+  const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
+  for (int z = 0; z < n[2]; ++z) {
+    for (int y = 0; y < n[1]; ++y) {
+      if (lines)
+        relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, int(f.sy() / lanes),
+                                 collision);
+      else
+        relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
+    }
+    after_plane(z);
+  }
 }
 
 }  // namespace detail
 
 // The even sweep: canonical -> swapped. `after_plane(z)` as in stream_collide.
 template <class T, class Collision, class PlaneHook = NoPlaneHook>
-void collide_swap(Field<T>& f, const Collision& collision_params,
-                  SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {}) {
-  const Collision collision = collision_params;
-  const Index3 n = f.interior();
-  const bool lines = kernel == SweepKernel::lines && detail::whole_lines(f);
-  constexpr int lanes = 64 / sizeof(T);
-  for (int z = 0; z < n[2]; ++z) {
-    for (int y = 0; y < n[1]; ++y) {
-      if (lines)
-        detail::collide_swap_row_lines(f.component(0) + f.index(-1, y, z), f.stride(),
-                                       int(f.sy() / lanes), collision);
-      else
-        detail::collide_swap_row(f.component(0) + f.index(0, y, z), f.stride(), n[0], collision);
-    }
-    after_plane(z);
-  }
+void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
+                  PlaneHook&& after_plane = {}) {
+  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, kernel, after_plane);
 }
 
 // The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
 template <class T, class Collision, class PlaneHook = NoPlaneHook>
-void stream_collide_in_place(Field<T>& f, const Collision& collision_params,
+void stream_collide_in_place(Field<T>& f, const Collision& collision,
                              SweepKernel kernel = SweepKernel::lines,
                              PlaneHook&& after_plane = {}) {
-  const Collision collision = collision_params;
-  const Index3 n = f.interior();
-  const bool lines = kernel == SweepKernel::lines && detail::whole_lines(f);
-  constexpr int lanes = 64 / sizeof(T);
-  const PopulationSlots pushed = PopulationSlots::pushed(f);
-  for (int z = 0; z < n[2]; ++z) {
-    for (int y = 0; y < n[1]; ++y) {
-      if (lines)
-        detail::stream_collide_in_place_row_lines(f.component(0) + f.index(-1, y, z), pushed.at,
-                                                  int(f.sy() / lanes), collision);
-      else
-        detail::stream_collide_in_place_row(f.component(0) + f.index(0, y, z), pushed.at, n[0],
-                                            collision);
-    }
-    after_plane(z);
-  }
+  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, kernel, after_plane);
 }
 
 }  // namespace winglbm
