@@ -17,3 +17,4 @@ winglbm_test(test_refinement_block_shift SOURCES test_block_shift.cpp PROCESSES 
              LABELS unit mpi)
 winglbm_test(test_refinement_uniformity SOURCES test_two_level_uniformity.cpp PROCESSES 1 2 4
              LABELS verification mpi)
+winglbm_test(test_refinement_operators SOURCES test_operators.cpp PROCESSES 1 LABELS unit)

@@ -46,10 +46,11 @@ class SolverGrid {
 
   virtual void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) = 0;
   // After populations were read from a checkpoint: the interface history from the current
-  // coarse state. Before output: the coarse nodes under the block restricted.
+  // coarse state.
   virtual void restore_interface() {}
-  virtual void prepare_output() {}
-  virtual std::vector<LevelView<T>> levels() const = 0;
+  // The levels as they stand: the two-level grid restricts the coarse nodes under the block
+  // first when the fine level changed since (collective).
+  virtual std::vector<LevelView<T>> levels() = 0;
   virtual std::vector<CheckpointLevel<T>> checkpoint_levels() = 0;
 };
 
