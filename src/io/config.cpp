@@ -51,6 +51,8 @@ constexpr Word<CollisionKind> kCollisions[] = {{"bgk", CollisionKind::bgk},
                                                {"trt", CollisionKind::trt},
                                                {"mrt", CollisionKind::mrt},
                                                {"bgk_bulk", CollisionKind::bgk_bulk}};
+constexpr Word<Streaming> kStreamings[] = {{"two_array", Streaming::two_array},
+                                           {"aa", Streaming::aa}};
 constexpr Word<InitialFlow> kInitialFlows[] = {{"rest", InitialFlow::rest},
                                                {"taylor_green", InitialFlow::taylor_green}};
 
@@ -449,6 +451,8 @@ const std::vector<SectionSpec>& schema() {
       {"lattice",
        {word_key("precision", kPrecisions, MEMBER(lattice.precision)),
         word_key("collision", kCollisions, MEMBER(lattice.collision.kind)),
+        // Two population arrays, or one streamed in place (the AA pattern); same results.
+        word_key("streaming", kStreamings, MEMBER(lattice.streaming)),
         // TRT: Lambda = (tau+ - 1/2)(tau- - 1/2) of the odd moments.
         number_key("trt_magic", above(0), MEMBER(lattice.collision.trt_magic)),
         // MRT and BGK_BULK: zeta / zeta_BGK = (tau_e - 1/2) / (tau - 1/2).
@@ -759,5 +763,6 @@ const char* to_string(BoundaryKind b) { return word_of(kBoundaries, b); }
 const char* to_string(Precision p) { return word_of(kPrecisions, p); }
 const char* to_string(InitialFlow f) { return word_of(kInitialFlows, f); }
 const char* to_string(CollisionKind k) { return word_of(kCollisions, k); }
+const char* to_string(Streaming s) { return word_of(kStreamings, s); }
 
 }  // namespace winglbm

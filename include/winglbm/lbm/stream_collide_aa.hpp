@@ -1,0 +1,133 @@
+// In-place streaming with one population array: the AA pattern (Bailey et al. 2009; waLBerla
+// and lbmpy call it in-place AA). Two sweeps alternate, each relaxing every owned node once
+// with the same arithmetic as the fused push sweep (stream_collide.hpp); only where the values
+// are stored differs. A[i](x) is the storage slot of population i at node x, i' = opposite[i].
+//
+// - Even sweep, from the canonical state (f_i(x) in A[i](x)): every node reads its own slots,
+//   relaxes, and writes the post-collision g_i to A[i'](x). Afterwards the state is swapped:
+//   the post-streaming f_i(y) lies in A[i'](y - c_i). Nothing has left the box: the slots of
+//   ghost nodes that the next sweep reads are filled by the pull halo, the walls or the grid
+//   interface.
+// - Odd sweep, from the swapped state: node x reads f_i(x) from A[i'](x - c_i), relaxes, and
+//   writes g_i to A[i](x + c_i), the canonical f_i(x + c_i). Node x reads and writes the same
+//   15 slots, which belong to no other node, so the sweep is race-free in place; populations
+//   that leave the box land in the ghost layer exactly as the push sweep leaves them.
+//
+// The line forms relax 64-byte lines of nodes as one SIMD vector, as the push sweep does; the
+// even sweep's loads and stores are aligned, the odd sweep's are an unaligned load and store
+// at one address per population (the lines of a row do not overlap). Ghost lanes and row
+// padding are relaxed too; what they write lands only in slots of ghost or padding nodes.
+#pragma once
+
+#include <cstdint>
+
+#include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/stream_collide.hpp"
+
+namespace winglbm {
+
+namespace detail {
+
+template <class T>
+struct UnalignedLine {
+  typedef T type __attribute__((vector_size(64), aligned(sizeof(T))));
+};
+
+// Where a sweep reads node x's population i (row[load[i] + x]) and writes its g_i
+// (row[store[i] + x]), `row` at the row's node x = 0 (node form) or x = -1 (line form).
+struct InPlaceSlots {
+  std::int64_t load[d3q15::Q], store[d3q15::Q];
+
+  template <class T>
+  static InPlaceSlots even(const Field<T>& f) {  // A[i](x) -> A[i'](x)
+    InPlaceSlots s;
+    for (int i = 0; i < d3q15::Q; ++i) {
+      s.load[i] = i * f.stride();
+      s.store[i] = d3q15::opposite[i] * f.stride();
+    }
+    return s;
+  }
+  template <class T>
+  static InPlaceSlots odd(const Field<T>& f) {  // A[i'](x - c_i) -> A[i](x + c_i)
+    const PopulationSlots pushed = PopulationSlots::pushed(f);
+    InPlaceSlots s;
+    for (int i = 0; i < d3q15::Q; ++i) {
+      s.load[i] = pushed.at[d3q15::opposite[i]];
+      s.store[i] = pushed.at[i];
+    }
+    return s;
+  }
+};
+
+// One row of 64-byte lines; the loads and stores are aligned in the even sweep and not in
+// the odd one (the processor's unaligned access costs nothing on aligned addresses).
+template <class T, class Collision>
+inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
+                                     const Collision& collision) {
+  using namespace d3q15;
+  using U = typename UnalignedLine<T>::type;
+  using V = typename Line<T>::type;
+  constexpr int lanes = 64 / sizeof(T);
+  for (int j = 0; j < lines; ++j) {
+    T* p = row + std::int64_t(j) * lanes;
+    V f[Q];
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    collision.apply(f);
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
+  }
+}
+
+// The node-by-node form: the reference of the line form, and the fallback.
+template <class T, class Collision>
+inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Collision& collision) {
+  using namespace d3q15;
+  for (int x = 0; x < n; ++x) {
+    T f[Q];
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) f[i] = row[at.load[i] + x];
+    collision.apply(f);
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) row[at.store[i] + x] = f[i];
+  }
+}
+
+template <class T, class Collision, class PlaneHook>
+void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
+                    SweepKernel kernel, PlaneHook&& after_plane) {
+  // A local copy: its parameters then cannot alias the stores and stay in registers.
+  const Collision collision = collision_params;
+  const Index3 n = f.interior();
+  constexpr int lanes = 64 / sizeof(T);
+  const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
+  for (int z = 0; z < n[2]; ++z) {
+    for (int y = 0; y < n[1]; ++y) {
+      if (lines)
+        relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, int(f.sy() / lanes),
+                                 collision);
+      else
+        relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
+    }
+    after_plane(z);
+  }
+}
+
+}  // namespace detail
+
+// The even sweep: canonical -> swapped. `after_plane(z)` as in stream_collide.
+template <class T, class Collision, class PlaneHook = NoPlaneHook>
+void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
+                  PlaneHook&& after_plane = {}) {
+  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, kernel, after_plane);
+}
+
+// The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
+template <class T, class Collision, class PlaneHook = NoPlaneHook>
+void stream_collide_in_place(Field<T>& f, const Collision& collision,
+                             SweepKernel kernel = SweepKernel::lines,
+                             PlaneHook&& after_plane = {}) {
+  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, kernel, after_plane);
+}
+
+}  // namespace winglbm
