@@ -57,6 +57,7 @@ if [ "$which" = L40 ]; then
   periods=${L40_PERIODS:-2}
   run_case bgk 40 6000 "$periods"
   run_case mrt30 40 6000 "$periods" --set 'lattice.collision="mrt"' --set lattice.bulk_viscosity_ratio=30
-  PYTHONPATH=$root /usr/bin/python3 -m postprocess.plot_history --all -o "$out/L40_histories.png" \
+  PYTHONPATH=$root /usr/bin/python3 -m postprocess.plot_history --from 0.05 --to "$periods" \
+    -o "$out/L40_histories.png" \
     "$out/L40_bgk/forces.h5" "$out/L40_mrt30/forces.h5"
 fi

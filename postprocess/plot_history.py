@@ -14,19 +14,33 @@ are overlaid and labelled by case and Re. By default only the last complete peri
 import argparse
 import math
 import sys
+import tomllib
+
+import h5py
 
 from .coefficients import load_forces, period_means
 from .figure_output import plt, save_figure
 from .inputs import HelpFormatter, require_h5, run
 
 
-def _label(data, path, several):
+def _label(data, path, several, show_case=True):
     a = data["attrs"]
     parts = []
-    if "case" in a and several:
+    if "case" in a and several and show_case:
         parts.append(a["case"])
     if "Re" in a:
         parts.append(f"Re = {a['Re']:g}")
+    if several and "L_cells" in a:
+        parts.append(f"L = {a['L_cells']:g}")
+    if several:  # the collision, so that runs of one case tell apart
+        with h5py.File(path, "r") as f:
+            text = f.attrs.get("config", "")
+        text = text.decode() if isinstance(text, bytes) else str(text)
+        lattice = tomllib.loads(text).get("lattice", {}) if text else {}
+        kind = lattice.get("collision", "bgk")
+        if kind != "bgk":
+            kind += f" (bulk x {lattice.get('bulk_viscosity_ratio', 10):g})" if kind != "trt" else ""
+        parts.append(kind)
     return ", ".join(parts) if parts else str(path)
 
 
@@ -43,6 +57,7 @@ def plot_history(paths, out, t_from=None, t_to=None):
     history by default) and saves them to `out`. Returns the paths written."""
     fig, (ax_l, ax_p) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 6.0))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    cases = {load_forces(p)["attrs"].get("case") for p in paths}
     for i, path in enumerate(paths):
         data = load_forces(path)
         colour = colours[i % len(colours)]
@@ -50,7 +65,7 @@ def plot_history(paths, out, t_from=None, t_to=None):
         lo = t.min() if t_from is None else t_from
         hi = t.max() if t_to is None else t_to
         sel = (t >= lo - 1e-12) & (t <= hi + 1e-12)
-        label = _label(data, path, len(paths) > 1)
+        label = _label(data, path, len(paths) > 1, show_case=len(cases) > 1)
         ax_l.plot(t[sel], data["CL"][sel], color=colour, lw=1.2, label=label)
         ax_p.plot(t[sel], data["CP"][sel], color=colour, lw=1.2, label=label)
         for row in period_means(data):
