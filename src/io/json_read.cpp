@@ -43,6 +43,24 @@ class Parser {
     if (peek() != c) fail(std::string("expected '") + c + "'");
     ++at_;
   }
+  // The comma-separated elements of an object or array, after its opening bracket (at_) up to
+  // and including `close`; `element()` reads one.
+  template <class Element>
+  void elements(char close, Element&& element) {
+    ++at_;
+    space();
+    if (peek() == close) {
+      ++at_;
+      return;
+    }
+    for (;;) {
+      element();
+      space();
+      if (peek() != ',') break;
+      ++at_;
+    }
+    expect(close);
+  }
   bool literal(const char* word) {
     const std::string w(word);
     if (s_.compare(at_, w.size(), w) != 0) return false;
@@ -57,45 +75,19 @@ class Parser {
     const char c = peek();
     if (c == '{') {
       v.kind = Value::Kind::object;
-      ++at_;
-      space();
-      if (peek() == '}') {
-        ++at_;
-        return v;
-      }
-      for (;;) {
+      elements('}', [&] {
         space();
         if (peek() != '"') fail("expected a member name in quotes");
         v.keys.push_back(string());
         expect(':');
         v.values.push_back(value(depth + 1));
-        space();
-        if (peek() == ',') {
-          ++at_;
-          continue;
-        }
-        expect('}');
-        return v;
-      }
+      });
+      return v;
     }
     if (c == '[') {
       v.kind = Value::Kind::array;
-      ++at_;
-      space();
-      if (peek() == ']') {
-        ++at_;
-        return v;
-      }
-      for (;;) {
-        v.items.push_back(value(depth + 1));
-        space();
-        if (peek() == ',') {
-          ++at_;
-          continue;
-        }
-        expect(']');
-        return v;
-      }
+      elements(']', [&] { v.items.push_back(value(depth + 1)); });
+      return v;
     }
     if (c == '"') {
       v.kind = Value::Kind::string;

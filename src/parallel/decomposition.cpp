@@ -81,23 +81,11 @@ Decomposition::Decomposition(MPI_Comm parent, const Index3& global_nodes,
         int c[3] = {cx, cy, cz};
         MPI_Cart_rank(comm, c, &rank_of_coords_[(std::size_t(cz) * dims[1] + cy) * dims[0] + cx]);
       }
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        Index3 c{coords[0] + dx, coords[1] + dy, coords[2] + dz};
-        bool outside = false;
-        for (int a = 0; a < 3; ++a) {
-          if (c[a] < 0 || c[a] >= dims[a]) {
-            if (periodic[a])
-              c[a] = (c[a] + dims[a]) % dims[a];
-            else
-              outside = true;
-          }
-        }
-        int r = MPI_PROC_NULL;
-        if (!outside) MPI_Cart_rank(comm, c.data(), &r);
-        neighbour[direction_index(dx, dy, dz)] = r;
-      }
+  // The rank beyond each face, edge and corner: none beyond a wall (MPI_PROC_NULL).
+  neighbour.fill(MPI_PROC_NULL);
+  for_each_neighbour(coords, dims, periodic, [&](const Index3& c, int dx, int dy, int dz) {
+    MPI_Cart_rank(comm, c.data(), &neighbour[direction_index(dx, dy, dz)]);
+  });
 }
 
 Decomposition::~Decomposition() {
