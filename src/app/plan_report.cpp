@@ -129,7 +129,9 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
     << " nodes of all levels\n"
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
     << double(p.bytes_per_rank) * p.ranks / (1 << 30) << " GiB in all), precision "
-    << to_string(c.lattice.precision) << "\n";
+    << to_string(c.lattice.precision) << ", streaming " << to_string(c.lattice.streaming)
+    << (c.lattice.streaming == Streaming::aa ? " (one population array)\n"
+                                             : " (two population arrays)\n");
   // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate,
   // and the immersed boundary's forcing of every fine step.
   const RunTime t = run_time(p, r);
