@@ -73,7 +73,7 @@ class RefinedGrid final : public SolverGrid<T> {
     return grid_.kinetic_energy() / (double(w[0]) * w[1] * w[2]);
   }
   Eigen::Vector3d momentum() override {
-    grid_.restrict_all();
+    grid_.coarse();  // the coarse nodes under the block restricted if the fine level changed
     const std::array<double, 3> m = grid_.momentum();
     return {m[0], m[1], m[2]};
   }

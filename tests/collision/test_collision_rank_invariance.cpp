@@ -71,7 +71,6 @@ Fields run_two_level(MPI_Comm comm, const Index3& requested, const CollisionSpec
                           0.02 * std::cos(k * x) * std::sin(0.16 * z), 0.02 * std::sin(0.2 * y)};
   });
   for (int s = 0; s < 60; ++s) grid.step();
-  grid.restrict_all();
   return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
 }
 

@@ -188,7 +188,6 @@ Fields shifted_run(MPI_Comm comm, const Index3& requested) {
     grid.shift_block(by);
   }
   for (int s = 0; s < 5; ++s) grid.step();
-  grid.restrict_all();
   return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
 }
 

@@ -94,7 +94,6 @@ void check_poiseuille(const Flow& flow) {
       MPI_COMM_WORLD, make_two_level_spec(block, flow.tau_fine, {flow.g, 0, 0}, world_size()));
   grid.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
   for (int s = 0; s < flow.coarse_steps(); ++s) grid.step();
-  grid.restrict_all();  // the coarse level under the block is read below
   const auto coarse = test::gather_state(grid.coarse());
   const auto fine = test::gather_state(grid.fine());
   const double uniform = uniform_coarse_error(flow);

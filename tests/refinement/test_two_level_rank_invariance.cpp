@@ -38,7 +38,6 @@ Fields run(MPI_Comm comm, const Index3& requested, int steps) {
                           0.02 * std::cos(k * x) * std::sin(0.16 * z), 0.02 * std::sin(0.2 * y)};
   });
   for (int s = 0; s < steps; ++s) grid.step();
-  grid.restrict_all();  // the coarse level under the block is read below
   return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
 }
 

@@ -53,7 +53,6 @@ void check_uniform(const BlockGeometry& block, const d3q15::Moments& state,
   grid.set_equilibrium([&](int, int, int) { return state; });
   for (int s = 0; s < coarse_steps; ++s) grid.step();
   const double fine = max_deviation(grid.fine(), state);
-  grid.restrict_all();  // the coarse nodes under the block are read too
   const double coarse = max_deviation(grid.coarse(), state);
   if (test::world_rank() == 0)
     std::printf("%s, %d coarse steps on %d ranks: max |f - f_eq| coarse %.2e, fine %.2e\n", what,
