@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 namespace winglbm::h5 {
 
@@ -121,6 +122,70 @@ Handle file_access(MPI_Comm comm) {
   Handle p(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   check_status(H5Pset_fapl_mpio(p, comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
   return p;
+}
+
+Handle create_dataset(hid_t parent, const std::string& name, hid_t file_type, hid_t file_space) {
+  return Handle(check(H5Dcreate2(parent, name.c_str(), file_type, file_space, H5P_DEFAULT,
+                                 H5P_DEFAULT, H5P_DEFAULT),
+                      "cannot create dataset " + name),
+                H5Dclose);
+}
+
+// A collective write of `data` (mem_type) to dataset `name`; on failure write_failed().
+void write_checked(hid_t parent, const std::string& name, hid_t dataset, hid_t mem_type,
+                   hid_t mem_space, hid_t file_space, const void* data) {
+  Handle xfer = transfer_collective();
+  const std::string file = file_name(parent);
+  if (injected_write_failure(file))
+    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  herr_t status = -1;
+  errno = 0;
+  H5E_BEGIN_TRY { status = H5Dwrite(dataset, mem_type, mem_space, file_space, xfer, data); }
+  H5E_END_TRY;
+  if (status < 0) {
+    // The system's reason (ENOSPC, EDQUOT, EFBIG) first: MPI-IO's own message is generic.
+    const int system_error = errno;
+    std::string error = system_error ? std::strerror(system_error) : "";
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &error);
+    write_failed(file, name, error);
+  }
+}
+
+template <class T>
+hid_t native_type() {
+  return std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT;
+}
+
+// Component c of this rank's box: its hyperslab of a components-first file space, and a
+// memory space of one component of the box (nothing selected on an empty box).
+Handle select_component(hid_t file_space, const NodeLayout& l, int c) {
+  const std::vector<hsize_t> start{hsize_t(c), hsize_t(l.box.lo[2]), hsize_t(l.box.lo[1]),
+                                   hsize_t(l.box.lo[0])};
+  const std::vector<hsize_t> count{1, hsize_t(l.box.size(2)), hsize_t(l.box.size(1)),
+                                   hsize_t(l.box.size(0))};
+  Handle mem_space(H5Screate_simple(3, count.data() + 1, nullptr), H5Sclose);
+  if (l.box.empty()) {
+    H5Sselect_none(file_space);
+    H5Sselect_none(mem_space);
+  } else {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  }
+  return mem_space;
+}
+
+// Calls fn(c, y, z, values of row (y, z)) over one component's buffer of the box.
+template <class T, class Row>
+void for_each_row(const NodeLayout& l, int c, T* buffer, Row&& fn) {
+  const std::size_t nx = std::size_t(l.box.size(0));
+  std::size_t k = 0;
+  for (int z = 0; z < l.box.size(2); ++z)
+    for (int y = 0; y < l.box.size(1); ++y, k += nx) fn(c, y, z, buffer + k);
+}
+
+void check_shape(hid_t file_space, const std::vector<hsize_t>& dims, const std::string& name) {
+  std::vector<hsize_t> file_dims(std::size_t(H5Sget_simple_extent_ndims(file_space)));
+  H5Sget_simple_extent_dims(file_space, file_dims.data(), nullptr);
+  if (file_dims != dims) throw std::runtime_error("HDF5: dataset " + name + " has another shape");
 }
 
 }  // namespace
@@ -274,31 +339,12 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
   std::vector<hsize_t> dims, start, count;
   shape(layout, dims, start, count);
   Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle dataset(check(H5Dcreate2(parent, name.c_str(), file_type, file_space, H5P_DEFAULT,
-                                  H5P_DEFAULT, H5P_DEFAULT),
-                       "cannot create dataset " + name),
-                 H5Dclose);
+  Handle dataset = create_dataset(parent, name, file_type, file_space);
   std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
   for_each_value(layout,
                  [&](int c, int x, int y, int z, std::size_t k) { buffer[k] = value(c, x, y, z); });
   Handle mem_space = select_box(file_space, layout, start, count);
-  Handle xfer = transfer_collective();
-  const std::string file = file_name(parent);
-  if (injected_write_failure(file))
-    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
-  herr_t status = -1;
-  errno = 0;
-  H5E_BEGIN_TRY {
-    status = H5Dwrite(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data());
-  }
-  H5E_END_TRY;
-  if (status < 0) {
-    // The system's reason (ENOSPC, EDQUOT, EFBIG) first: MPI-IO's own message is generic.
-    const int system_error = errno;
-    std::string error = system_error ? std::strerror(system_error) : "";
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &error);
-    write_failed(file, name, error);
-  }
+  write_checked(parent, name, dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, buffer.data());
 }
 
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
@@ -308,9 +354,7 @@ void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
   Handle dataset(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name),
                  H5Dclose);
   Handle file_space(H5Dget_space(dataset), H5Sclose);
-  std::vector<hsize_t> file_dims(std::size_t(H5Sget_simple_extent_ndims(file_space)));
-  H5Sget_simple_extent_dims(file_space, file_dims.data(), nullptr);
-  if (file_dims != dims) throw std::runtime_error("HDF5: dataset " + name + " has another shape");
+  check_shape(file_space, dims, name);
   Handle mem_space = select_box(file_space, layout, start, count);
   std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
   Handle xfer = transfer_collective();
@@ -319,5 +363,48 @@ void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
   for_each_value(layout,
                  [&](int c, int x, int y, int z, std::size_t k) { store(c, x, y, z, buffer[k]); });
 }
+
+template <class T>
+void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
+                const std::function<void(int, int, int, T*)>& row) {
+  std::vector<hsize_t> dims, start, count;
+  shape(layout, dims, start, count);  // components first
+  Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle dataset = create_dataset(parent, name, native_type<T>(), file_space);
+  std::vector<T> buffer(std::size_t(layout.box.cells()));
+  for (int c = 0; c < layout.components; ++c) {
+    for_each_row(layout, c, buffer.data(), row);
+    Handle mem_space = select_component(file_space, layout, c);
+    write_checked(parent, name, dataset, native_type<T>(), mem_space, file_space, buffer.data());
+  }
+}
+
+template <class T>
+void read_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
+               const std::function<void(int, int, int, const T*)>& row) {
+  std::vector<hsize_t> dims, start, count;
+  shape(layout, dims, start, count);
+  Handle dataset(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name),
+                 H5Dclose);
+  Handle file_space(H5Dget_space(dataset), H5Sclose);
+  check_shape(file_space, dims, name);
+  std::vector<T> buffer(std::size_t(layout.box.cells()));
+  Handle xfer = transfer_collective();
+  for (int c = 0; c < layout.components; ++c) {
+    Handle mem_space = select_component(file_space, layout, c);
+    check_status(H5Dread(dataset, native_type<T>(), mem_space, file_space, xfer, buffer.data()),
+                 "reading dataset " + name);
+    for_each_row(layout, c, static_cast<const T*>(buffer.data()), row);
+  }
+}
+
+template void write_rows(hid_t, const std::string&, const NodeLayout&,
+                         const std::function<void(int, int, int, double*)>&);
+template void write_rows(hid_t, const std::string&, const NodeLayout&,
+                         const std::function<void(int, int, int, float*)>&);
+template void read_rows(hid_t, const std::string&, const NodeLayout&,
+                        const std::function<void(int, int, int, const double*)>&);
+template void read_rows(hid_t, const std::string&, const NodeLayout&,
+                        const std::function<void(int, int, int, const float*)>&);
 
 }  // namespace winglbm::h5

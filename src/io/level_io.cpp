@@ -1,5 +1,6 @@
 #include "winglbm/io/level_io.hpp"
 
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -73,10 +74,13 @@ void write_level_populations(hid_t file, const std::string& name, const Level<T>
   const Index3& g = level.decomposition().global;
   h5::write_attribute(group, "nodes",
                       std::vector<double>{double(g[0]), double(g[1]), double(g[2])});
-  // f_i in canonical order whatever the level's parity, so that any checkpoint reads back.
-  h5::write_nodes(group, "f", layout_of(level, d3q15::Q, true),
-                  std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT,
-                  [&](int c, int x, int y, int z) { return double(level.population(c, x, y, z)); });
+  // f_i in canonical order whatever the level's parity, so that any checkpoint reads back; a
+  // row of f_i is contiguous in the storage (population_slots.hpp).
+  const Field<T>& f = level.populations();
+  const std::size_t row_bytes = std::size_t(f.interior()[0]) * sizeof(T);
+  h5::write_rows<T>(group, "f", layout_of(level, d3q15::Q, true), [&](int c, int y, int z, T* out) {
+    std::memcpy(out, f.component(0) + level.slots().at[c] + f.index(0, y, z), row_bytes);
+  });
 }
 
 template <class T>
@@ -86,9 +90,12 @@ void read_level_populations(hid_t file, const std::string& name, Level<T>& level
   const auto nodes = h5::read_attribute_doubles(group, "nodes");
   if (nodes.size() != 3 || nodes[0] != g[0] || nodes[1] != g[1] || nodes[2] != g[2])
     throw std::runtime_error("checkpoint level " + name + " has another number of nodes");
-  h5::read_nodes(
-      group, "f", layout_of(level, d3q15::Q, true),
-      [&](int c, int x, int y, int z, double v) { level.population(c, x, y, z) = T(v); });
+  Field<T>& f = level.populations();
+  const std::size_t row_bytes = std::size_t(f.interior()[0]) * sizeof(T);
+  h5::read_rows<T>(
+      group, "f", layout_of(level, d3q15::Q, true), [&](int c, int y, int z, const T* in) {
+        std::memcpy(f.component(0) + level.slots().at[c] + f.index(0, y, z), in, row_bytes);
+      });
 }
 
 template void write_level_fields(hid_t, const std::string&, const Level<double>&,

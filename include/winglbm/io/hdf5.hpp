@@ -86,4 +86,17 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
                 const std::function<void(int, int, int, int, double)>& store);
 
+// The same datasets, components first, for the large ones (checkpoints): stored as T, the
+// values of one component and one row at a time, with no per-value call and no buffer of the
+// whole box. write_rows fills `out` with the box.size(0) values of row (y, z) of component c
+// through `row(c, y, z, out)` (local coordinates), then writes the component collectively
+// (one write per component; the buffer holds one component and is reused); read_rows hands
+// each row read to `row(c, y, z, in)`. T is float or double; the file type is T's.
+template <class T>
+void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
+                const std::function<void(int, int, int, T*)>& row);
+template <class T>
+void read_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
+               const std::function<void(int, int, int, const T*)>& row);
+
 }  // namespace winglbm::h5
