@@ -156,23 +156,6 @@ hid_t native_type() {
   return std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT;
 }
 
-// Component c of this rank's box: its hyperslab of a components-first file space, and a
-// memory space of one component of the box (nothing selected on an empty box).
-Handle select_component(hid_t file_space, const NodeLayout& l, int c) {
-  const std::vector<hsize_t> start{hsize_t(c), hsize_t(l.box.lo[2]), hsize_t(l.box.lo[1]),
-                                   hsize_t(l.box.lo[0])};
-  const std::vector<hsize_t> count{1, hsize_t(l.box.size(2)), hsize_t(l.box.size(1)),
-                                   hsize_t(l.box.size(0))};
-  Handle mem_space(H5Screate_simple(3, count.data() + 1, nullptr), H5Sclose);
-  if (l.box.empty()) {
-    H5Sselect_none(file_space);
-    H5Sselect_none(mem_space);
-  } else {
-    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-  }
-  return mem_space;
-}
-
 // Calls fn(c, y, z, values of row (y, z)) over one component's buffer of the box.
 template <class T, class Row>
 void for_each_row(const NodeLayout& l, int c, T* buffer, Row&& fn) {
@@ -372,9 +355,11 @@ void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
   Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle dataset = create_dataset(parent, name, native_type<T>(), file_space);
   std::vector<T> buffer(std::size_t(layout.box.cells()));
+  count[0] = 1;  // one component at a time
   for (int c = 0; c < layout.components; ++c) {
     for_each_row(layout, c, buffer.data(), row);
-    Handle mem_space = select_component(file_space, layout, c);
+    start[0] = hsize_t(c);
+    Handle mem_space = select_box(file_space, layout, start, count);
     write_checked(parent, name, dataset, native_type<T>(), mem_space, file_space, buffer.data());
   }
 }
@@ -390,8 +375,10 @@ void read_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
   check_shape(file_space, dims, name);
   std::vector<T> buffer(std::size_t(layout.box.cells()));
   Handle xfer = transfer_collective();
+  count[0] = 1;
   for (int c = 0; c < layout.components; ++c) {
-    Handle mem_space = select_component(file_space, layout, c);
+    start[0] = hsize_t(c);
+    Handle mem_space = select_box(file_space, layout, start, count);
     check_status(H5Dread(dataset, native_type<T>(), mem_space, file_space, xfer, buffer.data()),
                  "reading dataset " + name);
     for_each_row(layout, c, static_cast<const T*>(buffer.data()), row);
