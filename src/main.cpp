@@ -9,7 +9,9 @@
 #include "winglbm/app/commands.hpp"
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  // FUNNELED: the checkpoint writer's commit thread (io/checkpoint.hpp) makes no MPI call.
+  int provided = MPI_THREAD_SINGLE;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 

@@ -313,6 +313,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
     profile.add(RunProfile::fields, MPI_Wtime() - begin);
   };
+  CheckpointWriter checkpoints;
   std::string last_checkpoint;  // and the step it holds: the end writes none if this is it
   long long last_checkpoint_step = -1;
   auto checkpoint = [&](long long step) {
@@ -339,16 +340,16 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       cp.flight = flight.save();
     }
     if (series) series->flush();
-    const double t0 = MPI_Wtime();
-    const std::string path = write_checkpoint<T>(dir.string(), world, sim.checkpoint_levels(), cp,
-                                                 c.output.keep_checkpoints);
-    const double written = MPI_Wtime() - t0;
+    const CheckpointWriter::Written w = checkpoints.write<T>(
+        dir.string(), world, sim.checkpoint_levels(), cp, c.output.keep_checkpoints);
     if (rank == 0) {
-      std::printf("checkpoint  %s: %.1f MiB in %.2f s\n", path.c_str(),
-                  double(fs::file_size(path)) / (1 << 20), written);
-      profile.add_checkpoint(double(fs::file_size(path)), written);
+      std::printf("checkpoint  %s: %.1f MiB in %.2f s (to disk in the background)\n",
+                  w.path.c_str(), w.bytes / (1 << 20), w.seconds);
+      profile.add_checkpoint(w.bytes, w.seconds);
+      profile.set_checkpoint_commits(checkpoints.commits(), checkpoints.commit_seconds());
       write_summary(dir, plan, step, averager.periods(), state, profile, flight_columns);
     }
+    const std::string& path = w.path;
     last_checkpoint = path;
     last_checkpoint_step = step;
     profile.add(RunProfile::checkpoint, MPI_Wtime() - begin);
@@ -453,6 +454,9 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   // 4. What it writes at the end.
   if (series) series->flush();
   if (!state.diverged) checkpoint(step);
+  profile.timed(RunProfile::checkpoint, [&] { checkpoints.wait(world); });  // on disk before
+                                                                            // the run says done
+  profile.set_checkpoint_commits(checkpoints.commits(), checkpoints.commit_seconds());
   profile.stop();
   if (rank == 0) {
     write_summary(dir, plan, step, averager.periods(), state, profile, flight_columns);

@@ -72,6 +72,14 @@ std::string RunProfile::table() const {
     s += line;
   };
   files("checkpoints", checkpoints_);
+  if (commits_ > 0) {
+    std::snprintf(
+        line, sizeof line,
+        "            checkpoints on disk (fsync, rename) in the background: %d in %.3f s: "
+        "%.0f MB/s with the write\n",
+        commits_, commit_seconds_, committed_mb_per_s());
+    s += line;
+  }
   files("field files", field_files_);
   return s;
 }
@@ -95,6 +103,11 @@ std::string RunProfile::json() const {
       .add("phases", phases.inline_text())
       .add("ib_share_of_step", number(ib_share_of_step()))
       .add("checkpoints", files(checkpoints_))
+      .add("checkpoint_commits", json::Object()
+                                     .add("count", number(commits_))
+                                     .add("background_seconds", number(commit_seconds_))
+                                     .add("MB_per_s_with_write", number(committed_mb_per_s()))
+                                     .inline_text())
       .add("field_files", files(field_files_))
       .block_text(1);
 }

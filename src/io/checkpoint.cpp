@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -27,6 +29,7 @@ std::vector<std::pair<long long, fs::path>> complete_checkpoints(const fs::path&
   const std::regex name("checkpoint_([0-9]+)\\.h5");
   for (const auto& entry : fs::directory_iterator(dir)) {
     std::smatch m;
+    if (!entry.is_regular_file()) continue;  // a folder of that name is not a checkpoint
     const std::string file = entry.path().filename().string();
     if (std::regex_match(file, m, name)) found.emplace_back(std::stoll(m[1]), entry.path());
   }
@@ -42,12 +45,26 @@ void fsync_path(const fs::path& p) {
   }
 }
 
+// The disk's half of a checkpoint (rank 0): make the temporary file durable, give it its
+// name, make the rename durable, and remove all but the newest `keep` complete checkpoints.
+void commit(const fs::path& temp_path, const fs::path& final_path, int keep) {
+  const fs::path folder = final_path.parent_path();
+  fsync_path(temp_path);
+  fs::rename(temp_path, final_path);
+  fsync_path(folder);
+  const auto all = complete_checkpoints(folder);
+  for (std::size_t k = 0; k + std::size_t(std::max(keep, 1)) < all.size(); ++k)
+    fs::remove(all[k].second);
+}
+
 }  // namespace
 
 template <class T>
-std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
-                             const std::vector<CheckpointLevel<T>>& levels,
-                             const CheckpointState& s, int keep) {
+CheckpointWriter::Written CheckpointWriter::write(const std::string& dir, MPI_Comm comm,
+                                                  const std::vector<CheckpointLevel<T>>& levels,
+                                                  const CheckpointState& s, int keep) {
+  const double begin = MPI_Wtime();
+  wait(comm);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const fs::path folder = fs::path(dir) / "checkpoints";
@@ -91,17 +108,56 @@ std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
   }
   if (std::getenv("WINGLBM_TEST_ABORT_CHECKPOINT"))
     throw std::runtime_error("checkpoint write aborted by WINGLBM_TEST_ABORT_CHECKPOINT");
-  MPI_Barrier(comm);
+  MPI_Barrier(comm);  // every rank's part is in the file
+  Written w;
+  w.path = final_path.string();
   if (rank == 0) {
-    fsync_path(temp_path);
-    fs::rename(temp_path, final_path);
-    fsync_path(folder);
-    const auto all = complete_checkpoints(folder);
-    for (std::size_t k = 0; k + std::size_t(std::max(keep, 1)) < all.size(); ++k)
-      fs::remove(all[k].second);
+    w.bytes = double(fs::file_size(temp_path));
+    commit_ = std::thread([this, temp_path, final_path, keep] {  // no MPI call in here
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        commit(temp_path, final_path, keep);
+      } catch (const std::exception& e) {
+        error_ = "cannot complete checkpoint " + final_path.string() + ": " + e.what();
+      }
+      commit_seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    });
   }
-  MPI_Barrier(comm);
-  return final_path.string();
+  w.seconds = MPI_Wtime() - begin;
+  return w;
+}
+
+void CheckpointWriter::join() {
+  if (!commit_.joinable()) return;
+  commit_.join();
+  ++commits_;
+}
+
+void CheckpointWriter::wait(MPI_Comm comm) {
+  join();
+  int failed = error_.empty() ? 0 : 1;
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm);
+  if (failed) {
+    const std::string why = error_.empty() ? "a checkpoint commit failed on rank 0" : error_;
+    error_.clear();
+    throw std::runtime_error(why);
+  }
+}
+
+CheckpointWriter::~CheckpointWriter() {
+  join();
+  if (!error_.empty()) std::fprintf(stderr, "winglbm: error: %s\n", error_.c_str());
+}
+
+template <class T>
+std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
+                             const std::vector<CheckpointLevel<T>>& levels,
+                             const CheckpointState& s, int keep) {
+  CheckpointWriter writer;
+  const std::string path = writer.write(dir, comm, levels, s, keep).path;
+  writer.wait(comm);
+  return path;
 }
 
 CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
@@ -163,6 +219,12 @@ std::optional<std::string> latest_checkpoint(const std::string& dir) {
   return all.back().second.string();
 }
 
+template CheckpointWriter::Written CheckpointWriter::write(
+    const std::string&, MPI_Comm, const std::vector<CheckpointLevel<double>>&,
+    const CheckpointState&, int);
+template CheckpointWriter::Written CheckpointWriter::write(
+    const std::string&, MPI_Comm, const std::vector<CheckpointLevel<float>>&,
+    const CheckpointState&, int);
 template std::string write_checkpoint(const std::string&, MPI_Comm,
                                       const std::vector<CheckpointLevel<double>>&,
                                       const CheckpointState&, int);

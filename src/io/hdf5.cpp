@@ -1,6 +1,7 @@
 #include "winglbm/io/hdf5.hpp"
 
 #include <hdf5_hl.h>
+#include <sys/statvfs.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -131,9 +132,15 @@ Handle create_dataset(hid_t parent, const std::string& name, hid_t file_type, hi
                 H5Dclose);
 }
 
+// Whether the file system holding `file` has less room left than `bytes` (for a user).
+bool full_file_system(const std::string& file, double bytes) {
+  struct statvfs fs {};
+  return ::statvfs(file.c_str(), &fs) == 0 && double(fs.f_bavail) * double(fs.f_frsize) < bytes;
+}
+
 // A collective write of `data` (mem_type) to dataset `name`; on failure write_failed().
 void write_checked(hid_t parent, const std::string& name, hid_t dataset, hid_t mem_type,
-                   hid_t mem_space, hid_t file_space, const void* data) {
+                   hid_t mem_space, hid_t file_space, const void* data, double bytes) {
   Handle xfer = transfer_collective();
   const std::string file = file_name(parent);
   if (injected_write_failure(file))
@@ -143,8 +150,9 @@ void write_checked(hid_t parent, const std::string& name, hid_t dataset, hid_t m
   H5E_BEGIN_TRY { status = H5Dwrite(dataset, mem_type, mem_space, file_space, xfer, data); }
   H5E_END_TRY;
   if (status < 0) {
-    // The system's reason (ENOSPC, EDQUOT, EFBIG) first: MPI-IO's own message is generic.
-    const int system_error = errno;
+    // The system's reason (ENOSPC, EDQUOT, EFBIG) first: MPI-IO's own message is generic, and
+    // MPI-IO does not always leave errno set, so a full file system is also checked for.
+    const int system_error = errno ? errno : full_file_system(file, bytes) ? ENOSPC : 0;
     std::string error = system_error ? std::strerror(system_error) : "";
     H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &error);
     write_failed(file, name, error);
@@ -327,7 +335,8 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
   for_each_value(layout,
                  [&](int c, int x, int y, int z, std::size_t k) { buffer[k] = value(c, x, y, z); });
   Handle mem_space = select_box(file_space, layout, start, count);
-  write_checked(parent, name, dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, buffer.data());
+  write_checked(parent, name, dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, buffer.data(),
+                sizeof(double) * buffer.size());
 }
 
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
@@ -360,7 +369,8 @@ void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
     for_each_row(layout, c, buffer.data(), row);
     start[0] = hsize_t(c);
     Handle mem_space = select_box(file_space, layout, start, count);
-    write_checked(parent, name, dataset, native_type<T>(), mem_space, file_space, buffer.data());
+    write_checked(parent, name, dataset, native_type<T>(), mem_space, file_space, buffer.data(),
+                  sizeof(T) * buffer.size());
   }
 }
 

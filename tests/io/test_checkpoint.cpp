@@ -93,3 +93,66 @@ TEST(Checkpoint, MissingOrCorruptFileIsAClearError) {
   if (world_rank() != 0) return;
   EXPECT_THROW(read_checkpoint_state("nowhere/checkpoint_1.h5", MPI_COMM_SELF), std::runtime_error);
 }
+
+// The writer's two halves (CheckpointWriter): the run steps on while rank 0 commits in the
+// background; after wait() the newest `keep` checkpoints are complete and the older ones gone,
+// with the same contents as the synchronous write; a commit that fails (here the final name
+// is taken by a folder, so the rename fails) is reported by wait() on every rank, not lost.
+TEST(Checkpoint, BackgroundCommitKeepsOrderAndReportsFailure) {
+  const std::string dir = run_dir() + "_writer";
+  if (world_rank() == 0) std::filesystem::remove_all(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  Level<double> level(MPI_COMM_WORLD, small(MPI_COMM_WORLD));
+  level.set_equilibrium([](int x, int y, int z) {
+    return d3q15::Moments{1.0 / 3, 0.01 * std::cos(x - 0.2 * z), 0.003 * y, 0.001};
+  });
+  CheckpointState s;
+  s.config_toml = "[case]\nname = \"w\"\n";
+  CheckpointWriter writer;
+  for (long long step : {1, 2, 3, 4}) {
+    level.step();  // while the previous commit may still run
+    s.step = step;
+    const CheckpointWriter::Written w =
+        writer.write<double>(dir, MPI_COMM_WORLD, {{"coarse", &level}}, s, 2);
+    EXPECT_EQ(std::filesystem::path(w.path).filename(),
+              "checkpoint_" + std::to_string(step) + ".h5");
+    if (world_rank() == 0) {
+      EXPECT_GT(w.bytes, 0.0);
+    }
+  }
+  writer.wait(MPI_COMM_WORLD);
+  if (world_rank() == 0) {
+    EXPECT_EQ(writer.commits(), 4);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  for (int step : {1, 2}) {
+    const std::string old = dir + "/checkpoints/checkpoint_" + std::to_string(step) + ".h5";
+    EXPECT_FALSE(std::filesystem::exists(old)) << old;
+  }
+  ASSERT_TRUE(latest_checkpoint(dir).has_value());
+  EXPECT_EQ(std::filesystem::path(*latest_checkpoint(dir)).filename(), "checkpoint_4.h5");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoints/checkpoint_3.h5"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/checkpoints/checkpoint_4.h5.tmp"));
+  const auto expected = test::gather_state(level);
+  Level<double> back(MPI_COMM_WORLD, small(MPI_COMM_WORLD));
+  read_checkpoint_levels<double>(*latest_checkpoint(dir), MPI_COMM_WORLD, {{"coarse", &back}});
+  const auto got = test::gather_state(back);
+  if (world_rank() == 0) {
+    for (std::size_t g = 0; g < got.ux.size(); ++g) ASSERT_EQ(got.ux[g], expected.ux[g]);
+  }
+
+  if (world_rank() == 0)
+    std::filesystem::create_directories(dir + "/checkpoints/checkpoint_5.h5/occupied");
+  MPI_Barrier(MPI_COMM_WORLD);
+  s.step = 5;
+  writer.write<double>(dir, MPI_COMM_WORLD, {{"coarse", &level}}, s, 2);
+  try {
+    writer.wait(MPI_COMM_WORLD);
+    ADD_FAILURE() << "a failed commit was not reported";
+  } catch (const std::runtime_error& e) {
+    if (world_rank() == 0) {
+      EXPECT_NE(std::string(e.what()).find("checkpoint_5.h5"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(std::filesystem::path(*latest_checkpoint(dir)).filename(), "checkpoint_4.h5");
+}

@@ -51,6 +51,17 @@ class RunProfile {
   }
   // A file written: its bytes and the seconds of writing it alone (for MB/s).
   void add_checkpoint(double bytes, double seconds) { checkpoints_.add(bytes, seconds); }
+  // The checkpoints' commits (fsync, rename) done in the background so far, and their seconds.
+  void set_checkpoint_commits(int count, double seconds) {
+    commits_ = count;
+    commit_seconds_ = seconds;
+  }
+  // The checkpoints' bytes over their write and commit seconds: the disk's rate for them, to
+  // set against `dd ... conv=fdatasync`.
+  double committed_mb_per_s() const {
+    const double t = checkpoints_.seconds + commit_seconds_;
+    return t > 0 ? checkpoints_.bytes / t / 1e6 : 0;
+  }
   void add_field_file(double bytes, double seconds) { field_files_.add(bytes, seconds); }
   void count_steps(long long steps) { steps_ += steps; }
 
@@ -90,6 +101,8 @@ class RunProfile {
   TwoLevelProfile two_level_phases_;
   double halo_coarse_ = 0, halo_fine_ = 0;
   Files checkpoints_, field_files_;
+  int commits_ = 0;
+  double commit_seconds_ = 0;
   long long steps_ = 0;
 };
 

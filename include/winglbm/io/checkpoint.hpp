@@ -6,7 +6,10 @@
 //
 // Crash safety: the file is written as checkpoint_<step>.h5.tmp, closed (which flushes it),
 // fsync'ed, and only then renamed; a directory listing ignores *.tmp, so a kill at any moment
-// leaves the newest complete checkpoint usable.
+// leaves the newest complete checkpoint usable. The run waits only for the write, which ends
+// in the operating system's cache; the fsync, the rename and the removal of old checkpoints
+// (the part that waits for the disk) run on rank 0 in a background thread of
+// CheckpointWriter while the run steps on.
 #pragma once
 
 #include <mpi.h>
@@ -14,6 +17,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "winglbm/analysis/coefficients.hpp"
@@ -56,6 +60,40 @@ template <class T>
 std::string write_checkpoint(const std::string& dir, MPI_Comm comm,
                              const std::vector<CheckpointLevel<T>>& levels,
                              const CheckpointState& state, int keep);
+
+// The same in two halves: write() returns once every rank has written the temporary file (the
+// run's stall) and leaves its commit (fsync, rename, fsync of the folder, removal of the old
+// ones) to a thread on rank 0, which makes no MPI call; wait() joins it. write() waits for the
+// previous commit first, so commits never overlap and the newest `keep` are kept in order.
+// wait() is collective: a commit that failed on rank 0 throws std::runtime_error on every rank.
+class CheckpointWriter {
+ public:
+  struct Written {
+    std::string path;    // the final name, which exists once the commit is done
+    double bytes = 0;    // the file's size (rank 0)
+    double seconds = 0;  // what the run waited: the previous commit's rest and this write
+  };
+  CheckpointWriter() = default;
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+  ~CheckpointWriter();  // joins a commit still running (an error is printed, not thrown)
+
+  template <class T>
+  Written write(const std::string& dir, MPI_Comm comm,
+                const std::vector<CheckpointLevel<T>>& levels, const CheckpointState& state,
+                int keep);
+  void wait(MPI_Comm comm);
+  // Seconds the commits done so far took in the background, and how many there were (rank 0).
+  double commit_seconds() const { return commit_seconds_; }
+  int commits() const { return commits_; }
+
+ private:
+  void join();
+  std::thread commit_;
+  std::string error_;  // of the last commit, set by its thread
+  double commit_seconds_ = 0;
+  int commits_ = 0;
+};
 
 // The metadata of a checkpoint, without the populations (before anything is allocated).
 // Throws std::runtime_error saying why for a missing or unreadable file, an HDF5 file that
