@@ -339,6 +339,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       cp.body_forces_known = h.known;
       cp.flight = flight.save();
     }
+    history->complete(sim, series.get());
     if (series) series->flush();
     const CheckpointWriter::Written w = checkpoints.write<T>(
         dir.string(), world, sim.checkpoint_levels(), cp, c.output.keep_checkpoints);
@@ -452,6 +453,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   state.mlups = progress.mean_mlups(step - state.start_step);
 
   // 4. What it writes at the end.
+  history->complete(sim, series.get());
   if (series) series->flush();
   if (!state.diverged) checkpoint(step);
   profile.timed(RunProfile::checkpoint, [&] { checkpoints.wait(world); });  // on disk before

@@ -26,6 +26,13 @@ class UniformGrid final : public SolverGrid<T> {
     throw std::logic_error("one uniform level has no block to shift");
   }
   double kinetic_energy_density() const override { return level_.kinetic_energy() / cells(); }
+  void measure_energy_in_next_step() override { level_.measure_energy_in_next_step(); }
+  double swept_energy_density() const override {
+    const double e = level_.swept_energy();
+    double total = 0;
+    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, level_.decomposition().comm);
+    return total / cells();
+  }
   Eigen::Vector3d momentum() override {
     Eigen::Vector3d local(0, 0, 0), total(0, 0, 0);
     for_each_node(Box{{0, 0, 0}, level_.populations().interior()}, [&](int x, int y, int z) {
@@ -68,10 +75,9 @@ class RefinedGrid final : public SolverGrid<T> {
   const Level<T>& finest() const override { return grid_.fine(); }
   const BlockGeometry* block() const override { return &grid_.block(); }
   BlockShiftCounts shift_block(const Index3& by) override { return grid_.shift_block(by); }
-  double kinetic_energy_density() const override {
-    const Index3& w = grid_.block().domain_cells;
-    return grid_.kinetic_energy() / (double(w[0]) * w[1] * w[2]);
-  }
+  double kinetic_energy_density() const override { return grid_.kinetic_energy() / cells(); }
+  void measure_energy_in_next_step() override { grid_.measure_energy_in_next_step(); }
+  double swept_energy_density() const override { return grid_.swept_energy() / cells(); }
   Eigen::Vector3d momentum() override {
     grid_.coarse();  // the coarse nodes under the block restricted if the fine level changed
     const std::array<double, 3> m = grid_.momentum();
@@ -97,6 +103,10 @@ class RefinedGrid final : public SolverGrid<T> {
   }
 
  private:
+  double cells() const {
+    const Index3& w = grid_.block().domain_cells;
+    return double(w[0]) * w[1] * w[2];
+  }
   TwoLevelGrid<T> grid_;
 };
 

@@ -67,11 +67,23 @@ class EnergyHistory final : public StepHistory<T> {
   void start(TimeSeriesWriter* series) override {
     if (series) series->append({0.0, 0.0, energy_});
   }
+  // A due step's energy is taken by the sweeps of the advance after it (no pass of its own
+  // over memory), so its row is written one advance late; complete() writes an owed row from a
+  // pass of its own, the same number to the last bit (lbm/row_energy.hpp).
   void record(Simulation<T>& sim, long long before, TimeSeriesWriter* series) override {
+    if (owed_ == before) {  // the advance just taken measured the state of step `before`
+      energy_ = sim.swept_energy_density() * scale_;
+      append(series);
+    }
     const long long step = sim.step();
     if (step / every_ == before / every_) return;
+    owed_ = step;
+    sim.measure_energy_in_next_advance();
+  }
+  void complete(Simulation<T>& sim, TimeSeriesWriter* series) override {
+    if (owed_ < 0) return;
     energy_ = sim.kinetic_energy_density() * scale_;
-    if (series) series->append({double(step), double(step) / period_steps_, energy_});
+    append(series);
   }
   bool finite() const override { return std::isfinite(energy_); }
   std::string progress() const override {
@@ -81,9 +93,15 @@ class EnergyHistory final : public StepHistory<T> {
   }
 
  private:
+  void append(TimeSeriesWriter* series) {
+    if (series) series->append({double(owed_), double(owed_) / period_steps_, energy_});
+    owed_ = -1;
+  }
+
   double scale_;
   int period_steps_, every_;
   double energy_;
+  long long owed_ = -1;  // the step whose row is not written yet
 };
 
 }  // namespace

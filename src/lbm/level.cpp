@@ -25,15 +25,23 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
 
 template <class T>
 void Level<T>::step(const std::function<void(int)>& after_plane) {
+  // The kinetic energy of the state at t, if asked for, row by row as the sweep comes to it.
+  const bool measure = energy_requested_;
+  if (measure) energy_.start(f_.interior(), std::move(energy_weights_));
+  energy_requested_ = false;
+  const PopulationSlots at_t = slots_;
+  auto before_row = [&](int y, int z) {
+    if (measure) energy_.measure_row(f_, at_t, y, z);
+  };
   if (spec_.streaming == Streaming::aa) {
     if (after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
     const bool even = parity_ == Parity::canonical;
     std::visit(
         [&](const auto& collision) {
-          if (even)
-            collide_swap(f_, collision);  // eq. (A.8), the collision half
-          else
-            stream_collide_in_place(f_, collision);  // eq. (A.8)
+          if (even)  // eq. (A.8), the collision half
+            collide_swap(f_, collision, SweepKernel::lines, NoPlaneHook{}, before_row);
+          else  // eq. (A.8)
+            stream_collide_in_place(f_, collision, SweepKernel::lines, NoPlaneHook{}, before_row);
         },
         collision_);
     set_parity(even ? Parity::swapped : Parity::canonical);
@@ -46,10 +54,10 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
   } else {
     std::visit(
         [&](const auto& collision) {
-          if (after_plane)
-            stream_collide(f_, f_next_, collision, SweepKernel::lines, after_plane);  // eq. (A.8)
+          if (after_plane)  // eq. (A.8)
+            stream_collide(f_, f_next_, collision, SweepKernel::lines, after_plane, before_row);
           else
-            stream_collide(f_, f_next_, collision);
+            stream_collide(f_, f_next_, collision, SweepKernel::lines, NoPlaneHook{}, before_row);
         },
         collision_);
     const double t0 = halo_timer_ ? MPI_Wtime() : 0;
@@ -59,6 +67,7 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
   }
   walls_.apply(f_, parity_);  // eq. (A.19) and the slip-cancelling force
   add_body_force();           // eq. (A.9)
+  if (measure) swept_energy_ = energy_.total();
 }
 
 template <class T>
@@ -105,12 +114,16 @@ d3q15::Moments Level<T>::moments_at(int x, int y, int z) const {
 }
 
 template <class T>
+double Level<T>::local_kinetic_energy(const RowWeights& weights) const {
+  RowEnergy e;
+  e.start(f_.interior(), weights);
+  e.measure_all(f_, slots_);
+  return e.total();
+}
+
+template <class T>
 double Level<T>::kinetic_energy() const {
-  double e = 0;
-  for_each_node(Box{{0, 0, 0}, f_.interior()}, [&](int x, int y, int z) {
-    const d3q15::Moments m = moments_at(x, y, z);
-    e += 0.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz);
-  });
+  const double e = local_kinetic_energy();
   double total = 0;
   MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, dec_.comm);
   return total;

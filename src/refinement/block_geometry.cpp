@@ -65,33 +65,33 @@ bool BlockGeometry::is_restricted(const Index3& coarse) const {
   return !is_interface_node(q);
 }
 
+double BlockGeometry::fine_factor(int a, int q) const {
+  if (faces[a][0] == FaceKind::periodic) return 1;
+  // In block coordinates the block is [0, extent]; walls cut at the same planes.
+  return overlap(q - 0.5, q + 0.5, 0, extent[a]);
+}
+
+double BlockGeometry::cell_factor(int a, int c) const {
+  const int pos = 2 * c;
+  return periodic[a] ? 2.0 : overlap(pos - 1, pos + 1, 0, domain_cells[a]);
+}
+
+double BlockGeometry::inside_factor(int a, int c) const {
+  if (faces[a][0] == FaceKind::periodic) return cell_factor(a, c);
+  // Block coordinates of the node; the block does not cover the whole periodic axis, so a
+  // cell (side 2) around an even position overlaps at most one periodic image of it.
+  int d = 2 * c - origin[a];
+  if (periodic[a]) d = wrap(d, domain_cells[a]);
+  return overlap(d - 1, d + 1, 0, extent[a]);  // the block lies inside the walls
+}
+
 double BlockGeometry::fine_weight(const Index3& q) const {
-  double w = 1;
-  for (int a = 0; a < 3; ++a) {
-    if (faces[a][0] == FaceKind::periodic) continue;
-    // In block coordinates the block is [0, extent]; walls cut at the same planes.
-    w *= overlap(q[a] - 0.5, q[a] + 0.5, 0, extent[a]);
-  }
-  return w;
+  return fine_factor(0, q[0]) * fine_factor(1, q[1]) * fine_factor(2, q[2]);
 }
 
 double BlockGeometry::coarse_weight(const Index3& c) const {
-  double cell = 1, inside = 1;
-  for (int a = 0; a < 3; ++a) {
-    const int pos = 2 * c[a];
-    const double len = periodic[a] ? 2.0 : overlap(pos - 1, pos + 1, 0, domain_cells[a]);
-    cell *= len;
-    if (faces[a][0] == FaceKind::periodic) {
-      inside *= len;
-      continue;
-    }
-    // Block coordinates of the node; the block does not cover the whole periodic axis, so a
-    // cell (side 2) around an even position overlaps at most one periodic image of it.
-    int d = pos - origin[a];
-    if (periodic[a]) d = wrap(d, domain_cells[a]);
-    inside *= overlap(d - 1, d + 1, 0, extent[a]);  // the block lies inside the walls
-  }
-  return cell - inside;
+  const double cell = cell_factor(0, c[0]) * cell_factor(1, c[1]) * cell_factor(2, c[2]);
+  return cell - inside_factor(0, c[0]) * inside_factor(1, c[1]) * inside_factor(2, c[2]);
 }
 
 std::int64_t BlockGeometry::fine_cells() const {

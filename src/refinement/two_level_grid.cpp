@@ -216,9 +216,59 @@ double TwoLevelGrid<T>::mass() const {
 }
 
 template <class T>
+RowWeights TwoLevelGrid<T>::coarse_weights() const {
+  const BlockGeometry& b = spec_.block;
+  const Box& box = coarse_.decomposition().box;
+  std::array<std::vector<double>, 3> cell, inside;  // per axis, over this rank's nodes
+  for (int a = 0; a < 3; ++a)
+    for (int c = box.lo[a]; c < box.hi[a]; ++c) {
+      cell[a].push_back(b.cell_factor(a, c));
+      inside[a].push_back(b.inside_factor(a, c));
+    }
+  return [cell, inside](int y, int z, double* w) {
+    const double cell_yz = cell[1][std::size_t(y)] * cell[2][std::size_t(z)];
+    const double inside_yz = inside[1][std::size_t(y)] * inside[2][std::size_t(z)];
+    for (std::size_t x = 0; x < cell[0].size(); ++x)
+      w[x] = cell[0][x] * cell_yz - inside[0][x] * inside_yz;  // exact: halves and integers
+  };
+}
+
+template <class T>
+RowWeights TwoLevelGrid<T>::fine_weights() const {
+  const BlockGeometry& b = spec_.block;
+  const Box& box = fine_.decomposition().box;
+  std::array<std::vector<double>, 3> factor;
+  for (int a = 0; a < 3; ++a)
+    for (int q = box.lo[a]; q < box.hi[a]; ++q) factor[a].push_back(b.fine_factor(a, q));
+  return [factor](int y, int z, double* w) {
+    const double yz = factor[1][std::size_t(y)] * factor[2][std::size_t(z)];
+    for (std::size_t x = 0; x < factor[0].size(); ++x) w[x] = factor[0][x] * yz;
+  };
+}
+
+// The coarse nodes of nonzero weight are never restricted ones (BlockGeometry::is_restricted),
+// so this needs no restriction first, and a step's coarse sweep reads the same values.
+template <class T>
 double TwoLevelGrid<T>::kinetic_energy() const {
-  return weighted_sum(
-      [](const d3q15::Moments& m) { return 0.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz); });
+  double local =
+      coarse_.local_kinetic_energy(coarse_weights()) + fine_.local_kinetic_energy(fine_weights());
+  double total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return total;
+}
+
+template <class T>
+void TwoLevelGrid<T>::measure_energy_in_next_step() {
+  coarse_.measure_energy_in_next_step(coarse_weights());
+  fine_.measure_energy_in_next_step(fine_weights());  // taken by the first fine step
+}
+
+template <class T>
+double TwoLevelGrid<T>::swept_energy() const {
+  double local = coarse_.swept_energy() + fine_.swept_energy();
+  double total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return total;
 }
 
 template <class T>

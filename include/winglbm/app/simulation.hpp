@@ -76,6 +76,10 @@ class Simulation {
   void restore_body(const kinematics::BodyState& s, const body::ForceHistory& h);
   // Mean of |u|^2/2 per fine cell of the domain, each point counted once.
   double kinetic_energy_density() const { return grid_->kinetic_energy_density(); }
+  // The same of the state before the next advance(), taken by its sweeps; read it with
+  // swept_energy_density() after that advance (solver_grid.hpp). Collective.
+  void measure_energy_in_next_advance() { grid_->measure_energy_in_next_step(); }
+  double swept_energy_density() const { return grid_->swept_energy_density(); }
   // The fluid's total momentum, sum of u over the domain at the fine spacing (each point once;
   // rho_0 = 1). Collective; the two-level grid's coarse nodes under the block restricted first.
   Eigen::Vector3d fluid_momentum() { return grid_->momentum(); }

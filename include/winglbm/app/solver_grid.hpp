@@ -42,6 +42,11 @@ class SolverGrid {
 
   // Mean of |u|^2/2 per fine cell of the domain, each point counted once (collective).
   virtual double kinetic_energy_density() const = 0;
+  // The same of the state at the start of the next step, taken by that step's sweeps (no
+  // pass of its own over memory); swept_energy_density() after the step, bitwise
+  // kinetic_energy_density() of that state (collective).
+  virtual void measure_energy_in_next_step() = 0;
+  virtual double swept_energy_density() const = 0;
   // Sum of u over the domain at the fine spacing, each point once (collective).
   virtual Eigen::Vector3d momentum() = 0;
 

@@ -26,6 +26,12 @@ class StepHistory {
   // After sim.advance() from fine step `before`: the values of the new steps, and their rows
   // where due (`series` may be null: the ranks other than 0 write nothing).
   virtual void record(Simulation<T>& sim, long long before, TimeSeriesWriter* series) = 0;
+  // Rows still owed for steps taken (a history may take a step's value during the next one):
+  // written now, before a checkpoint and at the end. Collective.
+  virtual void complete(Simulation<T>& sim, TimeSeriesWriter* series) {
+    (void)sim;
+    (void)series;
+  }
   // Whether the newest values are finite; the force alone (true without wings).
   virtual bool finite() const = 0;
   virtual bool force_finite() const { return true; }

@@ -12,6 +12,7 @@
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/row_energy.hpp"
 #include "winglbm/lbm/streaming.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/parallel/population_halo.hpp"
@@ -77,6 +78,16 @@ class Level {
   T population(int i, int x, int y, int z) const { return f_.component(0)[slot(i, x, y, z)]; }
   // sum over all nodes of all ranks of |u|^2 / 2 (collective)
   double kinetic_energy() const;
+  // This rank's sum of w |u|^2 / 2 over its nodes (lbm/row_energy.hpp), a pass of its own.
+  double local_kinetic_energy(const RowWeights& weights = {}) const;
+  // The same sum of the state at the start of the next step(), taken by that step's sweep as
+  // it reads each row (no pass of its own over memory); swept_energy() has it after the step,
+  // bitwise local_kinetic_energy() of that state.
+  void measure_energy_in_next_step(RowWeights weights = {}) {
+    energy_requested_ = true;
+    energy_weights_ = std::move(weights);
+  }
+  double swept_energy() const { return swept_energy_; }
 
   // Replaces the state: `build(now, next)` writes every owned node of `next` (the level's
   // second copy of the populations, free between steps), which then becomes the state. For
@@ -115,6 +126,10 @@ class Level {
   Walls<T> walls_;
   AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau
   double* halo_timer_ = nullptr;
+  bool energy_requested_ = false;
+  RowWeights energy_weights_;
+  RowEnergy energy_;
+  double swept_energy_ = 0;
 };
 
 }  // namespace winglbm

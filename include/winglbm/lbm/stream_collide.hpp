@@ -139,13 +139,20 @@ enum class SweepKernel { lines, nodes };
 struct NoPlaneHook {
   void operator()(int) const {}
 };
+// No work before a row (the default of the sweeps' before_row).
+struct NoRowHook {
+  void operator()(int, int) const {}
+};
 
 // `after_plane(z)` runs once the sweep has read every node of plane z of `src` (src is never
 // written): work that reads those nodes finds their lines still in the cache (the
-// restriction packs the fine nodes it needs this way, two_level_grid.cpp).
-template <class T, class Collision, class PlaneHook = NoPlaneHook>
+// restriction packs the fine nodes it needs this way, two_level_grid.cpp). `before_row(y, z)`
+// runs just before the sweep reads row (y, z): work that reads the row brings it into the
+// cache for the kernel (the kinetic energy, lbm/row_energy.hpp).
+template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision_params,
-                    SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {}) {
+                    SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {},
+                    RowHook&& before_row = {}) {
   using namespace d3q15;
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
@@ -160,6 +167,7 @@ void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collisi
   }
   for (int z = 0; z < n[2]; ++z) {
     for (int y = 0; y < n[1]; ++y) {
+      before_row(y, z);
       if (kernel == SweepKernel::lines && whole_lines) {
         const std::int64_t row = src.index(-1, y, z);
         detail::stream_collide_row_lines(src.component(0) + row, dst.component(0) + row, stride,

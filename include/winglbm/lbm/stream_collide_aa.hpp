@@ -93,9 +93,9 @@ inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Coll
   }
 }
 
-template <class T, class Collision, class PlaneHook>
+template <class T, class Collision, class PlaneHook, class RowHook>
 void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
-                    SweepKernel kernel, PlaneHook&& after_plane) {
+                    SweepKernel kernel, PlaneHook&& after_plane, RowHook&& before_row) {
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = f.interior();
@@ -103,6 +103,7 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   for (int z = 0; z < n[2]; ++z) {
     for (int y = 0; y < n[1]; ++y) {
+      before_row(y, z);  // a node's slots are its own until its row is relaxed
       if (lines)
         relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, int(f.sy() / lanes),
                                  collision);
@@ -115,19 +116,22 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
 
 }  // namespace detail
 
-// The even sweep: canonical -> swapped. `after_plane(z)` as in stream_collide.
-template <class T, class Collision, class PlaneHook = NoPlaneHook>
+// The even sweep: canonical -> swapped. `after_plane(z)` and `before_row(y, z)` as in
+// stream_collide.
+template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
-                  PlaneHook&& after_plane = {}) {
-  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, kernel, after_plane);
+                  PlaneHook&& after_plane = {}, RowHook&& before_row = {}) {
+  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, kernel, after_plane,
+                         before_row);
 }
 
 // The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
-template <class T, class Collision, class PlaneHook = NoPlaneHook>
+template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void stream_collide_in_place(Field<T>& f, const Collision& collision,
-                             SweepKernel kernel = SweepKernel::lines,
-                             PlaneHook&& after_plane = {}) {
-  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, kernel, after_plane);
+                             SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {},
+                             RowHook&& before_row = {}) {
+  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, kernel, after_plane,
+                         before_row);
 }
 
 }  // namespace winglbm

@@ -53,6 +53,12 @@ struct BlockGeometry {
   // cells are cut at the walls. Sum of p with these weights is the total mass counted once.
   double fine_weight(const Index3& q) const;
   double coarse_weight(const Index3& coarse) const;
+  // The same weights as products of factors along each axis, for sums over many nodes:
+  // fine_weight(q) = prod_a fine_factor(a, q_a); coarse_weight(c) = prod_a cell_factor(a, c_a)
+  // - prod_a inside_factor(a, c_a) (the node's cell, less its part inside the block).
+  double fine_factor(int axis, int q) const;
+  double cell_factor(int axis, int coarse) const;
+  double inside_factor(int axis, int coarse) const;
 
   std::int64_t fine_cells() const;    // fine nodes
   std::int64_t coarse_cells() const;  // coarse nodes (the whole domain)

@@ -107,8 +107,13 @@ class TwoLevelGrid {
 
   // Sums over both levels, each point of the domain counted once (BlockGeometry weights, in
   // fine cell volumes). Collective.
-  double mass() const;                     // sum of p
-  double kinetic_energy() const;           // sum of |u|^2 / 2
+  double mass() const;            // sum of p
+  double kinetic_energy() const;  // sum of |u|^2 / 2
+  // The same sum of the state at the start of the next step(), taken by that step's sweeps
+  // (Level::measure_energy_in_next_step); swept_energy() after the step (collective) is
+  // bitwise kinetic_energy() of that state.
+  void measure_energy_in_next_step();
+  double swept_energy() const;
   std::array<double, 3> momentum() const;  // sum of u (rho_0 = 1, eq. A.6)
 
   const TwoLevelSpec& spec() const { return spec_; }
@@ -134,6 +139,9 @@ class TwoLevelGrid {
  private:
   template <class Fn>
   double weighted_sum(Fn&& per_node) const;
+  // The BlockGeometry weights of the rows of this rank's box of each level (lbm/row_energy.hpp).
+  RowWeights coarse_weights() const;
+  RowWeights fine_weights() const;
   Prolongation prolongation() const;  // the interface's and the block shift's
 
   TwoLevelSpec spec_;

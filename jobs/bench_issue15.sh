@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Issue 15's figures in one run, each against the memory-bandwidth ceiling measured in the same
+# run by ../shared/tools/roofline (taken just before each group), with the machine's load:
+#   1. the kernel (`bench --cells 160`): 1 and 2 ranks, double and float, two_array and aa;
+#   2. the two-level step of the paper's grid (`bench --cells 480 --fine-fraction 0.25`) on 2
+#      ranks against one level of as many updates (bench prints both);
+#   3. the whole paper-grid flapping run (inputs/flapping_re100_base.toml, L = 40, Re_f = 100,
+#      IB, forces every step) for 1,000 fine steps on 2 ranks with --profile, then the same grid
+#      with case.model = "none" (the kinetic-energy history instead of the forces);
+#   4. the disk: `dd conv=fdatasync` of 1.8 GB beside the run's checkpoint rate.
+# Usage: jobs/bench_issue15.sh [OUT_DIR]      (WINGLBM=binary, STREAMINGS="two_array aa",
+#        WHOLE_STREAMING=two_array: the storage of the whole runs)
+# About 15 minutes on the 2-core development machine; run it with nothing else running.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$root/output/bench_issue15}
+bin=${WINGLBM:-$root/build/winglbm}
+roofline=${ROOFLINE:-$root/../shared/tools/roofline}
+streamings=${STREAMINGS:-two_array aa}
+whole_streaming=${WHOLE_STREAMING:-two_array}
+flags=(--bind-to core)
+[ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
+mkdir -p "$out"
+ceiling() {  # ranks precision
+  "$roofline" "$1" 2>/dev/null | sed -n "s/.*d3q15_ceiling_MLUPS_$2=\([0-9.]*\).*/\1/p"
+}
+load() { cut -d' ' -f1 /proc/loadavg; }
+echo "binary $bin ($(cd "$root" && git log --oneline -1 2>/dev/null | cut -c1-60))"
+echo "load at start $(load)"
+
+echo "## 1. kernel, bench --cells 160 (best of 5 repeats of 20 steps)"
+for precision in double float; do
+  for ranks in 1 2; do
+    c=$(ceiling "$ranks" "$precision")
+    for s in $streamings; do
+      m=$(mpirun "${flags[@]}" -np "$ranks" "$bin" bench --cells 160 --steps 20 --repeat 5 \
+            --precision "$precision" --streaming "$s" | sed -n 's/^mlups=//p')
+      awk -v p="$precision" -v r="$ranks" -v s="$s" -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
+        printf "kernel %-6s ranks=%d %-9s mlups=%7.1f ceiling=%7.1f fraction=%.2f load=%s\n",
+               p, r, s, m, c, m / c, l }'
+    done
+  done
+done
+
+echo "## 2. two-level step, bench --cells 480 --fine-fraction 0.25, 2 ranks"
+c=$(ceiling 2 double)
+mpirun "${flags[@]}" -np 2 "$bin" bench --cells 480 --fine-fraction 0.25 --steps 5 --repeat 3 \
+  | tee "$out/two_level.txt" | grep -v '^mlups='
+m=$(sed -n 's/^mlups=//p' "$out/two_level.txt")
+awk -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
+  printf "two-level ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n", m, c, m / c, l }'
+
+echo "## 3. whole paper-grid flapping run, 1,000 fine steps, 2 ranks, --profile"
+c=$(ceiling 2 double)
+for model in flapping none; do
+  dir="$out/whole_$model"
+  rm -rf "$dir"
+  mpirun "${flags[@]}" -np 2 "$bin" run "$root/inputs/flapping_re100_base.toml" --out "$dir" \
+    --set time.periods=0.16666667 --set output.fields_every_periods=0 \
+    --set output.checkpoint_every_steps=0 --set "case.model=\"$model\"" \
+    --set "lattice.streaming=\"$whole_streaming\"" --profile > "$dir.log" 2>&1 || true
+  grep -E "finished|DIVERGED|error" "$dir.log" | tail -2
+  sed -n '/phase  /,/checkpoints on disk/p' "$dir.log"
+  m=$(/usr/bin/python3 -c "import json; print(json.load(open('$dir/summary.json'))['mlups'])")
+  awk -v md="$model" -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
+    printf "whole run model=%s ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n",
+           md, m, c, m / c, l }'
+done
+
+echo "## 4. disk"
+dd if=/dev/zero of="$out/dd.bin" bs=16M count=112 conv=fdatasync 2>&1 | tail -1
+rm -f "$out/dd.bin"
+echo "load at end $(load)"
