@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Compares two winglbm run directories: forces.h5 (every column, row by row) and the
-populations of their newest checkpoints. Exits non-zero on a difference above the relative
+"""Compares two winglbm run directories: forces.h5 (every column, row by row), or history.h5
+for a run without wings, and the populations of their newest checkpoints. Exits non-zero on a difference above the relative
 tolerance (0 asks for bitwise equality). Usage: compare_runs.py DIR_A DIR_B [TOL]"""
 import glob
 import os
@@ -30,6 +30,15 @@ def main():
     a, b = sys.argv[1], sys.argv[2]
     tol = float(sys.argv[3]) if len(sys.argv) > 3 else 0.0
     ok = True
+    if not os.path.exists(os.path.join(a, "forces.h5")):  # case.model = "none"
+        with h5py.File(os.path.join(a, "history.h5"), "r") as fa, h5py.File(
+            os.path.join(b, "history.h5"), "r"
+        ) as fb:
+            for name in fa:
+                good, what = close(fa[name][:], fb[name][:], tol)
+                print(f"history.h5 {name} ({len(fa[name])} rows): {what}")
+                ok &= good
+        return compare_checkpoints(a, b, tol, ok)
     with h5py.File(os.path.join(a, "forces.h5"), "r") as fa, h5py.File(
         os.path.join(b, "forces.h5"), "r"
     ) as fb:
@@ -51,6 +60,10 @@ def main():
             good, what = close(fa[name][:], fb[name][:], tol, scale)
             print(f"forces.h5 {name}: {what}")
             ok &= good
+    compare_checkpoints(a, b, tol, ok)
+
+
+def compare_checkpoints(a, b, tol, ok):
     ca, cb = newest_checkpoint(a), newest_checkpoint(b)
     with h5py.File(ca, "r") as fa, h5py.File(cb, "r") as fb:
         if fa.attrs["step"] != fb.attrs["step"]:

@@ -10,6 +10,9 @@
 #   streaming    in-place streaming (lattice.streaming = "aa") on one uniform level: forces.h5
 #                and the final populations bitwise those of two arrays, on 1 and 2 ranks, also
 #                after a restart from a checkpoint written at an odd step (the swapped storage).
+#   energy       no wings (case.model = "none"), two levels: history.h5's kinetic energy, taken
+#                by the sweeps (its row one step late) and at a checkpoint by a pass of its own,
+#                bitwise the same straight and through restarts at a row's step and between rows.
 #   mismatch     a restart from another configuration, a missing or a corrupt file: exit
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -94,6 +97,17 @@ streaming)
   run 2 --out two_to_aa "${uni[@]}" --set time.periods=0.16833333
   run 2 --out two_to_aa "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333 --restart latest
   /usr/bin/python3 "$compare" two two_to_aa 0
+  ;;
+energy)
+  # 200 steps, a row every 10 (forces_every_steps); restarts at step 100 (a row's) and 106.
+  none=(--set 'case.model="none"' --set output.forces_every_steps=10)
+  run 2 --out straight "${none[@]}" --set time.periods=0.33333333
+  run 2 --out at_row "${none[@]}" --set time.periods=0.16666667
+  run 2 --out at_row "${none[@]}" --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" straight at_row 0
+  run 2 --out between "${none[@]}" --set time.periods=0.17666667
+  run 2 --out between "${none[@]}" --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" straight between 0
   ;;
 mismatch)
   # A checkpoint of another configuration is refused, naming the key; so are a missing and a
