@@ -331,12 +331,23 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
   shape(layout, dims, start, count);
   Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle dataset = create_dataset(parent, name, file_type, file_space);
-  std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
-  for_each_value(layout,
-                 [&](int c, int x, int y, int z, std::size_t k) { buffer[k] = value(c, x, y, z); });
   Handle mem_space = select_box(file_space, layout, start, count);
-  write_checked(parent, name, dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, buffer.data(),
-                sizeof(double) * buffer.size());
+  const std::size_t n = std::size_t(layout.box.cells()) * layout.components;
+  // Held as the file's type when it is float (the field files): half the buffer, and no
+  // conversion inside HDF5.
+  auto write_as = [&](auto zero) {
+    using S = decltype(zero);
+    std::vector<S> buffer(n);
+    for_each_value(layout, [&](int c, int x, int y, int z, std::size_t k) {
+      buffer[k] = S(value(c, x, y, z));
+    });
+    write_checked(parent, name, dataset, native_type<S>(), mem_space, file_space, buffer.data(),
+                  sizeof(S) * n);
+  };
+  if (H5Tequal(file_type, H5T_NATIVE_FLOAT) > 0)
+    write_as(0.0f);
+  else
+    write_as(0.0);
 }
 
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
