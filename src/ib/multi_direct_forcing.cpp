@@ -35,16 +35,24 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
                                            const LagrangianPoints& points) {
   const Box& box = owned_;
   const Eigen::Index n = points.size();
-  // First pass: every (point, owned node, weight) triple, keyed by the node's local index.
-  struct Entry {
-    std::int64_t index;
-    std::int32_t point;
-    double weight;
-  };
-  std::vector<Entry> entries;
-  entries.reserve(std::size_t(n) * 64);
+  // First pass: per point (in point order) its owned support nodes and their weights, each
+  // node as its position in `near`, the box of this rank's nodes that some support touches.
+  Box near{box.hi, box.lo};
+  std::vector<DeltaSupport> supports(static_cast<std::size_t>(n));
   for (Eigen::Index k = 0; k < n; ++k) {
-    const DeltaSupport s = peskin_support(points.X.col(k));
+    supports[std::size_t(k)] = peskin_support(points.X.col(k));
+    for (int a = 0; a < 3; ++a) {
+      near.lo[a] = std::min(near.lo[a], std::max(supports[std::size_t(k)].first[a], box.lo[a]));
+      near.hi[a] = std::max(near.hi[a], std::min(supports[std::size_t(k)].first[a] + 4, box.hi[a]));
+    }
+  }
+  std::vector<std::int64_t> at;  // per stencil entry: its node's position in `near`
+  at.reserve(std::size_t(n) * 64);
+  stencil_weight_.clear();
+  stencil_begin_.assign(std::size_t(n) + 1, 0);
+  const Index3 m{std::max(near.size(0), 0), std::max(near.size(1), 0), std::max(near.size(2), 0)};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const DeltaSupport& s = supports[std::size_t(k)];
     for (int c = 0; c < 4; ++c) {
       const int z = s.first[2] + c;
       if (z < box.lo[2] || z >= box.hi[2]) continue;
@@ -56,41 +64,41 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
           if (x < box.lo[0] || x >= box.hi[0]) continue;
           const double w = s.weight(a, b, c);
           if (w == 0.0) continue;
-          entries.push_back(
-              {f.index(x - box.lo[0], y - box.lo[1], z - box.lo[2]), std::int32_t(k), w});
+          at.push_back((std::int64_t(z - near.lo[2]) * m[1] + (y - near.lo[1])) * m[0] +
+                       (x - near.lo[0]));
+          stencil_weight_.push_back(w);
         }
       }
     }
+    stencil_begin_[std::size_t(k) + 1] = std::int32_t(at.size());
   }
-  // Unique touched nodes, and u* there (eq. (A.6) on the streamed populations).
+  // The touched nodes, numbered in the order of their local index (z, y, x: a scan of `near`,
+  // no sort), and each entry's node number.
+  slot_of_.assign(std::size_t(m[0]) * m[1] * m[2], -1);
+  for (std::int64_t p : at) slot_of_[std::size_t(p)] = 0;
   node_index_.clear();
-  for (const Entry& e : entries) node_index_.push_back(e.index);
-  std::sort(node_index_.begin(), node_index_.end());
-  node_index_.erase(std::unique(node_index_.begin(), node_index_.end()), node_index_.end());
+  for (int z = 0; z < m[2]; ++z)
+    for (int y = 0; y < m[1]; ++y)
+      for (int x = 0; x < m[0]; ++x) {
+        std::int32_t& slot = slot_of_[(std::size_t(z) * m[1] + y) * m[0] + x];
+        if (slot < 0) continue;
+        slot = std::int32_t(node_index_.size());
+        node_index_.push_back(f.index(near.lo[0] + x - box.lo[0], near.lo[1] + y - box.lo[1],
+                                      near.lo[2] + z - box.lo[2]));
+      }
+  stencil_slot_.resize(at.size());
+  for (std::size_t e = 0; e < at.size(); ++e) stencil_slot_[e] = slot_of_[std::size_t(at[e])];
+  // u* at the touched nodes (eq. (A.6) on the streamed populations).
   node_u_star_.assign(3 * node_index_.size(), 0.0);
   const T* base = f.component(0);
-  for (std::size_t m = 0; m < node_index_.size(); ++m) {
+  for (std::size_t j = 0; j < node_index_.size(); ++j) {
     T fi[d3q15::Q];
-    for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[slots.at[i] + node_index_[m]];
+    for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[slots.at[i] + node_index_[j]];
     const d3q15::Moments mo = d3q15::moments(fi);
-    node_u_star_[3 * m] = mo.ux;
-    node_u_star_[3 * m + 1] = mo.uy;
-    node_u_star_[3 * m + 2] = mo.uz;
+    node_u_star_[3 * j] = mo.ux;
+    node_u_star_[3 * j + 1] = mo.uy;
+    node_u_star_[3 * j + 2] = mo.uz;
   }
-  // Per point, its stencil as (slot, weight), in point order.
-  std::stable_sort(entries.begin(), entries.end(),
-                   [](const Entry& a, const Entry& b) { return a.point < b.point; });
-  stencil_slot_.resize(entries.size());
-  stencil_weight_.resize(entries.size());
-  stencil_begin_.assign(std::size_t(n) + 1, 0);
-  for (std::size_t e = 0; e < entries.size(); ++e) {
-    stencil_slot_[e] =
-        std::int32_t(std::lower_bound(node_index_.begin(), node_index_.end(), entries[e].index) -
-                     node_index_.begin());
-    stencil_weight_[e] = entries[e].weight;
-    ++stencil_begin_[std::size_t(entries[e].point) + 1];
-  }
-  for (Eigen::Index k = 0; k < n; ++k) stencil_begin_[k + 1] += stencil_begin_[k];
 }
 
 template <class T>

@@ -84,6 +84,7 @@ class MultiDirectForcing {
   std::vector<std::int32_t> stencil_slot_;
   std::vector<double> stencil_weight_;
   std::vector<std::int32_t> stencil_begin_;  // per point, into stencil_slot_/weight_
+  std::vector<std::int32_t> slot_of_;        // build_stencils' scratch: node number by position
 };
 
 }  // namespace winglbm::ib
