@@ -103,10 +103,12 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
 
 template <class T>
 void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
-                                        std::vector<double>& point_u) const {
-  // eqs. (A.10), (A.16): the partial sums over this rank's nodes, then the sum over ranks.
+                                        std::vector<double>& point_u, const double* extra,
+                                        double* extra_total) const {
+  // eqs. (A.10), (A.16): the partial sums over this rank's nodes, then the sum over ranks (with
+  // `extra` added up in the same reduction, when given).
   const std::size_t n = stencil_begin_.size() - 1;
-  std::vector<double> partial(3 * n, 0.0);
+  std::vector<double> partial(3 * n + (extra ? 3 : 0), 0.0);
   for (std::size_t k = 0; k < n; ++k)
     for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
       const double w = stencil_weight_[e];
@@ -115,8 +117,11 @@ void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
       partial[3 * k + 1] += w * u[1];
       partial[3 * k + 2] += w * u[2];
     }
+  if (extra) std::copy(extra, extra + 3, partial.begin() + 3 * std::ptrdiff_t(n));
+  point_u.resize(partial.size());
+  reduce_(partial.data(), point_u.data(), int(partial.size()));
+  if (extra) std::copy(point_u.begin() + 3 * std::ptrdiff_t(n), point_u.end(), extra_total);
   point_u.resize(3 * n);
-  reduce_(partial.data(), point_u.data(), int(3 * n));
 }
 
 template <class T>
@@ -175,12 +180,11 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
     for (int i = 0; i < d3q15::Q; ++i) p[slots.at[i]] = fi[i];
     local_g += Eigen::Vector3d(g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
   }
+  // Power (A.21) and the remaining slip, from the fluid velocity after forcing; the force's sum
+  // over the ranks rides in the same reduction.
   Eigen::Vector3d total_g;
-  reduce_(local_g.data(), total_g.data(), 3);
+  interpolate(u_nodes, u_at_points, local_g.data(), total_g.data());
   r.force = -total_g;  // eq. (A.20)
-
-  // Power (A.21) and the remaining slip, from the fluid velocity after forcing.
-  interpolate(u_nodes, u_at_points);
   double slip2 = 0;
   for (Eigen::Index k = 0; k < n; ++k) {
     double s2 = 0;

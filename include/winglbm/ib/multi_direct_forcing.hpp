@@ -71,7 +71,9 @@ class MultiDirectForcing {
   void build_stencils(const Field<T>& f, const PopulationSlots& slots,
                       const LagrangianPoints& points);
   // u(X_k) = sum_x u(x) W(x - X_k) (eqs. A.10, A.16): this rank's partial sums, then reduced.
-  void interpolate(const std::vector<double>& node_u, std::vector<double>& point_u) const;
+  // `extra` (3 values, optional) is summed over the ranks in the same reduction into extra_total.
+  void interpolate(const std::vector<double>& node_u, std::vector<double>& point_u,
+                   const double* extra = nullptr, double* extra_total = nullptr) const;
   // g(x) = sum_k g(X_k) W(x - X_k) dV_k (eq. A.14) on this rank's touched nodes.
   void spread(const std::vector<double>& g_points, const Eigen::VectorXd& dV,
               std::vector<double>& g_nodes) const;
