@@ -66,8 +66,8 @@ TEST(ForcingLocal, DirectForcingOfOnePointInFluidAtRest) {
   EXPECT_NEAR(r.force.z(), -U.z() * dV, 1e-16);
   EXPECT_NEAR(r.power, U.dot(u_at_X) * dV, 1e-18);
   EXPECT_NEAR(r.max_slip, (U - u_at_X).norm(), 1e-16);
-  // The interpolation of u*, the force's sum and the interpolation after forcing.
-  EXPECT_EQ(calls, 3);
+  // The interpolation of u*, and the interpolation after forcing with the force's sum in it.
+  EXPECT_EQ(calls, 2);
 }
 
 }  // namespace
