@@ -1,5 +1,7 @@
 #include "winglbm/lbm/level.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "winglbm/lbm/stream_collide_aa.hpp"
@@ -7,7 +9,37 @@
 namespace winglbm {
 
 namespace {
+
 Index3 box_size(const Decomposition& d) { return {d.box.size(0), d.box.size(1), d.box.size(2)}; }
+
+// The owned rows whose nodes feed the halo's messages: in the push, the rows that stream into
+// a ghost slab sent to another rank; in the pull, the rows whose slots another rank's ghost
+// slabs receive. Both are the planes z = 0 and nz - 1 facing a neighbour rank across that z
+// side (in any direction with dz != 0), and the rows y = 0 and ny - 1 likewise for y; a
+// neighbour rank across an x face (dy = dz = 0) needs a node of every row. What is left, the
+// interior rows, can be swept while the messages fly: none of their nodes writes or reads a
+// slot that the halo packs or unpacks.
+// nullopt where every row feeds them, or none does (no neighbour rank): then nothing overlaps.
+std::optional<RowBlock> interior_rows(const Decomposition& dec, const Index3& n) {
+  bool side[3][2] = {};  // [axis][high side]: a neighbour rank across it
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int r = dec.neighbour[direction_index(dx, dy, dz)];
+        if (r == MPI_PROC_NULL || r == dec.rank) continue;  // (0, 0, 0) is this rank
+        const int axis = dz != 0 ? 2 : dy != 0 ? 1 : 0;
+        side[axis][(axis == 2 ? dz : axis == 1 ? dy : dx) > 0] = true;
+      }
+  if (side[0][0] || side[0][1]) return std::nullopt;
+  if (!side[1][0] && !side[1][1] && !side[2][0] && !side[2][1]) return std::nullopt;
+  RowBlock in;
+  in.y_lo = side[1][0] ? 1 : 0;
+  in.y_hi = std::max(in.y_lo, side[1][1] ? n[1] - 1 : n[1]);
+  in.z_lo = side[2][0] ? 1 : 0;
+  in.z_hi = std::max(in.z_lo, side[2][1] ? n[2] - 1 : n[2]);
+  return in;
+}
+
 }  // namespace
 
 template <class T>
@@ -25,38 +57,76 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
 
 template <class T>
 void Level<T>::step(const std::function<void(int)>& after_plane) {
-  if (spec_.streaming == Streaming::aa) {
-    if (after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
-    const bool even = parity_ == Parity::canonical;
-    std::visit(
-        [&](const auto& collision) {
-          if (even)
-            collide_swap(f_, collision);  // eq. (A.8), the collision half
-          else
-            stream_collide_in_place(f_, collision);  // eq. (A.8)
-        },
-        collision_);
-    set_parity(even ? Parity::swapped : Parity::canonical);
+  const bool in_place = spec_.streaming == Streaming::aa;
+  if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
+  const bool even = parity_ == Parity::canonical;
+  // In place, the even sweep's halo pulls the neighbours' post-collision values that the odd
+  // sweep reads; the others push what left the box.
+  const auto move =
+      in_place && even ? PopulationHalo<T>::Move::pull : PopulationHalo<T>::Move::push;
+  Field<T>& streamed = in_place ? f_ : f_next_;
+  auto halo = [&](auto&& part) {
     const double t0 = halo_timer_ ? MPI_Wtime() : 0;
-    if (even)
-      halo_.pull(f_);  // the neighbours' post-collision values the odd sweep reads
-    else
-      halo_.exchange(f_);
+    part();
     if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
-  } else {
-    std::visit(
-        [&](const auto& collision) {
-          if (after_plane)
+  };
+  const Index3 n = f_.interior();
+  const std::optional<RowBlock> interior = overlap_ ? interior_rows(dec_, n) : std::nullopt;
+  std::visit(
+      [&](const auto& collision) {
+        if (!interior) {  // every row, then the exchange
+          if (in_place && even)
+            collide_swap(f_, collision);  // eq. (A.8), the collision half
+          else if (in_place)
+            stream_collide_in_place(f_, collision);  // eq. (A.8)
+          else if (after_plane)
             stream_collide(f_, f_next_, collision, SweepKernel::lines, after_plane);  // eq. (A.8)
           else
             stream_collide(f_, f_next_, collision);
-        },
-        collision_);
-    const double t0 = halo_timer_ ? MPI_Wtime() : 0;
-    halo_.exchange(f_next_);
-    if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
+          halo([&] { in_place&& even ? halo_.pull(f_) : halo_.exchange(streamed); });
+          return;
+        }
+        // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
+        auto sweep = [&](const RowBlock& rows) {
+          if (in_place && even)
+            collide_swap_rows(f_, collision, rows);
+          else if (in_place)
+            stream_collide_in_place_rows(f_, collision, rows);
+          else
+            stream_collide_rows(f_, f_next_, collision, rows);
+        };
+        // 1. The receives, then the rows that feed the messages (interior_rows): the planes
+        //    below and above the interior's, and the rows beside it in each of its planes.
+        halo([&] { halo_.begin(move); });
+        sweep({0, n[1], 0, interior->z_lo});
+        sweep({0, interior->y_lo, interior->z_lo, interior->z_hi});
+        sweep({interior->y_hi, n[1], interior->z_lo, interior->z_hi});
+        sweep({0, n[1], interior->z_hi, n[2]});
+        complete_sweep_stores();
+        // 2. The sends; then the interior rows while the messages fly, letting MPI progress
+        //    them every few planes. after_plane(z) once every plane <= z has been read.
+        halo([&] { halo_.send(streamed); });
+        const auto plane_read = [&](int z) {
+          if (after_plane) after_plane(z);
+        };
+        for (int z = 0; z < interior->z_lo; ++z) plane_read(z);
+        constexpr int planes_per_test = 4;
+        for (int z = interior->z_lo; z < interior->z_hi; ++z) {
+          sweep({interior->y_lo, interior->y_hi, z, z + 1});
+          plane_read(z);
+          if ((z - interior->z_lo) % planes_per_test == planes_per_test - 1)
+            halo([&] { halo_.test(); });
+        }
+        complete_sweep_stores();
+        for (int z = interior->z_hi; z < n[2]; ++z) plane_read(z);
+        // 3. Wait, and unpack what came.
+        halo([&] { halo_.finish(streamed); });
+      },
+      collision_);
+  if (in_place)
+    set_parity(even ? Parity::swapped : Parity::canonical);
+  else
     f_.swap(f_next_);
-  }
   walls_.apply(f_, parity_);  // eq. (A.19) and the slip-cancelling force
   add_body_force();           // eq. (A.9)
 }

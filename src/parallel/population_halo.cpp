@@ -1,5 +1,6 @@
 #include "winglbm/parallel/population_halo.hpp"
 
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -97,31 +98,35 @@ PopulationHalo<T>::PopulationHalo(const Decomposition& dec, const Field<T>& layo
 }
 
 template <class T>
-void PopulationHalo<T>::exchange(Field<T>& f) {
-  move(f, false);
-}
-
-template <class T>
-void PopulationHalo<T>::pull(Field<T>& f) {
-  move(f, true);
+void PopulationHalo<T>::move(Field<T>& f, Move move) {
+  begin(move);
+  send(f);
+  finish(f);
 }
 
 // Push: ghost slabs `send` go to `to`, into its owned slabs `recv`. Pull: owned slabs `recv`
 // go to `from`, into its ghost slabs `send`.
 template <class T>
-void PopulationHalo<T>::move(Field<T>& f, bool pull) {
-  const MPI_Datatype type = mpi_type<T>();
-  auto packed = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.recv : l.send; };
-  auto unpacked = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.send : l.recv; };
-  int nreq = 0;
+void PopulationHalo<T>::begin(Move move) {
+  if (in_move_) throw std::logic_error("PopulationHalo::begin: the last move is not finished");
+  in_move_ = true;
+  move_ = move;
+  const bool pull = move == Move::pull;
+  posted_ = 0;
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
     const int source = pull ? l.to : l.from;
     const std::size_t count = pull ? l.send_count : l.recv_count;
     std::vector<T>& buf = pull ? send_buf_[k] : recv_buf_[k];
     if (count > 0 && source != rank_)
-      MPI_Irecv(buf.data(), int(count), type, source, l.tag, comm_, &requests_[nreq++]);
+      MPI_Irecv(buf.data(), int(count), mpi_type<T>(), source, l.tag, comm_, &requests_[posted_++]);
   }
+}
+
+template <class T>
+void PopulationHalo<T>::send(const Field<T>& f) {
+  if (!in_move_) throw std::logic_error("PopulationHalo::send before begin");
+  const bool pull = move_ == Move::pull;
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
     const int dest = pull ? l.from : l.to;
@@ -129,14 +134,29 @@ void PopulationHalo<T>::move(Field<T>& f, bool pull) {
     if (count == 0 || dest == rank_) continue;
     std::vector<T>& buf = pull ? recv_buf_[k] : send_buf_[k];
     T* out = buf.data();
-    for (const Slab& s : packed(l)) {
+    for (const Slab& s : pull ? l.recv : l.send) {
       const T* src = f.component(s.population);
       for_each_node(s.box, [&](int x, int y, int z) { *out++ = src[f.index(x, y, z)]; });
     }
-    MPI_Isend(buf.data(), int(count), type, dest, l.tag, comm_, &requests_[nreq++]);
+    MPI_Isend(buf.data(), int(count), mpi_type<T>(), dest, l.tag, comm_, &requests_[posted_++]);
   }
+}
+
+template <class T>
+void PopulationHalo<T>::test() {
+  int done = 0;
+  if (posted_ > 0) MPI_Testall(posted_, requests_.data(), &done, MPI_STATUSES_IGNORE);
+}
+
+template <class T>
+void PopulationHalo<T>::finish(Field<T>& f) {
+  if (!in_move_) throw std::logic_error("PopulationHalo::finish before begin");
+  const bool pull = move_ == Move::pull;
+  auto packed = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.recv : l.send; };
+  auto unpacked = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.send : l.recv; };
   // A periodic axis with a single rank along it: this rank is its own neighbour, and a
-  // direct copy between the ghost layer and the owned nodes replaces the message.
+  // direct copy between the ghost layer and the owned nodes replaces the message. It comes
+  // here, after every sweep, since a sweep's line kernel writes the owned x-face slots it fills.
   for (const Link& l : links_) {
     if (l.to != rank_ || l.from != rank_) continue;
     for (std::size_t s = 0; s < l.send.size(); ++s) {
@@ -151,7 +171,9 @@ void PopulationHalo<T>::move(Field<T>& f, bool pull) {
       });
     }
   }
-  MPI_Waitall(nreq, requests_.data(), MPI_STATUSES_IGNORE);
+  MPI_Waitall(posted_, requests_.data(), MPI_STATUSES_IGNORE);
+  posted_ = 0;
+  in_move_ = false;
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const Link& l = links_[k];
     if ((pull ? l.to : l.from) == rank_) continue;

@@ -65,8 +65,13 @@ class Level {
   // during the sweep once plane z of the state at the start of the step has been read
   // (stream_collide.hpp); with in-place streaming there is no such moment, and it is refused.
   void step(const std::function<void(int)>& after_plane = {});
-  // With a clock set, step() adds the seconds of its halo exchange to it (run --profile).
+  // With a clock set, step() adds the seconds of its halo exchange to it (run --profile): with
+  // the overlap, the seconds spent in the halo's calls, not those of the sweep between them.
   void set_halo_timer(double* seconds) { halo_timer_ = seconds; }
+  // With a neighbour rank across a y or z face, step() sweeps the rows that feed the halo's
+  // messages first and the rest while they fly (level.cpp); off, it sweeps every row before
+  // the exchange, as a level with no neighbour rank does. The populations are bitwise the same.
+  void set_overlap(bool on) { overlap_ = on; }
 
   // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);
@@ -115,6 +120,7 @@ class Level {
   Walls<T> walls_;
   AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau
   double* halo_timer_ = nullptr;
+  bool overlap_ = true;
 };
 
 }  // namespace winglbm

@@ -135,17 +135,34 @@ inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::i
 
 enum class SweepKernel { lines, nodes };
 
+// A block of owned rows: rows y in [y_lo, y_hi) of planes z in [z_lo, z_hi). Every node's
+// update is independent of the others', so any set of blocks that tiles the box, swept in any
+// order, gives the full sweep's result bitwise (Level::step sweeps the rows that feed the halo
+// first and the rest while the messages fly).
+struct RowBlock {
+  int y_lo, y_hi, z_lo, z_hi;
+
+  template <class T>
+  static RowBlock all(const Field<T>& f) {
+    return {0, f.interior()[1], 0, f.interior()[2]};
+  }
+};
+
 // No work between planes (the default of stream_collide's after_plane).
 struct NoPlaneHook {
   void operator()(int) const {}
 };
 
-// `after_plane(z)` runs once the sweep has read every node of plane z of `src` (src is never
-// written): work that reads those nodes finds their lines still in the cache (the
-// restriction packs the fine nodes it needs this way, two_level_grid.cpp).
-template <class T, class Collision, class PlaneHook = NoPlaneHook>
-void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision_params,
-                    SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {}) {
+// Completes the line kernel's non-temporal stores: call it after the sweeps of a step and
+// before anything else (the halo, another rank) reads what they wrote.
+inline void complete_sweep_stores() { detail::store_fence(); }
+
+namespace detail {
+
+// The sweep over the rows of `rows`, after_plane(z) after each of its planes, no fence.
+template <class T, class Collision, class PlaneHook>
+void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& collision_params,
+                          const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane) {
   using namespace d3q15;
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
@@ -158,21 +175,39 @@ void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collisi
     row_shift[i] = cy[i] * src.sy() + cz[i] * src.sz();
     shift[i] = cx[i] + row_shift[i];
   }
-  for (int z = 0; z < n[2]; ++z) {
-    for (int y = 0; y < n[1]; ++y) {
+  for (int z = rows.z_lo; z < rows.z_hi; ++z) {
+    for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       if (kernel == SweepKernel::lines && whole_lines) {
         const std::int64_t row = src.index(-1, y, z);
-        detail::stream_collide_row_lines(src.component(0) + row, dst.component(0) + row, stride,
-                                         row_shift, int(src.sy() / lanes), collision);
+        stream_collide_row_lines(src.component(0) + row, dst.component(0) + row, stride, row_shift,
+                                 int(src.sy() / lanes), collision);
       } else {
         const std::int64_t row = src.index(0, y, z);
-        detail::stream_collide_row(src.component(0) + row, dst.component(0) + row, stride, shift,
-                                   n[0], collision);
+        stream_collide_row(src.component(0) + row, dst.component(0) + row, stride, shift, n[0],
+                           collision);
       }
     }
     after_plane(z);
   }
-  detail::store_fence();
+}
+
+}  // namespace detail
+
+// The whole box. `after_plane(z)` runs once the sweep has read every node of plane z of `src`
+// (src is never written): work that reads those nodes finds their lines still in the cache
+// (the restriction packs the fine nodes it needs this way, two_level_grid.cpp).
+template <class T, class Collision, class PlaneHook = NoPlaneHook>
+void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision,
+                    SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {}) {
+  detail::stream_collide_block(src, dst, collision, RowBlock::all(src), kernel, after_plane);
+  complete_sweep_stores();
+}
+
+// The rows of `rows` only, with no store fence (complete_sweep_stores).
+template <class T, class Collision>
+void stream_collide_rows(const Field<T>& src, Field<T>& dst, const Collision& collision,
+                         const RowBlock& rows, SweepKernel kernel = SweepKernel::lines) {
+  detail::stream_collide_block(src, dst, collision, rows, kernel, NoPlaneHook{});
 }
 
 }  // namespace winglbm

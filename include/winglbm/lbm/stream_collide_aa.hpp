@@ -93,16 +93,17 @@ inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Coll
   }
 }
 
+// The sweep over the rows of `rows`, after_plane(z) after each of its planes.
 template <class T, class Collision, class PlaneHook>
 void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
-                    SweepKernel kernel, PlaneHook&& after_plane) {
+                    const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane) {
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = f.interior();
   constexpr int lanes = 64 / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
-  for (int z = 0; z < n[2]; ++z) {
-    for (int y = 0; y < n[1]; ++y) {
+  for (int z = rows.z_lo; z < rows.z_hi; ++z) {
+    for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       if (lines)
         relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, int(f.sy() / lanes),
                                  collision);
@@ -119,7 +120,8 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
 template <class T, class Collision, class PlaneHook = NoPlaneHook>
 void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
                   PlaneHook&& after_plane = {}) {
-  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, kernel, after_plane);
+  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, RowBlock::all(f), kernel,
+                         after_plane);
 }
 
 // The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
@@ -127,7 +129,20 @@ template <class T, class Collision, class PlaneHook = NoPlaneHook>
 void stream_collide_in_place(Field<T>& f, const Collision& collision,
                              SweepKernel kernel = SweepKernel::lines,
                              PlaneHook&& after_plane = {}) {
-  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, kernel, after_plane);
+  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, RowBlock::all(f), kernel,
+                         after_plane);
+}
+
+// The same sweeps over the rows of `rows` only (RowBlock, stream_collide.hpp).
+template <class T, class Collision>
+void collide_swap_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
+                       SweepKernel kernel = SweepKernel::lines) {
+  detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, rows, kernel, NoPlaneHook{});
+}
+template <class T, class Collision>
+void stream_collide_in_place_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
+                                  SweepKernel kernel = SweepKernel::lines) {
+  detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, rows, kernel, NoPlaneHook{});
 }
 
 }  // namespace winglbm

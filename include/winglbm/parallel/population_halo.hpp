@@ -26,14 +26,26 @@ namespace winglbm {
 template <class T>
 class PopulationHalo {
  public:
+  enum class Move { push, pull };
+
   PopulationHalo(const Decomposition& decomposition, const Field<T>& layout);
   // Non-blocking: posts all receives, packs and sends, waits, unpacks.
-  void exchange(Field<T>& f);
-  void pull(Field<T>& f);
+  void exchange(Field<T>& f) { move(f, Move::push); }
+  void pull(Field<T>& f) { move(f, Move::pull); }
   std::size_t bytes_per_exchange() const;  // sent by this rank
 
+  // The same in three parts, so that a sweep can run while the messages fly (Level::step):
+  // begin posts the receives and touches no field; send packs the slabs and posts the sends;
+  // finish makes the copies of a rank that is its own neighbour, waits and unpacks. Between
+  // send and finish the field may change only where no slab lies; test() lets MPI progress
+  // the messages meanwhile (MPI_Testall).
+  void begin(Move move);
+  void send(const Field<T>& f);
+  void test();
+  void finish(Field<T>& f);
+
  private:
-  void move(Field<T>& f, bool pull);
+  void move(Field<T>& f, Move move);
   struct Slab {
     int population;
     Box box;  // local node coordinates (ghosts at -1 and n)
@@ -51,6 +63,9 @@ class PopulationHalo {
   std::vector<Link> links_;
   std::vector<std::vector<T>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
+  int posted_ = 0;        // requests_ in flight
+  bool in_move_ = false;  // between begin and finish
+  Move move_ = Move::push;
 };
 
 }  // namespace winglbm
