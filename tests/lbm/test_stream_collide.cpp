@@ -1,7 +1,9 @@
 // The fused sweep. References: (1) a textbook BGK written here from eqs. (A.3)-(A.6) node by
 // node with d3q15::equilibrium, independent of the kernels' per-velocity forms; (2) the plain
 // node-by-node sweep for the line kernel with non-temporal stores, compared on every slot the
-// sweep's contract defines (grid sizes that are not multiples of a line, random data).
+// sweep's contract defines (grid sizes that are not multiples of a line, random data); (3) the
+// whole sweep for the sweep over blocks of rows (each slot is written by one node at most, so
+// blocks that tile the box give its bits in any order).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,4 +113,44 @@ TEST(StreamCollide, PushesEveryPopulationAlongItsVelocity) {
     for (int i = 0; i < Q; ++i)
       EXPECT_NEAR(dst(i, x + cx[i], y + cy[i], z + cz[i]), src(i, x, y, z), 4e-16);  // round-off
   });
+}
+
+// Blocks of rows in another order than the whole sweep's give its result bitwise, in every
+// slot (ghosts and padding too: each has one writer at most, or none and keeps its garbage).
+template <template <class> class Operator, class T>
+void compare_row_blocks(const Index3& n, const Operator<T>& collision) {
+  for (SweepKernel kernel : {SweepKernel::lines, SweepKernel::nodes}) {
+    Field<T> src(Q, n), whole(Q, n);
+    test::fill_random(src, 31);
+    test::fill_random(whole, 32);
+    stream_collide(src, whole, collision, kernel);
+    for (const auto& blocks : test::row_tilings(n)) {
+      Field<T> by_blocks(Q, n);
+      test::fill_random(by_blocks, 32);
+      for (const RowBlock& b : blocks) stream_collide_rows(src, by_blocks, collision, b, kernel);
+      complete_sweep_stores();
+      EXPECT_TRUE(test::same_storage(whole, by_blocks))
+          << "kernel " << int(kernel) << ", " << blocks.size() << " blocks";
+    }
+  }
+}
+
+TEST(StreamCollide, BlocksOfRowsEqualTheWholeSweep) {
+  test::for_each_row_block_case(
+      [](const Index3& n, const auto& collision) { compare_row_blocks(n, collision); });
+}
+
+// The check above can fail: a tiling that misses one row leaves that row's slots unwritten.
+TEST(StreamCollide, BlocksThatMissARowDiffer) {
+  const Index3 n{13, 7, 5};
+  Field<double> src(Q, n), whole(Q, n), by_blocks(Q, n);
+  test::fill_random(src, 31);
+  test::fill_random(whole, 32);
+  test::fill_random(by_blocks, 32);
+  stream_collide(src, whole, BGK<double>(0.56));
+  std::vector<RowBlock> blocks = test::row_tilings(n)[1];
+  blocks.erase(blocks.begin() + 9);
+  for (const RowBlock& b : blocks) stream_collide_rows(src, by_blocks, BGK<double>(0.56), b);
+  complete_sweep_stores();
+  EXPECT_FALSE(test::same_storage(whole, by_blocks));
 }

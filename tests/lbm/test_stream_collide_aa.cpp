@@ -2,7 +2,8 @@
 // (stream_collide.hpp), an independent storage scheme of the same arithmetic. On a periodic
 // box whose ghost layers are filled here by hand (the periodic image, as the halo would),
 // an even and an odd in-place sweep must give bitwise the populations of two push steps, for
-// every collision operator, in double and float, line and node forms alike.
+// every collision operator, in double and float, line and node forms alike. The sweeps over
+// blocks of rows are compared with the whole sweeps, their reference.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -136,4 +137,37 @@ TEST(StreamCollideAA, SwappedSlotsHoldTheStreamedPopulations) {
     for (int i = 0; i < Q; ++i)
       EXPECT_EQ(f.component(0)[s.at[i] + f.index(x, y, z)], ref(i, x, y, z));
   });
+}
+
+// Blocks of rows in another order than the whole sweep's give its result bitwise in every slot:
+// in place, each node reads and writes only its own 15 slots.
+template <template <class> class Operator, class T>
+void compare_row_blocks(const Index3& n, const Operator<T>& collision) {
+  for (SweepKernel kernel : {SweepKernel::lines, SweepKernel::nodes})
+    for (bool even : {true, false}) {
+      Field<T> whole(Q, n);
+      test::fill_random(whole, 41);
+      if (even)
+        collide_swap(whole, collision, kernel);
+      else
+        stream_collide_in_place(whole, collision, kernel);
+      for (const auto& blocks : test::row_tilings(n)) {
+        Field<T> by_blocks(Q, n);
+        test::fill_random(by_blocks, 41);
+        for (const RowBlock& b : blocks) {
+          if (even)
+            collide_swap_rows(by_blocks, collision, b, kernel);
+          else
+            stream_collide_in_place_rows(by_blocks, collision, b, kernel);
+        }
+        EXPECT_TRUE(test::same_storage(whole, by_blocks))
+            << (even ? "even" : "odd") << " sweep, kernel " << int(kernel) << ", " << blocks.size()
+            << " blocks";
+      }
+    }
+}
+
+TEST(StreamCollideAA, BlocksOfRowsEqualTheWholeSweeps) {
+  test::for_each_row_block_case(
+      [](const Index3& n, const auto& collision) { compare_row_blocks(n, collision); });
 }

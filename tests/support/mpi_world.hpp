@@ -1,7 +1,12 @@
-// This process's rank and the number of ranks in MPI_COMM_WORLD, for tests.
+// This process's rank and the number of ranks in MPI_COMM_WORLD, and the rank grids they make,
+// for tests.
 #pragma once
 
 #include <mpi.h>
+
+#include <vector>
+
+#include "winglbm/grid/box.hpp"
 
 namespace winglbm::test {
 
@@ -15,6 +20,15 @@ inline int world_size() {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
+}
+
+// Every split of `size` ranks over the three axes (px * py * pz = size), px slowest.
+inline std::vector<Index3> rank_grids(int size) {
+  std::vector<Index3> grids;
+  for (int px = 1; px <= size; ++px)
+    for (int py = 1; py <= size / px; ++py)
+      if (size % (px * py) == 0) grids.push_back({px, py, size / (px * py)});
+  return grids;
 }
 
 }  // namespace winglbm::test
