@@ -62,8 +62,9 @@ class Level {
   // u-term, so it moves f^eq with u and leaves f - f^eq unchanged to O(u g) whatever relaxes
   // it next; bounce-back reflects populations whichever operator made them (with TRT and MRT
   // the wall's exact position follows from Lambda, not from tau). `after_plane(z)`, if given, runs
-  // during the sweep once plane z of the state at the start of the step has been read
-  // (stream_collide.hpp); with in-place streaming there is no such moment, and it is refused.
+  // during the sweep once every plane <= z of the state at the start of the step has been read
+  // (stream_collide.hpp), for each z in order; with in-place streaming there is no such moment,
+  // and it is refused.
   void step(const std::function<void(int)>& after_plane = {});
   // With a clock set, step() adds the seconds of its halo exchange to it (run --profile): with
   // the overlap, the seconds spent in the halo's calls, not those of the sweep between them.
