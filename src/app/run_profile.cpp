@@ -25,7 +25,7 @@ std::vector<RunProfile::Row> RunProfile::rows() const {
   } else {
     r.push_back({"fine_sweep", "sweep", seconds_[grid_step] - seconds_[ib] - halo_fine_});
   }
-  r.push_back({"halo_exchange", "halo exchange (pack, wait, unpack)", halo_coarse_ + halo_fine_});
+  r.push_back({"halo_exchange", "halo exchange (in its calls)", halo_coarse_ + halo_fine_});
   r.push_back({"immersed_boundary", "immersed boundary", seconds_[ib]});
   r.push_back({"body_follow", "body and block following", seconds_[body_follow]});
   r.push_back({"history", "history rows, progress", seconds_[history]});
