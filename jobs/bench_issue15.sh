@@ -9,12 +9,16 @@
 #      with case.model = "none" (the kinetic-energy history instead of the forces);
 #   4. the disk: `dd conv=fdatasync` of 1.8 GB beside the run's checkpoint rate.
 # Usage: jobs/bench_issue15.sh [OUT_DIR]      (WINGLBM=binary, STREAMINGS="two_array aa",
-#        WHOLE_STREAMING=two_array: the storage of the whole runs)
+#        WHOLE_STREAMING=two_array: the storage of the whole runs; BEFORE=another binary, e.g.
+#        an older commit's build: every figure is then measured for it too, right before, with
+#        the same ceiling, so the two are comparable)
 # About 15 minutes on the 2-core development machine; run it with nothing else running.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/output/bench_issue15}
 bin=${WINGLBM:-$root/build/winglbm}
+bins=("$bin")
+[ -n "${BEFORE:-}" ] && bins=("$BEFORE" "$bin")
 roofline=${ROOFLINE:-$root/../shared/tools/roofline}
 streamings=${STREAMINGS:-two_array aa}
 whole_streaming=${WHOLE_STREAMING:-two_array}
@@ -25,7 +29,8 @@ ceiling() {  # ranks precision
   "$roofline" "$1" 2>/dev/null | sed -n "s/.*d3q15_ceiling_MLUPS_$2=\([0-9.]*\).*/\1/p"
 }
 load() { cut -d' ' -f1 /proc/loadavg; }
-echo "binary $bin ($(cd "$root" && git log --oneline -1 2>/dev/null | cut -c1-60))"
+for b in "${bins[@]}"; do echo "binary $b"; done
+echo "source $(cd "$root" && git log --oneline -1 2>/dev/null | cut -c1-60)"
 echo "load at start $(load)"
 
 echo "## 1. kernel, bench --cells 160 (best of 5 repeats of 20 steps)"
@@ -33,38 +38,49 @@ for precision in double float; do
   for ranks in 1 2; do
     c=$(ceiling "$ranks" "$precision")
     for s in $streamings; do
-      m=$(mpirun "${flags[@]}" -np "$ranks" "$bin" bench --cells 160 --steps 20 --repeat 5 \
-            --precision "$precision" --streaming "$s" | sed -n 's/^mlups=//p')
-      awk -v p="$precision" -v r="$ranks" -v s="$s" -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
-        printf "kernel %-6s ranks=%d %-9s mlups=%7.1f ceiling=%7.1f fraction=%.2f load=%s\n",
-               p, r, s, m, c, m / c, l }'
+      for b in "${bins[@]}"; do
+        m=$(mpirun "${flags[@]}" -np "$ranks" "$b" bench --cells 160 --steps 20 --repeat 5 \
+              --precision "$precision" --streaming "$s" | sed -n 's/^mlups=//p')
+        awk -v p="$precision" -v r="$ranks" -v s="$s" -v m="$m" -v c="$c" -v l="$(load)" \
+          -v b="$(basename "$(dirname "$(dirname "$b")")")" 'BEGIN {
+          printf "kernel %-6s ranks=%d %-9s mlups=%7.1f ceiling=%7.1f fraction=%.2f load=%s (%s)\n",
+                 p, r, s, m, c, m / c, l, b }'
+      done
     done
   done
 done
 
 echo "## 2. two-level step, bench --cells 480 --fine-fraction 0.25, 2 ranks"
 c=$(ceiling 2 double)
-mpirun "${flags[@]}" -np 2 "$bin" bench --cells 480 --fine-fraction 0.25 --steps 5 --repeat 3 \
-  | tee "$out/two_level.txt" | grep -v '^mlups='
-m=$(sed -n 's/^mlups=//p' "$out/two_level.txt")
-awk -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
-  printf "two-level ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n", m, c, m / c, l }'
+for b in "${bins[@]}"; do
+  echo "($b)"
+  mpirun "${flags[@]}" -np 2 "$b" bench --cells 480 --fine-fraction 0.25 --steps 5 --repeat 3 \
+    | tee "$out/two_level.txt" | grep -v '^mlups='
+  m=$(sed -n 's/^mlups=//p' "$out/two_level.txt")
+  awk -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
+    printf "two-level ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n", m, c, m / c, l }'
+done
 
 echo "## 3. whole paper-grid flapping run, 1,000 fine steps, 2 ranks, --profile"
 c=$(ceiling 2 double)
 for model in flapping none; do
+ for b in "${bins[@]}"; do
   dir="$out/whole_$model"
   rm -rf "$dir"
-  mpirun "${flags[@]}" -np 2 "$bin" run "$root/inputs/flapping_re100_base.toml" --out "$dir" \
+  echo "($b, model $model)"
+  extra=()
+  [ "$whole_streaming" != two_array ] && extra=(--set "lattice.streaming=\"$whole_streaming\"")
+  mpirun "${flags[@]}" -np 2 "$b" run "$root/inputs/flapping_re100_base.toml" --out "$dir" \
     --set time.periods=0.16666667 --set output.fields_every_periods=0 \
     --set output.checkpoint_every_steps=0 --set "case.model=\"$model\"" \
-    --set "lattice.streaming=\"$whole_streaming\"" --profile > "$dir.log" 2>&1 || true
+    "${extra[@]}" --profile > "$dir.log" 2>&1 || true
   grep -E "finished|DIVERGED|error" "$dir.log" | tail -2
-  sed -n '/phase  /,/checkpoints on disk/p' "$dir.log"
+  sed -n '/phase  /,/field files:/p' "$dir.log" | grep -v "^ *$"
   m=$(/usr/bin/python3 -c "import json; print(json.load(open('$dir/summary.json'))['mlups'])")
   awk -v md="$model" -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
     printf "whole run model=%s ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n",
            md, m, c, m / c, l }'
+ done
 done
 
 echo "## 4. disk"
