@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--repeat", bench.repeats, "timed repeats (the best is reported)");
   bench_cmd->add_option("--precision", bench.precision, "double or float")
       ->check(CLI::IsMember({"double", "float"}));
-  bench_cmd->add_option("--streaming", bench.streaming, "one level's storage: two_array or aa")
+  bench_cmd
+      ->add_option("--streaming", bench.streaming,
+                   "the population storage: two_array or aa (in place)")
       ->check(CLI::IsMember({"two_array", "aa"}));
   bench_cmd->add_option("--fine-fraction", bench.fine_fraction,
                         "time the two-level grid: fine block side / cube side (e.g. 0.25); "

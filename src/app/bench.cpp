@@ -126,14 +126,18 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
   const BlockGeometry block =
       place_block({w, w, w}, {true, true, true},
                   centred_origin({w / 2.0, w / 2.0, w / 2.0}, {d, d, d}), {d, d, d});
-  TwoLevelGrid<T> grid(world, make_two_level_spec(block, 0.6, {0, 0, 0}, size));
+  const Streaming streaming = o.streaming == "aa" ? Streaming::aa : Streaming::two_array;
+  TwoLevelSpec spec = make_two_level_spec(block, 0.6, {0, 0, 0}, size);
+  spec.coarse.streaming = spec.fine.streaming = streaming;
+  TwoLevelGrid<T> grid(world, spec);
   grid.set_equilibrium(bench_flow);
   const double updates = grid.updates_per_step();
 
   // One level with the same updates per step (a box of about as many nodes).
   const int m = int(std::lround(std::cbrt(updates)));
-  const LevelSpec one =
+  LevelSpec one =
       periodic_box({m, m, std::max(4, int(std::lround(updates / (double(m) * m))))}, size);
+  one.streaming = streaming;
   Level<T> level(world, one);
   level.set_equilibrium(bench_flow);
   const double one_updates = double(one.nodes[0]) * one.nodes[1] * one.nodes[2];
@@ -143,9 +147,10 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
     const auto& f = grid.spec().fine;
     std::printf(
         "bench: two-level: coarse %d^3 nodes (%d x %d x %d ranks), fine block %d^3 nodes "
-        "(%d x %d x %d ranks), %.0f updates per coarse step, %d coarse steps per repeat, %s\n",
+        "(%d x %d x %d ranks), %.0f updates per coarse step, %d coarse steps per repeat, %s, "
+        "%s\n",
         c.nodes[0], c.rank_grid[0], c.rank_grid[1], c.rank_grid[2], f.nodes[0], f.rank_grid[0],
-        f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str());
+        f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str(), o.streaming.c_str());
     std::printf("bench: one level: %d x %d x %d periodic nodes (%d x %d x %d ranks)\n",
                 one.nodes[0], one.nodes[1], one.nodes[2], one.rank_grid[0], one.rank_grid[1],
                 one.rank_grid[2]);

@@ -87,14 +87,12 @@ TwoLevelSpec plan_two_level(const Config& config, const Derived& derived, long l
   if (!any_interface)
     throw ConfigError("grid.fine_L = " + num(config.grid.fine_L) + ": the fine block covers " +
                       "the whole domain; use grid.fine_L = 0 for one uniform fine level");
-  if (config.lattice.streaming != Streaming::two_array)
-    throw ConfigError(std::string("lattice.streaming = \"") + to_string(config.lattice.streaming) +
-                      "\": in-place streaming is not available on a two-level grid yet "
-                      "(grid.fine_L > 0); use \"two_array\" or grid.fine_L = 0");
   const Index3 requested{config.parallel.ranks[0], config.parallel.ranks[1],
                          config.parallel.ranks[2]};
-  return make_two_level_spec(block, derived.tau_fine, config.flow.body_force, ranks, requested,
-                             config.lattice.collision);
+  TwoLevelSpec spec = make_two_level_spec(block, derived.tau_fine, config.flow.body_force, ranks,
+                                          requested, config.lattice.collision);
+  spec.coarse.streaming = spec.fine.streaming = config.lattice.streaming;
+  return spec;
 }
 
 LevelPlan summarise(const std::string& name, const LevelSpec& spec, int spacing,

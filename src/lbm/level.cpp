@@ -63,10 +63,16 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
 
 template <class T>
 void Level<T>::replace_populations(const std::function<void(const Field<T>&, Field<T>&)>& build) {
-  if (spec_.streaming != Streaming::two_array)
-    throw std::logic_error("replace_populations needs the level's second array");
-  build(f_, f_next_);
-  f_.swap(f_next_);
+  if (parity_ != Parity::canonical)
+    throw std::logic_error("replace_populations needs the canonical storage");
+  if (spec_.streaming == Streaming::two_array) {
+    build(f_, f_next_);
+    f_.swap(f_next_);
+    return;
+  }
+  Field<T> next(d3q15::Q, box_size(dec_));
+  build(f_, next);
+  f_.swap(next);
 }
 
 template <class T>

@@ -71,11 +71,11 @@ void PopulationTransfer<T>::send(int r) {
 }
 
 template <class T>
-void PopulationTransfer<T>::post(const Field<T>& f) {
+void PopulationTransfer<T>::post(const Field<T>& f, const PopulationSlots& slots) {
   if (per_node_ != d3q15::Q)
     throw std::logic_error("PopulationTransfer: populations need 15 values per node");
   begin();  // all at once: any order of offsets will do
-  finish_parts(f, pack_populations);
+  finish_parts(f, populations(slots));
 }
 
 template <class T>

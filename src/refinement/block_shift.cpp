@@ -22,9 +22,9 @@ bool same_shape(const BlockGeometry& a, const BlockGeometry& b) {
 template <class T>
 BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from,
                                         const BlockGeometry& to, const Decomposition& coarse_dec,
-                                        const Field<T>& coarse, const Decomposition& fine_dec,
-                                        const Field<T>& now, Field<T>& next,
-                                        const Prolongation& prolongation) {
+                                        const Field<T>& coarse, const PopulationSlots& coarse_at,
+                                        const Decomposition& fine_dec, const Field<T>& now,
+                                        Field<T>& next, const Prolongation& prolongation) {
   if (!same_shape(from, to))
     throw std::invalid_argument("block shift: the shifted block must keep its shape");
   constexpr int Q = d3q15::Q;
@@ -80,7 +80,7 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
   WantedPlan fill = plan_level_nodes(comm, needed, coarse_dec, coarse, nc, "block shift fill");
   PopulationTransfer<T> fetch(comm, /*tag=*/402, std::move(fill.send_offsets), fill.recv_nodes());
   move.post(now);
-  fetch.post(coarse);
+  fetch.post(coarse, coarse_at);
   move.wait();
   fetch.wait();
 
@@ -121,13 +121,13 @@ Index3 follow_shift(const BlockGeometry& block, const std::array<double, 3>& cen
 
 template BlockShiftCounts shift_fine_populations(MPI_Comm, const BlockGeometry&,
                                                  const BlockGeometry&, const Decomposition&,
-                                                 const Field<double>&, const Decomposition&,
-                                                 const Field<double>&, Field<double>&,
-                                                 const Prolongation&);
+                                                 const Field<double>&, const PopulationSlots&,
+                                                 const Decomposition&, const Field<double>&,
+                                                 Field<double>&, const Prolongation&);
 template BlockShiftCounts shift_fine_populations(MPI_Comm, const BlockGeometry&,
                                                  const BlockGeometry&, const Decomposition&,
-                                                 const Field<float>&, const Decomposition&,
-                                                 const Field<float>&, Field<float>&,
-                                                 const Prolongation&);
+                                                 const Field<float>&, const PopulationSlots&,
+                                                 const Decomposition&, const Field<float>&,
+                                                 Field<float>&, const Prolongation&);
 
 }  // namespace winglbm

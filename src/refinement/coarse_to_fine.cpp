@@ -58,8 +58,8 @@ CoarseToFine<T>::CoarseToFine(const InterfaceLevels<T>& levels, const Prolongati
 }
 
 template <class T>
-void CoarseToFine<T>::post(const Field<T>& coarse) {
-  transfer_.post(coarse);
+void CoarseToFine<T>::post(const Field<T>& coarse, const PopulationSlots& at) {
+  transfer_.post(coarse, at);
 }
 
 template <class T>
@@ -77,20 +77,20 @@ void CoarseToFine<T>::complete() {
 }
 
 template <class T>
-void CoarseToFine<T>::fill(Field<T>& fine, int substep) const {
+void CoarseToFine<T>::fill(Field<T>& fine, const PopulationSlots& at, int substep) const {
   const TimeWeights w = time_weights(time_, substep, levels_);
   prolongation_.rescale.with_form(
-      [&](auto form) { fill_weighted<decltype(form)::value>(fine, w); });
+      [&](auto form) { fill_weighted<decltype(form)::value>(fine, at, w); });
 }
 
 template <class T>
 template <bool by_moment>
-void CoarseToFine<T>::fill_weighted(Field<T>& fine, const TimeWeights& w) const {
+void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
+                                    const TimeWeights& w) const {
   constexpr int Q = d3q15::Q;
   using namespace node_simd;
   const double* history[3] = {history_[oldest_].data(), history_[current_].data(),
                               history_[newest_].data()};
-  const std::int64_t stride = fine.stride();
   T* base = fine.component(0);
   const std::size_t nodes = fine_offset_.size();
   const std::int64_t np = padded_nodes_;
@@ -98,7 +98,7 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const TimeWeights& w) const 
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + 2 * lanes; a < std::min(nodes, k + 3 * lanes); ++a)
-      prefetch_node_write(fine, fine_offset_[a]);
+      prefetch_populations_write(base, at, fine_offset_[a]);
     Vec f[Q];
     Prolongation::interpolate_time(
         w,
@@ -110,14 +110,13 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const TimeWeights& w) const 
     const std::int64_t* off = fine_offset_.data() + k;
     if constexpr (sizeof(T) == sizeof(double)) {
       if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // 8 nodes of a row: vectors
-        for (int i = 0; i < Q; ++i)
-          __builtin_memcpy(base + off[0] + i * stride, &f[i], sizeof(Vec));
+        for (int i = 0; i < Q; ++i) __builtin_memcpy(base + off[0] + at.at[i], &f[i], sizeof(Vec));
         continue;
       }
     }
     for (int l = 0; l < n; ++l) {
       T* p = base + off[l];
-      for (int i = 0; i < Q; ++i) p[i * stride] = T(f[i][l]);
+      for (int i = 0; i < Q; ++i) p[at.at[i]] = T(f[i][l]);
     }
   }
 }
@@ -132,8 +131,8 @@ void CoarseToFine<T>::advance() {
 }
 
 template <class T>
-void CoarseToFine<T>::prime(const Field<T>& coarse) {
-  post(coarse);
+void CoarseToFine<T>::prime(const Field<T>& coarse, const PopulationSlots& at) {
+  post(coarse, at);
   complete();
   std::swap(current_, newest_);
   levels_ = 1;

@@ -146,20 +146,20 @@ void FineToCoarse<T>::Set::start() {
 }
 
 template <class T>
-void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, std::size_t to) {
+void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, const PopulationSlots& at,
+                                      std::size_t to) {
   using namespace node_simd;
   const T* base = fine.component(0);
-  const std::int64_t stride = fine.stride();
   const std::int64_t* offsets = stencil_offset.data();
   for (std::size_t k = accumulated; k < to; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, to - k));
     if (k + 2 * lanes < to)
-      prefetch_lines(base, stride, offsets + k + 2 * lanes,
+      prefetch_lines(base, at, offsets + k + 2 * lanes,
                      std::min<std::size_t>(lanes, to - k - 2 * lanes));
     std::int64_t off[lanes];
     lane_offsets(offsets + k, n, off);
     Vec f[d3q15::Q], eq[d3q15::Q];
-    gather(base, stride, off, f);
+    gather(base, at, off, f);
     d3q15::equilibria(d3q15::moments_of<Vec>(f), eq);
     for (int l = 0; l < n; ++l) {
       // Lane by lane: f - f^eq of whole vectors would let the compiler fuse the product of
@@ -176,20 +176,22 @@ void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, std::size_t to) {
 }
 
 template <class T>
-void FineToCoarse<T>::Set::pack_until(const Field<T>& fine, std::int64_t limit) {
-  transfer.pack_until(fine, limit, PopulationTransfer<T>::pack_populations);
+void FineToCoarse<T>::Set::pack_until(const Field<T>& fine, const PopulationSlots& at,
+                                      std::int64_t limit) {
+  transfer.pack_until(fine, limit, PopulationTransfer<T>::populations(at));
   std::size_t to = accumulated;
   while (to < stencil_offset.size() && stencil_offset[to] < limit) ++to;
-  accumulate(fine, to);
+  accumulate(fine, at, to);
 }
 
 template <class T>
-void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse,
+void FineToCoarse<T>::Set::finish(const Field<T>& fine, const PopulationSlots& fine_at,
+                                  Field<T>& coarse, const PopulationSlots& coarse_at,
                                   const Restriction& restriction) {
   // Sent from every rank: one without border nodes of its own may still own fine nodes that
   // others' filters need.
-  transfer.finish_parts(fine, PopulationTransfer<T>::pack_populations);
-  accumulate(fine, stencil_offset.size());
+  transfer.finish_parts(fine, PopulationTransfer<T>::populations(fine_at));
+  accumulate(fine, fine_at, stencil_offset.size());
   // The partial sums go out and start again from zero for the next restriction.
   partial_transfer.finish_parts(
       fine, [&](const Field<T>&, const std::int64_t* which, std::size_t count, T* out) {
@@ -204,24 +206,24 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, Field<T>& coarse,
   transfer.wait();
   partial_transfer.wait();
   restriction.rescale.with_form(
-      [&](auto form) { store<decltype(form)::value>(coarse, restriction); });
+      [&](auto form) { store<decltype(form)::value>(coarse, coarse_at, restriction); });
 }
 
 template <class T>
 template <bool by_moment>
-void FineToCoarse<T>::Set::store(Field<T>& coarse, const Restriction& restriction) const {
+void FineToCoarse<T>::Set::store(Field<T>& coarse, const PopulationSlots& at,
+                                 const Restriction& restriction) const {
   using namespace node_simd;
   constexpr int Q = d3q15::Q;
   const T* in = transfer.received().data();
   const T* sums = partial_transfer.received().data();
-  const std::int64_t stride = coarse.stride();
   T* base = coarse.component(0);
   const std::size_t nodes = coarse_offset.size();
   // `lanes` restricted nodes at a time: their twins' moments and equilibria as vectors.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + lanes; a < std::min(nodes, k + 2 * lanes); ++a)
-      prefetch_node_write(coarse, coarse_offset[a]);
+      prefetch_populations_write(base, at, coarse_offset[a]);
     Vec f[Q], veq[Q];
     for (int i = 0; i < Q; ++i)
       for (int l = 0; l < lanes; ++l) f[i][l] = double(in[twin[k + std::min(l, n - 1)] * Q + i]);
@@ -243,7 +245,7 @@ void FineToCoarse<T>::Set::store(Field<T>& coarse, const Restriction& restrictio
       }
       restriction.coarse_node<by_moment>(eq, neq, g);
       T* p = base + coarse_offset[c];
-      for (int i = 0; i < Q; ++i) p[i * stride] = T(g[i]);
+      for (int i = 0; i < Q; ++i) p[at.at[i]] = T(g[i]);
     }
   }
 }

@@ -42,9 +42,6 @@ TwoLevelSpec make_two_level_spec(const BlockGeometry& block, double tau_fine,
 template <class T>
 TwoLevelGrid<T>::TwoLevelGrid(MPI_Comm comm, const TwoLevelSpec& spec)
     : spec_(spec), comm_(duplicate(comm)), coarse_(comm, spec.coarse), fine_(comm, spec.fine) {
-  if (spec.coarse.streaming != Streaming::two_array || spec.fine.streaming != Streaming::two_array)
-    throw std::invalid_argument(
-        "in-place streaming (lattice.streaming = \"aa\") is not available on two levels yet");
   rebuild_interface();
 }
 
@@ -72,7 +69,7 @@ void TwoLevelGrid<T>::rebuild_interface() {
   f2c_ = std::make_unique<FineToCoarse<T>>(
       levels, Restriction(spec_.fine.collision, spec_.tau_fine, spec_.tau_coarse),
       spec_.restriction_filter);
-  c2f_->prime(coarse_.populations());
+  c2f_->prime(coarse_.populations(), coarse_.slots());
 }
 
 // The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.
@@ -81,6 +78,11 @@ void TwoLevelGrid<T>::rebuild_interface() {
 // between (reading the coarse level restricts on demand, coarse()), but the fine nodes it needs are
 // packed while the first fine sweep reads them, so their lines come from the cache, not from memory
 // a second time (on the block's x-faces each node has its own line in every component).
+// With in-place streaming (lattice/population_slots.hpp) the sweep overwrites the state at t
+// as it reads it, so the restriction packs it all before the sweep; the fine level steps even
+// then odd, so it is canonical between coarse steps; the coarse level's parity alternates
+// from one coarse step to the next, and everything that reads or writes either level between
+// steps goes through its slots().
 template <class T>
 void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   double t0 = profile_ ? MPI_Wtime() : 0;
@@ -92,37 +94,47 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   };
   using P = TwoLevelProfile;
   // 1. Fine step 1 (t -> t + 1): collide-stream, halo, walls, body force. As the sweep
-  //    passes each plane of the state at t, the restriction packs that plane's nodes.
+  //    passes each plane of the state at t, the restriction packs that plane's nodes (in
+  //    place: all of them before the sweep).
+  if (fine_.parity() != Parity::canonical)
+    throw std::logic_error("TwoLevelGrid::step: the fine level is not canonical");
   f2c_->start_border();
   const Field<T>& state = fine_.populations();  // the state at t until the sweep ends
-  const int planes = state.interior()[2];
-  fine_.step([&](int z) {
-    f2c_->pack_border_until(state, z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX);
-  });
+  const PopulationSlots at = fine_.slots();
+  if (fine_.spec().streaming == Streaming::aa) {
+    f2c_->pack_border_until(state, at, INT64_MAX);
+    fine_.step();
+  } else {
+    const int planes = state.interior()[2];
+    fine_.step([&](int z) {
+      f2c_->pack_border_until(state, at, z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX);
+    });
+  }
   lap(P::fine_step_1);
   // 2. Fine-to-coarse restriction at t of the coarse nodes under the block that stream out of
   //    it next (its border layer; the rest on demand, coarse()): exchange and filter.
-  f2c_->finish_border(fine_.populations(), coarse_.populations());  // all packed already
+  f2c_->finish_border(fine_.populations(), at, coarse_.populations(),
+                      coarse_.slots());  // all packed already: reads nothing of the fine level
   lap(P::restrict_);
   // 3. Coarse level (t -> t + 2): collide-stream, equal-level (halo) communication, walls,
   //    body force.
   coarse_.step();
   lap(P::coarse_step);
   // 4. Coarse-to-fine: the interface stencil populations at t + 2, interpolated in space.
-  c2f_->post(coarse_.populations());
+  c2f_->post(coarse_.populations(), coarse_.slots());
   c2f_->complete();
   lap(P::post_complete);
   // 5. The interface layer of fine step 1, interpolated in time to t + 1 between the coarse
   //    data at t (kept since the last step, or priming) and t + 2; then the immersed boundary
   //    of fine step 1 (it forces the fine level only).
-  c2f_->fill(fine_.populations(), 1);
+  c2f_->fill(fine_.populations(), fine_.slots(), 1);
   lap(P::fill_1);
   if (after_fine_substep) after_fine_substep(1);
   // 6. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
   t0 = profile_ ? MPI_Wtime() : 0;
   fine_.step();
   lap(P::fine_step_2);
-  c2f_->fill(fine_.populations(), 2);
+  c2f_->fill(fine_.populations(), fine_.slots(), 2);
   lap(P::fill_2);
   if (after_fine_substep) after_fine_substep(2);
   c2f_->advance();
@@ -145,8 +157,9 @@ BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
   restrict_all();  // the coarse nodes the block uncovers get the fine solution
   BlockShiftCounts counts;
   fine_.replace_populations([&](const Field<T>& now, Field<T>& next) {
-    counts = shift_fine_populations(comm_, from, to, coarse_.decomposition(), coarse_.populations(),
-                                    fine_.decomposition(), now, next, prolongation());
+    counts =
+        shift_fine_populations(comm_, from, to, coarse_.decomposition(), coarse_.populations(),
+                               coarse_.slots(), fine_.decomposition(), now, next, prolongation());
   });
   spec_.block = to;
   rebuild_interface();
@@ -156,8 +169,9 @@ BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
 
 template <class T>
 void TwoLevelGrid<T>::restrict_all() {
-  f2c_->restrict_to(fine_.populations(), coarse_.populations());
-  f2c_->restrict_interior(fine_.populations(), coarse_.populations());
+  f2c_->restrict_to(fine_.populations(), fine_.slots(), coarse_.populations(), coarse_.slots());
+  f2c_->restrict_interior(fine_.populations(), fine_.slots(), coarse_.populations(),
+                          coarse_.slots());
   coarse_stale_ = false;
 }
 
@@ -187,7 +201,7 @@ void TwoLevelGrid<T>::set_equilibrium(const std::function<d3q15::Moments(int, in
   fine_.set_equilibrium([&](int x, int y, int z) {
     return state(b.fine_position(0, x), b.fine_position(1, y), b.fine_position(2, z));
   });
-  c2f_->prime(coarse_.populations());
+  c2f_->prime(coarse_.populations(), coarse_.slots());
   coarse_stale_ = true;
 }
 

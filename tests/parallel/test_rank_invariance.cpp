@@ -7,8 +7,10 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <string>
 
 #include "support/gather.hpp"
+#include "support/streaming.hpp"
 #include "winglbm/lbm/level.hpp"
 
 using namespace winglbm;
@@ -106,21 +108,9 @@ TEST(RankInvariance, WallNodesHaveNoVelocity) {
 // (the pull halo across each split), with walls, edges and the body force, double and float.
 template <class T>
 void compare_streaming(int steps) {
-  int size = 1, rank = 0;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  for (int px = 1; px <= size; ++px)
-    for (int py = 1; py <= size / px; ++py) {
-      if (size % (px * py)) continue;
-      const Index3 grid{px, py, size / (px * py)};
-      const auto two = run_populations<T>(grid, steps, Streaming::two_array);
-      const auto aa = run_populations<T>(grid, steps, Streaming::aa);
-      if (rank != 0) continue;
-      ASSERT_EQ(two.size(), aa.size());
-      std::size_t differ = 0;
-      for (std::size_t k = 0; k < two.size(); ++k) differ += two[k] != aa[k];
-      EXPECT_EQ(differ, 0u) << steps << " steps, rank grid " << px << "x" << py << "x" << grid[2];
-    }
+  test::expect_streamings_bitwise_equal(
+      [&](const Index3& grid, Streaming s) { return run_populations<T>(grid, steps, s); },
+      std::to_string(steps) + " steps, " + std::to_string(sizeof(T)) + "-byte reals");
 }
 
 TEST(RankInvariance, InPlaceStreamingIsBitwiseTheTwoArrayScheme) {

@@ -17,9 +17,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "support/gather.hpp"
 #include "support/mpi_world.hpp"
+#include "support/streaming.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
@@ -176,19 +179,44 @@ struct Fields {
   test::GlobalState coarse, fine;
 };
 
-Fields shifted_run(MPI_Comm comm, const Index3& requested) {
+// Four shifts, each after an odd number of coarse steps (in place, the coarse level is then
+// swapped); `read` sees the grid at the end.
+template <class T, class Read>
+void shifted_grid(MPI_Comm comm, const Index3& requested, Streaming streaming, Read&& read) {
   int size = 1;
   MPI_Comm_size(comm, &size);
   const BlockGeometry block =
       place_block({32, 36, 32}, {true, false, false}, {24, 10, 8}, {12, 14, 12});
-  TwoLevelGrid<double> grid(comm, make_two_level_spec(block, 0.56, {0, 0, 0}, size, requested));
+  TwoLevelSpec spec = make_two_level_spec(block, 0.56, {0, 0, 0}, size, requested);
+  spec.coarse.streaming = spec.fine.streaming = streaming;
+  TwoLevelGrid<T> grid(comm, spec);
   grid.set_equilibrium([](int x, int y, int z) { return smooth(32, x, y, z); });
   for (const Index3 by : {Index3{2, 0, 0}, Index3{2, 2, 0}, Index3{0, 0, -2}, Index3{4, -2, 2}}) {
     for (int s = 0; s < 5; ++s) grid.step();
     grid.shift_block(by);
   }
   for (int s = 0; s < 5; ++s) grid.step();
-  return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
+  read(grid);
+}
+
+Fields shifted_run(MPI_Comm comm, const Index3& requested) {
+  Fields f;
+  shifted_grid<double>(comm, requested, Streaming::two_array, [&](TwoLevelGrid<double>& g) {
+    f = {test::gather_state(g.coarse()), test::gather_state(g.fine())};
+  });
+  return f;
+}
+
+// Every population of both levels, coarse then fine (rank 0; empty elsewhere).
+template <class T>
+std::vector<double> shifted_populations(const Index3& requested, Streaming streaming) {
+  std::vector<double> all;
+  shifted_grid<T>(MPI_COMM_WORLD, requested, streaming, [&](TwoLevelGrid<T>& g) {
+    all = test::gather_populations(g.coarse());
+    const std::vector<double> fine = test::gather_populations(g.fine());
+    all.insert(all.end(), fine.begin(), fine.end());
+  });
+  return all;
 }
 
 }  // namespace
@@ -210,4 +238,20 @@ TEST(BlockShift, SameFieldsOnEveryRankGridThroughShifts) {
       EXPECT_LE(dc, 1e-12);
       EXPECT_LE(df, 1e-12);
     }
+}
+
+// In-place streaming through the same shifts: the shift moves the fine level through a
+// temporary array (Level::replace_populations) and fills the new nodes from a swapped coarse
+// level; every population of both levels bitwise those of the two-array scheme, on every rank
+// grid, double and float.
+template <class T>
+void compare_streaming_through_shifts() {
+  test::expect_streamings_bitwise_equal(
+      [](const Index3& grid, Streaming s) { return shifted_populations<T>(grid, s); },
+      "4 shifts, " + std::to_string(sizeof(T)) + "-byte reals");
+}
+
+TEST(BlockShift, InPlaceStreamingIsBitwiseTheTwoArrayScheme) {
+  compare_streaming_through_shifts<double>();
+  compare_streaming_through_shifts<float>();
 }

@@ -77,7 +77,7 @@ struct CubicCoarseToFine {
         coarse.populations()(i, x, y, z) = cubic_data(
             i, 2.0 * (cd.box.lo[0] + x), 2.0 * (cd.box.lo[1] + y), 2.0 * (cd.box.lo[2] + z));
     });
-    c2f.post(coarse.populations());
+    c2f.post(coarse.populations(), coarse.slots());
     c2f.complete();
   }
 };
@@ -168,7 +168,7 @@ TEST(InterfacePlan, FillRebuildsTheInterfaceLayerAndNothingElse) {
     const TwoLevelSpec& spec = setup.spec;
     Field<double>& f = setup.fine.populations();
     f.fill(NAN);  // what the fill leaves alone stays NaN
-    setup.c2f.fill(f, 2);
+    setup.c2f.fill(f, setup.fine.slots(), 2);
 
     const Box& box = setup.fine.decomposition().box;
     const double factor = spec.tau_fine / (2 * spec.tau_coarse);  // to the fine lattice
@@ -231,8 +231,9 @@ TEST(InterfacePlan, EveryCoveredCoarseNodeIsRestrictedOnceFromItsTwin) {
       return state(b.fine_position(0, x), b.fine_position(1, y), b.fine_position(2, z));
     });
     coarse.populations().fill(-1.0);
-    f2c.restrict_to(fine.populations(), coarse.populations());  // the border layer
-    f2c.restrict_interior(fine.populations(), coarse.populations());
+    f2c.restrict_to(fine.populations(), fine.slots(), coarse.populations(),
+                    coarse.slots());  // the border layer
+    f2c.restrict_interior(fine.populations(), fine.slots(), coarse.populations(), coarse.slots());
     const Decomposition& cd = coarse.decomposition();
     int wrong = 0;
     for_each_node(Box{{0, 0, 0}, coarse.populations().interior()}, [&](int x, int y, int z) {

@@ -12,8 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "support/gather.hpp"
+#include "support/streaming.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
@@ -24,13 +28,16 @@ struct Fields {
   test::GlobalState coarse, fine;
 };
 
-Fields run(MPI_Comm comm, const Index3& requested, int steps) {
+template <class T>
+void run_grid(MPI_Comm comm, const Index3& requested, int steps, Streaming streaming,
+              const std::function<void(TwoLevelGrid<T>&)>& read) {
   int size = 1;
   MPI_Comm_size(comm, &size);
   const BlockGeometry block =
       place_block({24, 20, 20}, {true, false, false}, {6, -4, 6}, {12, 14, 10});
   TwoLevelSpec spec = make_two_level_spec(block, 0.56, {2e-6, 1e-6, -1e-6}, size, requested);
-  TwoLevelGrid<double> grid(comm, spec);
+  spec.coarse.streaming = spec.fine.streaming = streaming;
+  TwoLevelGrid<T> grid(comm, spec);
   grid.set_equilibrium([](int x, int y, int z) {
     const double k = 2 * M_PI / 24;
     return d3q15::Moments{1.0 / 3 + 1e-4 * std::cos(k * x),
@@ -38,7 +45,27 @@ Fields run(MPI_Comm comm, const Index3& requested, int steps) {
                           0.02 * std::cos(k * x) * std::sin(0.16 * z), 0.02 * std::sin(0.2 * y)};
   });
   for (int s = 0; s < steps; ++s) grid.step();
-  return {test::gather_state(grid.coarse()), test::gather_state(grid.fine())};
+  read(grid);
+}
+
+Fields run(MPI_Comm comm, const Index3& requested, int steps) {
+  Fields f;
+  run_grid<double>(comm, requested, steps, Streaming::two_array, [&](TwoLevelGrid<double>& g) {
+    f = {test::gather_state(g.coarse()), test::gather_state(g.fine())};
+  });
+  return f;
+}
+
+// Every population of both levels, coarse then fine (rank 0; empty elsewhere).
+template <class T>
+std::vector<double> run_populations(const Index3& requested, int steps, Streaming streaming) {
+  std::vector<double> all;
+  run_grid<T>(MPI_COMM_WORLD, requested, steps, streaming, [&](TwoLevelGrid<T>& g) {
+    all = test::gather_populations(g.coarse());
+    const std::vector<double> fine = test::gather_populations(g.fine());
+    all.insert(all.end(), fine.begin(), fine.end());
+  });
+  return all;
 }
 
 }  // namespace
@@ -68,4 +95,24 @@ TEST(TwoLevelRankInvariance, SameFieldsOnEveryRankGrid) {
       EXPECT_LE(dc, 1e-12);
       EXPECT_LE(df, 1e-12);
     }
+}
+
+// In-place streaming (lattice.streaming = "aa") against the two-array scheme, the reference:
+// the same arithmetic per node, so every population of both levels must be bitwise equal,
+// after an odd and an even number of coarse steps (the coarse level swapped or canonical; the
+// fine level steps twice per coarse step, swapped in between), on every rank grid, through the
+// interface in both directions, the walls (the ground-effect block's wall-interface edges) and
+// the body force, double and float.
+template <class T>
+void compare_streaming(int steps) {
+  test::expect_streamings_bitwise_equal(
+      [&](const Index3& grid, Streaming s) { return run_populations<T>(grid, steps, s); },
+      std::to_string(steps) + " coarse steps, " + std::to_string(sizeof(T)) + "-byte reals");
+}
+
+TEST(TwoLevelRankInvariance, InPlaceStreamingIsBitwiseTheTwoArrayScheme) {
+  for (int steps : {1, 2, 3, 30}) {
+    compare_streaming<double>(steps);
+    compare_streaming<float>(steps);
+  }
 }

@@ -36,7 +36,7 @@ struct BenchOptions {
   // Time the kernel (--cells) and the two-level step (--fine-fraction, default 0.25) and keep
   // their per-rank rates in the calibration file (app/calibration.hpp).
   bool calibrate = false;
-  std::string streaming = "two_array";  // of the one-level sweep: two_array or aa (in place)
+  std::string streaming = "two_array";  // the population storage: two_array or aa (in place)
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 
 namespace winglbm {
 
@@ -26,6 +27,19 @@ template <class T>
 inline void prefetch_node_write(Field<T>& f, std::int64_t offset) {
   T* p = f.component(0) + offset;
   for (int c = 0; c < f.components(); ++c) __builtin_prefetch(p + c * f.stride(), 1, 3);
+}
+
+// The same for the 15 populations of the node at `offset` of a population field whose values
+// lie where `slots` says (lattice/population_slots.hpp; data = component(0)).
+template <class T>
+inline void prefetch_populations_read(const T* data, const PopulationSlots& slots,
+                                      std::int64_t offset) {
+  for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(data + slots.at[i] + offset, 0, 3);
+}
+
+template <class T>
+inline void prefetch_populations_write(T* data, const PopulationSlots& slots, std::int64_t offset) {
+  for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(data + slots.at[i] + offset, 1, 3);
 }
 
 }  // namespace winglbm

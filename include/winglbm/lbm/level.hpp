@@ -79,8 +79,10 @@ class Level {
   double kinetic_energy() const;
 
   // Replaces the state: `build(now, next)` writes every owned node of `next` (the level's
-  // second copy of the populations, free between steps), which then becomes the state. For
-  // the block shift of free flight (refinement/block_shift.hpp); two arrays only.
+  // second copy of the populations, free between steps; in place, a temporary array for the
+  // time of the call), which then becomes the state. Both in canonical order: the level must
+  // be canonical (throws std::logic_error otherwise). For the block shift of free flight
+  // (refinement/block_shift.hpp).
   void replace_populations(const std::function<void(const Field<T>&, Field<T>&)>& build);
 
   const LevelSpec& spec() const { return spec_; }

@@ -14,6 +14,7 @@
 
 #include "winglbm/grid/field.hpp"
 #include "winglbm/grid/prefetch.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 
 namespace winglbm {
 
@@ -28,8 +29,10 @@ class PopulationTransfer {
                      const std::vector<std::int64_t>& recv_nodes, int values_per_node = 15);
 
   // Posts the receives, packs the 15 populations of each node and sends (a self message is
-  // copied at once).
-  void post(const Field<T>& f);
+  // copied at once). f_i of the node at offset k is f.component(0)[slots.at[i] + k]
+  // (lattice/population_slots.hpp: the level's parity); without slots, component i at k.
+  void post(const Field<T>& f, const PopulationSlots& slots);
+  void post(const Field<T>& f) { post(f, PopulationSlots::of(f, Parity::canonical)); }
   // The same in parts, so that packing can follow a sweep through the field: begin_parts()
   // posts the receives; pack_until(f, limit, pack) packs, for every destination, the nodes
   // at offsets below `limit` not packed yet (the offsets of each destination ascend, as
@@ -56,15 +59,17 @@ class PopulationTransfer {
     for (std::size_t r = 0; r < send_offsets_.size(); ++r)
       if (!send_offsets_[r].empty() && int(r) != rank_) send(int(r));
   }
-  // The packer of post(f): the 15 populations of each node.
-  static void pack_populations(const Field<T>& f, const std::int64_t* offsets, std::size_t count,
-                               T* out) {
-    const std::int64_t stride = f.stride();
-    for (std::size_t k = 0; k < count; ++k) {
-      if (k + prefetch_ahead < count) prefetch_node_read(f, offsets[k + prefetch_ahead]);
-      const T* base = f.component(0) + offsets[k];
-      for (int i = 0; i < 15; ++i) out[k * 15 + i] = base[i * stride];
-    }
+  // The packer of post(f, slots): the 15 populations of each node, where `slots` puts them.
+  static auto populations(const PopulationSlots& slots) {
+    return [slots](const Field<T>& f, const std::int64_t* offsets, std::size_t count, T* out) {
+      const T* data = f.component(0);
+      for (std::size_t k = 0; k < count; ++k) {
+        if (k + prefetch_ahead < count)
+          prefetch_populations_read(data, slots, offsets[k + prefetch_ahead]);
+        const T* base = data + offsets[k];
+        for (int i = 0; i < 15; ++i) out[k * 15 + i] = base[slots.at[i]];
+      }
+    };
   }
   // Waits for everything posted; then received() holds the values.
   void wait();

@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/refinement/block_geometry.hpp"
 #include "winglbm/refinement/prolongation.hpp"
@@ -33,15 +34,16 @@ struct BlockShiftCounts {
 
 // Writes every owned node of `next` (the fine level's layout, decomposition `fine`) with the
 // populations of block `to`, given the populations `now` of block `from` and the coarse
-// level. `from` and `to` must have the same fine node counts and faces (throws
-// std::invalid_argument otherwise). Collective over `comm`, whose rank numbers are those of
-// both decompositions.
+// level, whose populations lie where `coarse_at` says (Level::slots(); `now` and `next` in
+// canonical order, as the fine level is between coarse steps). `from` and `to` must have the
+// same fine node counts and faces (throws std::invalid_argument otherwise). Collective over
+// `comm`, whose rank numbers are those of both decompositions.
 template <class T>
 BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from,
                                         const BlockGeometry& to, const Decomposition& coarse_dec,
-                                        const Field<T>& coarse, const Decomposition& fine_dec,
-                                        const Field<T>& now, Field<T>& next,
-                                        const Prolongation& prolongation);
+                                        const Field<T>& coarse, const PopulationSlots& coarse_at,
+                                        const Decomposition& fine_dec, const Field<T>& now,
+                                        Field<T>& next, const Prolongation& prolongation);
 
 // The shift (fine cells per axis, even) that brings the block of `block` back around
 // `centre` (domain fine positions): zero on an axis where the centre is within one coarse

@@ -36,15 +36,16 @@ class CoarseToFine {
                TimeInterpolation time);
 
   // Posts the messages carrying the coarse stencil populations of the current coarse state.
-  void post(const Field<T>& coarse);
+  // `at` (here and below): where the level's populations lie now (Level::slots()).
+  void post(const Field<T>& coarse, const PopulationSlots& at);
   // Waits for them and interpolates in space: I at the new coarse time, per interface node.
   void complete();
   // The interface layer of `fine` after fine sub-step 1 (time-interpolated) or 2.
-  void fill(Field<T>& fine, int substep) const;
+  void fill(Field<T>& fine, const PopulationSlots& at, int substep) const;
   // After sub-step 2: the new coarse time becomes the current one.
   void advance();
   // Makes the current coarse state the only history (at the start, or after the block moved).
-  void prime(const Field<T>& coarse);
+  void prime(const Field<T>& coarse, const PopulationSlots& at);
 
   // Inspection, for tests and `check`.
   std::int64_t interface_nodes() const { return std::int64_t(fine_offset_.size()); }
@@ -61,7 +62,7 @@ class CoarseToFine {
 
  private:
   template <bool by_moment>  // prolongation_.rescale.by_moment()
-  void fill_weighted(Field<T>& fine, const TimeWeights& w) const;
+  void fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w) const;
   PopulationTransfer<T> transfer_;
   Prolongation prolongation_;
   TimeInterpolation time_;

@@ -43,23 +43,29 @@ class FineToCoarse {
                RestrictionFilter filter = RestrictionFilter::full_weighting);
 
   // Collective: this rank's border-layer coarse nodes from the fine level (every step).
-  void restrict_to(const Field<T>& fine, Field<T>& coarse) {
-    border_.apply(fine, coarse, restriction_);
+  // `fine_at`, `coarse_at` (here and below): where each level's populations lie now
+  // (Level::slots()).
+  void restrict_to(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
+                   const PopulationSlots& coarse_at) {
+    border_.apply(fine, fine_at, coarse, coarse_at, restriction_);
   }
   // The same in three parts, so that the packing of the fine nodes follows a sweep that reads
   // `fine` (two_level_grid.cpp): start_border(); pack_border_until(fine, limit) for the nodes
   // at Field offsets below `limit`, as the sweep passes them; finish_border (collective) packs
-  // the rest, exchanges and restricts. `fine` must not change in between.
+  // the rest, exchanges and restricts. `fine` must not change in between, unless everything
+  // was packed already (limit INT64_MAX): then finish_border reads nothing of it.
   void start_border() { border_.start(); }
-  void pack_border_until(const Field<T>& fine, std::int64_t limit) {
-    border_.pack_until(fine, limit);
+  void pack_border_until(const Field<T>& fine, const PopulationSlots& fine_at, std::int64_t limit) {
+    border_.pack_until(fine, fine_at, limit);
   }
-  void finish_border(const Field<T>& fine, Field<T>& coarse) {
-    border_.finish(fine, coarse, restriction_);
+  void finish_border(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
+                     const PopulationSlots& coarse_at) {
+    border_.finish(fine, fine_at, coarse, coarse_at, restriction_);
   }
   // Collective: the deeper restricted coarse nodes (for output; no effect on the dynamics).
-  void restrict_interior(const Field<T>& fine, Field<T>& coarse) {
-    interior_.apply(fine, coarse, restriction_);
+  void restrict_interior(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
+                         const PopulationSlots& coarse_at) {
+    interior_.apply(fine, fine_at, coarse, coarse_at, restriction_);
   }
 
   std::int64_t border_nodes() const { return border_.nodes(); }
@@ -93,14 +99,17 @@ class FineToCoarse {
     std::vector<double> partial;  // 16 values per partial sum, accumulated while packing
     std::size_t accumulated = 0;  // stencil nodes added since start()
     void start();
-    void accumulate(const Field<T>& fine, std::size_t to);  // stencil nodes up to `to`
-    void pack_until(const Field<T>& fine, std::int64_t limit);
-    void finish(const Field<T>& fine, Field<T>& coarse, const Restriction& restriction);
+    // stencil nodes up to `to`
+    void accumulate(const Field<T>& fine, const PopulationSlots& at, std::size_t to);
+    void pack_until(const Field<T>& fine, const PopulationSlots& at, std::int64_t limit);
+    void finish(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
+                const PopulationSlots& coarse_at, const Restriction& restriction);
     template <bool by_moment>  // restriction.rescale.by_moment()
-    void store(Field<T>& coarse, const Restriction& restriction) const;
-    void apply(const Field<T>& fine, Field<T>& coarse, const Restriction& restriction) {
+    void store(Field<T>& coarse, const PopulationSlots& at, const Restriction& restriction) const;
+    void apply(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
+               const PopulationSlots& coarse_at, const Restriction& restriction) {
       start();
-      finish(fine, coarse, restriction);
+      finish(fine, fine_at, coarse, coarse_at, restriction);
     }
     std::int64_t nodes() const { return std::int64_t(coarse_offset.size()); }
     std::size_t bytes() const;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 
 namespace winglbm::node_simd {
 
@@ -23,15 +24,17 @@ inline void lane_offsets(const std::int64_t* offsets, int count, std::int64_t (&
   for (int l = 0; l < lanes; ++l) off[l] = offsets[std::min(l, count - 1)];
 }
 
-// The 15 populations of the lanes' nodes in a field of component stride `stride`.
+// The 15 populations of the lanes' nodes in a population field whose values lie where `at`
+// says (base = component(0); lattice/population_slots.hpp). Consecutive nodes of a row have
+// consecutive slots in either parity.
 template <class T>
-inline void gather(const T* base, std::int64_t stride, const std::int64_t (&off)[lanes],
+inline void gather(const T* base, const PopulationSlots& at, const std::int64_t (&off)[lanes],
                    Vec (&f)[d3q15::Q]) {
   if constexpr (sizeof(T) == sizeof(double)) {
     if (off[lanes - 1] == off[0] + lanes - 1) {  // consecutive nodes of a row: whole vectors
 #pragma GCC unroll 15
       for (int i = 0; i < d3q15::Q; ++i)
-        __builtin_memcpy(&f[i], base + off[0] + i * stride, sizeof(Vec));
+        __builtin_memcpy(&f[i], base + off[0] + at.at[i], sizeof(Vec));
       return;
     }
   }
@@ -40,7 +43,7 @@ inline void gather(const T* base, std::int64_t stride, const std::int64_t (&off)
   for (int l = 0; l < lanes; ++l) {
     const T* node = base + off[l];
 #pragma GCC unroll 15
-    for (int i = 0; i < d3q15::Q; ++i) tmp[i][l] = double(node[i * stride]);
+    for (int i = 0; i < d3q15::Q; ++i) tmp[i][l] = double(node[at.at[i]]);
   }
 #pragma GCC unroll 15
   for (int i = 0; i < d3q15::Q; ++i) f[i] = *reinterpret_cast<const Vec*>(tmp[i]);
@@ -49,7 +52,7 @@ inline void gather(const T* base, std::int64_t stride, const std::int64_t (&off)
 // Asks for the lines of the nodes offsets[0 .. count) of a field (grid/prefetch.hpp), each
 // line once: nodes next to each other in a row share their lines.
 template <class T>
-inline void prefetch_lines(const T* base, std::int64_t stride, const std::int64_t* offsets,
+inline void prefetch_lines(const T* base, const PopulationSlots& at, const std::int64_t* offsets,
                            std::size_t count) {
   constexpr std::int64_t per_line = 64 / sizeof(T);
   std::int64_t last = -1;
@@ -58,7 +61,7 @@ inline void prefetch_lines(const T* base, std::int64_t stride, const std::int64_
     if (line == last) continue;
     last = line;
 #pragma GCC unroll 15
-    for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(base + offsets[k] + i * stride, 0, 3);
+    for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(base + offsets[k] + at.at[i], 0, 3);
   }
 }
 
