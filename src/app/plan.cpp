@@ -19,6 +19,13 @@ std::string num(double v) {
   return s.str();
 }
 
+// The body moves (free, or at a prescribed velocity) and the fine block follows it.
+bool block_follows_body(const Config& config) {
+  const auto& v = config.body.velocity;
+  const bool moving = config.body.free || v[0] != 0 || v[1] != 0 || v[2] != 0;
+  return moving && config.grid.follow_body;
+}
+
 // The wings' delta supports over one period must stay inside the finest level, one node clear
 // of an interface face (its layer is rebuilt from the coarse level) or a wall.
 void check_wings_fit(const Config& config, const RunPlan& plan) {
@@ -32,9 +39,7 @@ void check_wings_fit(const Config& config, const RunPlan& plan) {
   }
   for (int a = 0; a < 3; ++a) {
     // A block following a moving body lags it by up to one coarse cell and a step's travel.
-    const auto& v = config.body.velocity;
-    const bool moving = config.body.free || v[0] != 0 || v[1] != 0 || v[2] != 0;
-    const int lag = moving && config.grid.follow_body ? 3 : 0;
+    const int lag = block_follows_body(config) ? 3 : 0;
     if (bounds[0][a] >= lo[a] + 1 + lag && bounds[1][a] <= hi[a] - 2 - lag) continue;
     const char* axis = "xyz" + a;
     std::ostringstream msg;
@@ -227,11 +232,17 @@ RunPlan plan_run(const Config& config, int ranks) {
     plan.levels.push_back(summarise("fine", t.fine, 1, t.block.origin, ranks));
     plan.updates_per_fine_step = (double(t.block.coarse_cells()) + 2.0 * t.block.fine_cells()) / 2;
     // The most loaded rank: both levels' boxes of that rank (they cover different regions).
+    const bool shifts = block_follows_body(config);
     for (int r = 0; r < ranks; ++r) {
       const Box bc = box_of(t.coarse.nodes, t.coarse.rank_grid, cart_coords(t.coarse.rank_grid, r));
       const Box bf = box_of(t.fine.nodes, t.fine.rank_grid, cart_coords(t.fine.rank_grid, r));
-      const std::size_t bytes = real == sizeof(double) ? TwoLevelGrid<double>::bytes_for(t, bc, bf)
-                                                       : TwoLevelGrid<float>::bytes_for(t, bc, bf);
+      std::size_t bytes = real == sizeof(double) ? TwoLevelGrid<double>::bytes_for(t, bc, bf)
+                                                 : TwoLevelGrid<float>::bytes_for(t, bc, bf);
+      // In place, a block shift builds the moved fine level in a temporary array
+      // (Level::replace_populations): one more fine array while it lasts.
+      if (shifts && t.fine.streaming == Streaming::aa)
+        bytes += real == sizeof(double) ? Level<double>::bytes_for(t.fine, bf)
+                                        : Level<float>::bytes_for(t.fine, bf);
       plan.bytes_per_rank = std::max(plan.bytes_per_rank, bytes);
       plan.max_cells_per_rank = std::max(plan.max_cells_per_rank, bc.cells() + bf.cells());
     }

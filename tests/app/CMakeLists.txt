@@ -1,6 +1,6 @@
 # `winglbm run` end to end: restart equivalence, SIGTERM, interrupted checkpoint writes,
 # refused restarts.
-foreach(t equivalence sigterm abort mismatch fields streaming)
+foreach(t equivalence sigterm abort mismatch fields streaming streaming_two_level)
   add_test(NAME app_restart_${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:winglbm>
                    ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml
@@ -13,7 +13,7 @@ winglbm_test(test_app_plan_memory SOURCES test_plan_memory.cpp PROCESSES 1 2 LAB
 target_compile_definitions(test_app_plan_memory PRIVATE WINGLBM_INPUTS="${WINGLBM_INPUTS}")
 
 # Free flight: restart across block shifts, the block stopped by a wall.
-foreach(t restart translate wall)
+foreach(t restart translate wall streaming)
   add_test(NAME app_free_flight_${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/free_flight.sh $<TARGET_FILE:winglbm>
                    ${WINGLBM_INPUTS}/flapping_re1190_nm336_free_reduced.toml

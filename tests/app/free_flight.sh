@@ -7,6 +7,9 @@
 #   translate the body translated at a prescribed constant velocity (body.velocity, 0.3 U_ref
 #             along x, along y, and diagonally) with the block following, against a larger
 #             static block covering the whole path (translation.py).
+#   streaming in-place streaming (lattice.streaming = "aa") with block shifts: forces.h5 (body
+#             state included) and the final populations bitwise those of two arrays, also
+#             through a restart from an aa checkpoint written at an odd coarse step.
 #   wall      a body started next to the floor falls until the block would reach the wall:
 #             exit status 1, the reason on stderr and in summary.json, a checkpoint written.
 # Usage: free_flight.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -39,6 +42,19 @@ restart)
   run 1 --out one --set time.periods=0.3 >/dev/null
   run 2 --out one --set time.periods=0.6 --restart latest >/dev/null
   /usr/bin/python3 "$compare" straight one 1e-10
+  ;;
+streaming)
+  # 240 fine steps; the split run stops after 61 coarse steps (122 fine steps).
+  aa=(--set 'lattice.streaming="aa"')
+  run 2 --out two --set time.periods=0.6 >two.log
+  run 2 --out aa "${aa[@]}" --set time.periods=0.6 >aa.log
+  grep "followed the body" two.log aa.log
+  [ "$(shifts aa.log)" -ge 1 ] || { echo "expected block shifts"; exit 1; }
+  /usr/bin/python3 "$compare" two aa 0
+  run 2 --out aa_split "${aa[@]}" --set time.periods=0.305 >first.log
+  run 2 --out aa_split "${aa[@]}" --set time.periods=0.6 --restart latest >second.log
+  ls aa_split/checkpoints/checkpoint_122.h5
+  /usr/bin/python3 "$compare" two aa_split 0
   ;;
 translate)
   for v in "0.3,0,0" "0,0.3,0" "0.2,0.2,0.2"; do

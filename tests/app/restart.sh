@@ -10,6 +10,10 @@
 #   streaming    in-place streaming (lattice.streaming = "aa") on one uniform level: forces.h5
 #                and the final populations bitwise those of two arrays, on 1 and 2 ranks, also
 #                after a restart from a checkpoint written at an odd step (the swapped storage).
+#   streaming_two_level  the same on the default two-level grid (coarse level + fine block):
+#                forces.h5 and the final populations of both levels bitwise those of two
+#                arrays, on 2 and 1 ranks, also after a restart from a checkpoint written at
+#                an odd coarse step (the coarse level swapped) and from a two_array checkpoint.
 #   mismatch     a restart from another configuration, a missing or a corrupt file: exit
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -93,6 +97,20 @@ streaming)
   /usr/bin/python3 "$compare" two_one aa_split 0
   run 2 --out two_to_aa "${uni[@]}" --set time.periods=0.16833333
   run 2 --out two_to_aa "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333 --restart latest
+  /usr/bin/python3 "$compare" two two_to_aa 0
+  ;;
+streaming_two_level)
+  # 200 coarse steps (400 fine steps); the split runs stop after 101 coarse steps (202 fine).
+  aa=(--set 'lattice.streaming="aa"')
+  run 2 --out two --set time.periods=0.66666667
+  run 2 --out aa "${aa[@]}" --set time.periods=0.66666667
+  /usr/bin/python3 "$compare" two aa 0
+  run 1 --out aa_split "${aa[@]}" --set time.periods=0.33666667
+  run 1 --out aa_split "${aa[@]}" --set time.periods=0.66666667 --restart latest
+  run 1 --out two_one --set time.periods=0.66666667
+  /usr/bin/python3 "$compare" two_one aa_split 0
+  run 2 --out two_to_aa --set time.periods=0.33666667
+  run 2 --out two_to_aa "${aa[@]}" --set time.periods=0.66666667 --restart latest
   /usr/bin/python3 "$compare" two two_to_aa 0
   ;;
 mismatch)

@@ -45,6 +45,72 @@ TEST(PlanMemory, EstimateMatchesTheTwoLevelAllocation) {
   }
 }
 
+// Two levels, with two population arrays and with one in place, double and float: the levels'
+// part of the estimate (Level::bytes_for of this rank's boxes) is their allocation, half of it
+// in place; the whole estimate (with the interface's, an estimate) within the bounds above.
+template <class T>
+void check_two_level_storage(const char* streaming, double (&level_bytes)[2]) {
+  const bool in_place = std::string(streaming) == "aa";
+  const Config config =
+      load_config(std::string(WINGLBM_INPUTS) + "/default_revolving_re100_a45.toml",
+                  {std::string("lattice.streaming=\"") + streaming + "\"",
+                   std::string("lattice.precision=\"") +
+                       (sizeof(T) == sizeof(double) ? "double" : "float") + "\""});
+  const RunPlan plan = plan_run(config, test::world_size());
+  ASSERT_TRUE(plan.two_level.has_value());
+  const TwoLevelSpec& spec = *plan.two_level;
+  ASSERT_EQ(spec.coarse.streaming, in_place ? Streaming::aa : Streaming::two_array);
+  ASSERT_EQ(spec.fine.streaming, spec.coarse.streaming);
+  TwoLevelGrid<T> grid(MPI_COMM_WORLD, spec);
+  const std::size_t levels =
+      grid.bytes() - grid.coarse_to_fine().bytes() - grid.fine_to_coarse().bytes();
+  const std::size_t levels_estimate =
+      Level<T>::bytes_for(spec.coarse, grid.coarse().decomposition().box) +
+      Level<T>::bytes_for(spec.fine, grid.fine().decomposition().box);
+  EXPECT_EQ(levels_estimate, levels) << streaming;
+  level_bytes[in_place] = double(levels);
+  const double actual = double(max_over_ranks(grid.bytes()));
+  const double estimate = double(plan.bytes_per_rank);
+  if (test::world_rank() == 0)
+    std::printf(
+        "two levels, %s, %zu-byte reals on %d ranks: estimate %.2f MiB, allocated %.2f "
+        "MiB (populations %.2f MiB)\n",
+        streaming, sizeof(T), test::world_size(), estimate / (1 << 20), actual / (1 << 20),
+        double(levels) / (1 << 20));
+  EXPECT_GT(estimate, 0.95 * actual) << streaming;
+  EXPECT_LT(estimate, 1.25 * actual) << streaming;
+}
+
+TEST(PlanMemory, EstimateMatchesTheTwoLevelAllocationInBothStorages) {
+  double dbl[2] = {}, flt[2] = {};
+  for (const char* streaming : {"two_array", "aa"}) {
+    check_two_level_storage<double>(streaming, dbl);
+    check_two_level_storage<float>(streaming, flt);
+  }
+  EXPECT_EQ(dbl[0], 2 * dbl[1]);
+  EXPECT_EQ(flt[0], 2 * flt[1]);
+}
+
+// In place, a block that follows the body is shifted through a temporary fine array: the
+// estimate counts it (one rank: the fine level's one array, Level::bytes_for).
+TEST(PlanMemory, InPlaceBlockShiftCountsItsTemporaryArray) {
+  if (test::world_size() != 1) GTEST_SKIP() << "one rank: the most loaded rank is rank 0";
+  const std::string input =
+      std::string(WINGLBM_INPUTS) + "/flapping_re1190_nm336_free_reduced.toml";
+  for (const char* streaming : {"two_array", "aa"}) {
+    const std::string s = std::string("lattice.streaming=\"") + streaming + "\"";
+    const RunPlan follows = plan_run(load_config(input, {s}), 1);
+    const RunPlan fixed = plan_run(load_config(input, {s, "grid.follow_body=false"}), 1);
+    ASSERT_TRUE(follows.two_level.has_value());
+    const std::size_t temporary =
+        std::string(streaming) == "aa"
+            ? Level<double>::bytes_for(follows.two_level->fine,
+                                       Box{{0, 0, 0}, follows.two_level->fine.nodes})
+            : 0;
+    EXPECT_EQ(follows.bytes_per_rank, fixed.bytes_per_rank + temporary) << streaming;
+  }
+}
+
 // One uniform level, with two population arrays and with one in place: the estimate is the
 // allocation (Level::bytes_for is Level::bytes), half of it in place.
 TEST(PlanMemory, EstimateMatchesTheUniformAllocation) {

@@ -55,8 +55,10 @@ struct RunPlan {
   std::int64_t cells = 0;               // nodes of all levels
   double updates_per_fine_step = 0;     // lattice updates per fine step, all levels
   std::int64_t max_cells_per_rank = 0;  // nodes of all levels on the most loaded rank
-  std::size_t bytes_per_rank = 0;       // populations (two copies per level) and interface
-                                        // buffers on the most loaded rank
+  std::size_t bytes_per_rank = 0;       // populations (two copies per level, one in place),
+                                        // interface buffers and, in place with a block that
+                                        // follows the body, the block shift's temporary fine
+                                        // array, on the most loaded rank
   std::int64_t ib_points = 0;           // Lagrangian points of the immersed boundary (0: none)
 };
 
