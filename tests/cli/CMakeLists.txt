@@ -20,9 +20,9 @@ winglbm_cli_test(cli_error_rank_fit EXPECT_RC 2 EXPECT_REGEX "parallel\\.ranks.*
                  LABELS unit ARGS check ${tg} --ranks 64 --set parallel.ranks=[64,1,1])
 winglbm_cli_test(cli_error_model EXPECT_RC 2 EXPECT_REGEX "case\\.model = \"translating\""
                  LABELS unit ARGS check ${tg} --set case.model=translating)
-# In-place streaming: refused on a two-level grid (not implemented there yet), naming the key.
-winglbm_cli_test(cli_error_streaming_two_level EXPECT_RC 2
-                 EXPECT_REGEX "lattice\\.streaming = \"aa\".*two-level"
+# In-place streaming on a two-level grid: check reports both levels in one population array.
+winglbm_cli_test(cli_check_streaming_two_level EXPECT_RC 0
+                 EXPECT_REGEX "level +coarse.*level +fine.*streaming aa \\(one population array\\).*: ok"
                  LABELS unit ARGS check ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml
                  --set lattice.streaming=\"aa\")
 winglbm_cli_test(cli_run_default EXPECT_RC 0 EXPECT_REGEX "finished after 320 steps.*output in"
