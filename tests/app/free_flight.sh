@@ -46,7 +46,7 @@ restart)
 streaming)
   # 240 fine steps; the split run stops after 61 coarse steps (122 fine steps).
   aa=(--set 'lattice.streaming="aa"')
-  run 2 --out two --set time.periods=0.6 >two.log
+  run 2 --out two --set 'lattice.streaming="two_array"' --set time.periods=0.6 >two.log
   run 2 --out aa "${aa[@]}" --set time.periods=0.6 >aa.log
   grep "followed the body" two.log aa.log
   [ "$(shifts aa.log)" -ge 1 ] || { echo "expected block shifts"; exit 1; }

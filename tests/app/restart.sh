@@ -88,6 +88,7 @@ streaming)
   # 101 and 200 steps on a 64 x 65 x 65 level (the wing's IB and the walls included).
   uni=(--set grid.fine_L=0 --set grid.domain_L=8 --set grid.height_L=4)
   aa=(--set 'lattice.streaming="aa"')
+  uni+=(--set 'lattice.streaming="two_array"')  # the reference; aa's setting comes after it
   run 2 --out two "${uni[@]}" --set time.periods=0.33333333
   run 2 --out aa "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333
   /usr/bin/python3 "$compare" two aa 0
@@ -102,14 +103,15 @@ streaming)
 streaming_two_level)
   # 200 coarse steps (400 fine steps); the split runs stop after 101 coarse steps (202 fine).
   aa=(--set 'lattice.streaming="aa"')
-  run 2 --out two --set time.periods=0.66666667
+  two=(--set 'lattice.streaming="two_array"')
+  run 2 --out two "${two[@]}" --set time.periods=0.66666667
   run 2 --out aa "${aa[@]}" --set time.periods=0.66666667
   /usr/bin/python3 "$compare" two aa 0
   run 1 --out aa_split "${aa[@]}" --set time.periods=0.33666667
   run 1 --out aa_split "${aa[@]}" --set time.periods=0.66666667 --restart latest
-  run 1 --out two_one --set time.periods=0.66666667
+  run 1 --out two_one "${two[@]}" --set time.periods=0.66666667
   /usr/bin/python3 "$compare" two_one aa_split 0
-  run 2 --out two_to_aa --set time.periods=0.33666667
+  run 2 --out two_to_aa "${two[@]}" --set time.periods=0.33666667
   run 2 --out two_to_aa "${aa[@]}" --set time.periods=0.66666667 --restart latest
   /usr/bin/python3 "$compare" two two_to_aa 0
   ;;

@@ -130,6 +130,7 @@ Config unusual_config() {
   c.parallel.ranks = {2, 0, 3};
   c.boundary.kind = {BoundaryKind::periodic, BoundaryKind::periodic, BoundaryKind::periodic};
   c.lattice.precision = Precision::float_;
+  c.lattice.streaming = Streaming::two_array;
   return c;
 }
 
@@ -238,7 +239,7 @@ z = "wall"
 [lattice]
 precision = "double"
 collision = "bgk"
-streaming = "two_array"
+streaming = "aa"
 trt_magic = 0.1875
 bulk_viscosity_ratio = 10.0
 ghost_rate = 1.2

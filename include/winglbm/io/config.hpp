@@ -118,7 +118,7 @@ struct BoundarySection {
 struct LatticeSection {
   Precision precision = Precision::double_;
   CollisionSpec collision;
-  Streaming streaming = Streaming::two_array;  // one population array in place: "aa"
+  Streaming streaming = Streaming::aa;  // one population array in place; "two_array": two
 };
 
 struct Config {
