@@ -13,6 +13,10 @@
 #   energy       no wings (case.model = "none"), two levels: history.h5's kinetic energy, taken
 #                by the sweeps (its row one step late) and at a checkpoint by a pass of its own,
 #                bitwise the same straight and through restarts at a row's step and between rows.
+#   streaming_two_level  the same on the default two-level grid (coarse level + fine block):
+#                forces.h5 and the final populations of both levels bitwise those of two
+#                arrays, on 2 and 1 ranks, also after a restart from a checkpoint written at
+#                an odd coarse step (the coarse level swapped) and from a two_array checkpoint.
 #   mismatch     a restart from another configuration, a missing or a corrupt file: exit
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -87,6 +91,7 @@ streaming)
   # 101 and 200 steps on a 64 x 65 x 65 level (the wing's IB and the walls included).
   uni=(--set grid.fine_L=0 --set grid.domain_L=8 --set grid.height_L=4)
   aa=(--set 'lattice.streaming="aa"')
+  uni+=(--set 'lattice.streaming="two_array"')  # the reference; aa's setting comes after it
   run 2 --out two "${uni[@]}" --set time.periods=0.33333333
   run 2 --out aa "${uni[@]}" "${aa[@]}" --set time.periods=0.33333333
   /usr/bin/python3 "$compare" two aa 0
@@ -108,6 +113,21 @@ energy)
   run 2 --out between "${none[@]}" --set time.periods=0.17666667
   run 2 --out between "${none[@]}" --set time.periods=0.33333333 --restart latest
   /usr/bin/python3 "$compare" straight between 0
+  ;;
+streaming_two_level)
+  # 200 coarse steps (400 fine steps); the split runs stop after 101 coarse steps (202 fine).
+  aa=(--set 'lattice.streaming="aa"')
+  two=(--set 'lattice.streaming="two_array"')
+  run 2 --out two "${two[@]}" --set time.periods=0.66666667
+  run 2 --out aa "${aa[@]}" --set time.periods=0.66666667
+  /usr/bin/python3 "$compare" two aa 0
+  run 1 --out aa_split "${aa[@]}" --set time.periods=0.33666667
+  run 1 --out aa_split "${aa[@]}" --set time.periods=0.66666667 --restart latest
+  run 1 --out two_one "${two[@]}" --set time.periods=0.66666667
+  /usr/bin/python3 "$compare" two_one aa_split 0
+  run 2 --out two_to_aa "${two[@]}" --set time.periods=0.33666667
+  run 2 --out two_to_aa "${aa[@]}" --set time.periods=0.66666667 --restart latest
+  /usr/bin/python3 "$compare" two two_to_aa 0
   ;;
 mismatch)
   # A checkpoint of another configuration is refused, naming the key; so are a missing and a

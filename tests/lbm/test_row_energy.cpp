@@ -76,13 +76,17 @@ TEST(RowEnergy, SweptIsTheSeparatePassOnOneLevel) {
   one_level<float>(Streaming::aa);
 }
 
-TEST(RowEnergy, SweptIsTheSeparatePassOnTwoLevels) {
+namespace {
+
+void two_levels(Streaming streaming) {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   // A ground-effect block: clipped by the bottom wall (z), interface faces elsewhere.
   const BlockGeometry block =
       place_block({24, 20, 20}, {true, false, false}, {6, 4, -4}, {12, 10, 14});
-  TwoLevelGrid<double> grid(MPI_COMM_WORLD, make_two_level_spec(block, 0.56, {0, 0, 0}, size));
+  TwoLevelSpec spec = make_two_level_spec(block, 0.56, {0, 0, 0}, size);
+  spec.coarse.streaming = spec.fine.streaming = streaming;
+  TwoLevelGrid<double> grid(MPI_COMM_WORLD, spec);
   grid.set_equilibrium(flow);
   const BlockGeometry& b = grid.block();
   // The coarse nodes with a share of the domain are never restricted ones, so neither sum
@@ -93,7 +97,7 @@ TEST(RowEnergy, SweptIsTheSeparatePassOnTwoLevels) {
       ASSERT_FALSE(b.is_restricted({x, y, z})) << x << " " << y << " " << z;
     }
   });
-  for (int s = 0; s < 4; ++s) {
+  for (int s = 0; s < 5; ++s) {  // both parities of the in-place coarse level
     const double before = grid.kinetic_energy();
     const double independent =
         node_by_node(grid.fine(), [&](const Index3& q) { return b.fine_weight(q); }) +
@@ -103,4 +107,11 @@ TEST(RowEnergy, SweptIsTheSeparatePassOnTwoLevels) {
     grid.step();
     EXPECT_EQ(grid.swept_energy(), before) << "step " << s;  // bitwise
   }
+}
+
+}  // namespace
+
+TEST(RowEnergy, SweptIsTheSeparatePassOnTwoLevels) {
+  two_levels(Streaming::two_array);
+  two_levels(Streaming::aa);
 }
