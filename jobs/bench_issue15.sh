@@ -9,7 +9,7 @@
 #      with case.model = "none" (the kinetic-energy history instead of the forces);
 #   4. the disk: `dd conv=fdatasync` of 1.8 GB beside the run's checkpoint rate.
 # Usage: jobs/bench_issue15.sh [OUT_DIR]      (WINGLBM=binary, STREAMINGS="two_array aa",
-#        WHOLE_STREAMING=two_array: the storage of the whole runs; BEFORE=another binary, e.g.
+#        WHOLE_STREAMING: the storage of the whole runs, each binary's default if unset; BEFORE=another binary, e.g.
 #        an older commit's build: every figure is then measured for it too, right before, with
 #        the same ceiling, so the two are comparable)
 # About 15 minutes on the 2-core development machine; run it with nothing else running.
@@ -21,7 +21,7 @@ bins=("$bin")
 [ -n "${BEFORE:-}" ] && bins=("$BEFORE" "$bin")
 roofline=${ROOFLINE:-$root/../shared/tools/roofline}
 streamings=${STREAMINGS:-two_array aa}
-whole_streaming=${WHOLE_STREAMING:-two_array}
+whole_streaming=${WHOLE_STREAMING:-}
 flags=(--bind-to core)
 [ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
 mkdir -p "$out"
@@ -69,7 +69,7 @@ for model in flapping none; do
   rm -rf "$dir"
   echo "($b, model $model)"
   extra=()
-  [ "$whole_streaming" != two_array ] && extra=(--set "lattice.streaming=\"$whole_streaming\"")
+  [ -n "$whole_streaming" ] && extra=(--set "lattice.streaming=\"$whole_streaming\"")
   mpirun "${flags[@]}" -np 2 "$b" run "$root/inputs/flapping_re100_base.toml" --out "$dir" \
     --set time.periods=0.16666667 --set output.fields_every_periods=0 \
     --set output.checkpoint_every_steps=0 --set "case.model=\"$model\"" \

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"double", "float"}));
   bench_cmd
       ->add_option("--streaming", bench.streaming,
-                   "the population storage: two_array or aa (in place)")
+                   "the population storage: aa (in place, the default of runs) or two_array")
       ->check(CLI::IsMember({"two_array", "aa"}));
   bench_cmd->add_option("--fine-fraction", bench.fine_fraction,
                         "time the two-level grid: fine block side / cube side (e.g. 0.25); "

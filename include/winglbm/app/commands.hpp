@@ -36,7 +36,8 @@ struct BenchOptions {
   // Time the kernel (--cells) and the two-level step (--fine-fraction, default 0.25) and keep
   // their per-rank rates in the calibration file (app/calibration.hpp).
   bool calibrate = false;
-  std::string streaming = "two_array";  // the population storage: two_array or aa (in place)
+  std::string streaming =
+      "aa";  // the population storage: aa (in place, the runs' default) or two_array
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);
