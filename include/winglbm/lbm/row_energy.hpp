@@ -29,20 +29,40 @@ class RowEnergy {
     rows_.assign(std::size_t(n_[1]) * n_[2], 0.0);
     w_.assign(std::size_t(n_[0]), 1.0);
   }
-  // The row's sum of w |u|^2 / 2, with f_i of node k at data[slots.at[i] + k]. Never inlined:
-  // the sweep's and the separate pass's sums are then one machine code, so the same bits.
+  // The row's sum of w |u|^2 / 2, with f_i of node k at data[slots.at[i] + k]: eight nodes at a
+  // time as one vector of doubles (float populations widened), the lanes' sums added in order
+  // at the end of the row, then the last nodes one by one. Never inlined: the sweep's and the
+  // separate pass's sums are then one machine code, so the same bits.
   template <class T>
   __attribute__((noinline)) void measure_row(const Field<T>& f, const PopulationSlots& slots, int y,
                                              int z) {
+    typedef double V __attribute__((vector_size(8 * sizeof(double))));
+    typedef T Vt __attribute__((vector_size(8 * sizeof(T))));
     if (weights_) weights_(y, z, w_.data());
-    const T* data = f.component(0);
-    const std::int64_t row = f.index(0, y, z);
+    const T* p[d3q15::Q];
+    for (int i = 0; i < d3q15::Q; ++i) p[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
+    const int n = n_[0];
+    V sum{};
+    int x = 0;
+    for (; x + 8 <= n; x += 8) {
+      V fi[d3q15::Q];
+      for (int i = 0; i < d3q15::Q; ++i) {
+        Vt v;
+        __builtin_memcpy(&v, p[i] + x, sizeof v);
+        fi[i] = __builtin_convertvector(v, V);
+      }
+      const d3q15::Velocity<V> u = d3q15::velocity(fi);
+      V w;
+      __builtin_memcpy(&w, w_.data() + x, sizeof w);
+      sum += w * (0.5 * (u.x * u.x + u.y * u.y + u.z * u.z));
+    }
     double e = 0;
-    for (int x = 0; x < n_[0]; ++x) {
-      T fi[d3q15::Q];
-      for (int i = 0; i < d3q15::Q; ++i) fi[i] = data[slots.at[i] + row + x];
-      const d3q15::Moments m = d3q15::moments(fi);
-      e += w_[std::size_t(x)] * (0.5 * (m.ux * m.ux + m.uy * m.uy + m.uz * m.uz));
+    for (int k = 0; k < 8; ++k) e += sum[k];
+    for (; x < n; ++x) {
+      double fi[d3q15::Q];
+      for (int i = 0; i < d3q15::Q; ++i) fi[i] = double(p[i][x]);
+      const d3q15::Velocity<double> u = d3q15::velocity(fi);
+      e += w_[std::size_t(x)] * (0.5 * (u.x * u.x + u.y * u.y + u.z * u.z));
     }
     rows_[std::size_t(z) * n_[1] + y] = e;
   }
