@@ -179,6 +179,19 @@ void check_shape(hid_t file_space, const std::vector<hsize_t>& dims, const std::
   if (file_dims != dims) throw std::runtime_error("HDF5: dataset " + name + " has another shape");
 }
 
+// Opens dataset `name` written for `layout` (its shape checked): the dataset, its file space,
+// and this rank's hyperslab.
+Handle open_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
+                  Handle& file_space, std::vector<hsize_t>& start, std::vector<hsize_t>& count) {
+  std::vector<hsize_t> dims;
+  shape(layout, dims, start, count);
+  Handle dataset(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name),
+                 H5Dclose);
+  file_space = Handle(H5Dget_space(dataset), H5Sclose);
+  check_shape(file_space, dims, name);
+  return dataset;
+}
+
 }  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {
@@ -352,12 +365,9 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
 
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
                 const std::function<void(int, int, int, int, double)>& store) {
-  std::vector<hsize_t> dims, start, count;
-  shape(layout, dims, start, count);
-  Handle dataset(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name),
-                 H5Dclose);
-  Handle file_space(H5Dget_space(dataset), H5Sclose);
-  check_shape(file_space, dims, name);
+  std::vector<hsize_t> start, count;
+  Handle file_space;
+  const Handle dataset = open_nodes(parent, name, layout, file_space, start, count);
   Handle mem_space = select_box(file_space, layout, start, count);
   std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
   Handle xfer = transfer_collective();
@@ -388,12 +398,9 @@ void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
 template <class T>
 void read_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
                const std::function<void(int, int, int, const T*)>& row) {
-  std::vector<hsize_t> dims, start, count;
-  shape(layout, dims, start, count);
-  Handle dataset(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name),
-                 H5Dclose);
-  Handle file_space(H5Dget_space(dataset), H5Sclose);
-  check_shape(file_space, dims, name);
+  std::vector<hsize_t> start, count;
+  Handle file_space;
+  const Handle dataset = open_nodes(parent, name, layout, file_space, start, count);
   std::vector<T> buffer(std::size_t(layout.box.cells()));
   Handle xfer = transfer_collective();
   count[0] = 1;
