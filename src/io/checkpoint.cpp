@@ -120,7 +120,7 @@ CheckpointWriter::Written CheckpointWriter::write(const std::string& dir, MPI_Co
       } catch (const std::exception& e) {
         error_ = "cannot complete checkpoint " + final_path.string() + ": " + e.what();
       }
-      commit_seconds_ +=
+      last_commit_seconds_ =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     });
   }
@@ -131,6 +131,7 @@ CheckpointWriter::Written CheckpointWriter::write(const std::string& dir, MPI_Co
 void CheckpointWriter::join() {
   if (!commit_.joinable()) return;
   commit_.join();
+  commit_seconds_ += last_commit_seconds_;  // read only once the thread is done
   ++commits_;
 }
 

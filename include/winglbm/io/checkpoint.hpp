@@ -90,8 +90,9 @@ class CheckpointWriter {
  private:
   void join();
   std::thread commit_;
-  std::string error_;  // of the last commit, set by its thread
-  double commit_seconds_ = 0;
+  std::string error_;               // of the last commit, set by its thread
+  double last_commit_seconds_ = 0;  // set by the commit's thread
+  double commit_seconds_ = 0;       // of the joined commits
   int commits_ = 0;
 };
 
