@@ -155,12 +155,19 @@ std::size_t CoarseToFine<T>::bytes() const {
   return n;
 }
 
-// Per interface node: three time levels of 15 doubles, up to 16 stencil entries and as many
-// received coarse nodes.
+// Per interface node: three time levels of 15 doubles; its Field offset, first entry and node
+// (bytes()); its stencil entries, the product over the axes of 1 (a coarse position) or 4 (a
+// cubic stencil), 6.25 on average over a face whose in-plane positions alternate, counted as 7;
+// and the coarse nodes it receives, each sent and received once (15 values both ways, the
+// sender's offset and the receiver's index). A rank's patch of m x m face nodes needs about
+// (m/2 + 3)^2 coarse nodes, 1/4 + 3/m per face node: counted as 1/2 (m >= 12). The earlier
+// count (16 entries and 16 received nodes per node) was 4.8x the allocation of the default case.
 template <class T>
 std::size_t CoarseToFine<T>::bytes_for(const BlockGeometry& block, const Box& fine) {
-  return std::size_t(block.interface_nodes_in(fine)) *
-         (3 * 15 * 8 + 16 * sizeof(StencilNode) + 16 * 15 * sizeof(T));
+  const double per_node = 3 * 15 * 8 + 3 * sizeof(std::int64_t) + sizeof(Index3) +
+                          7 * sizeof(StencilNode) +
+                          0.5 * (2 * 15 * sizeof(T) + 2 * sizeof(std::int64_t));
+  return std::size_t(double(block.interface_nodes_in(fine)) * per_node);
 }
 
 template class CoarseToFine<double>;

@@ -3,8 +3,8 @@
 #   period_means     stopped in mid-period and continued (same and another rank count): every
 #                    period of summary.json equals the straight run's (1e-12) and the means that
 #                    postprocess/coefficients.py computes from forces.h5.
-#   kill_midrun      SIGKILL to one rank mid-run: --restart latest continues, forces.h5 and the
-#                    final populations bitwise equal to a straight run's.
+#   kill_midrun      SIGKILL to one rank mid-run (ten periods): --restart latest continues,
+#                    forces.h5 and the final populations bitwise equal to a straight run's.
 #   kill_checkpoint  one rank SIGKILLed in the middle of a checkpoint write (test hook): the
 #                    half-written file is never picked, the continued run equals a straight one.
 #   full_checkpoint  a checkpoint write fails on one rank as on a full disk (test hook): one
@@ -80,7 +80,9 @@ period_means)
   $py "$here/compare_summaries.py" straight split_ranks split_ranks/forces.h5
   ;;
 kill_midrun)
-  opts=(--set time.periods=4 --set output.checkpoint_every_steps=100)
+  # Ten periods (3000 steps) so that a loaded machine cannot finish the run between the first
+  # checkpoint's appearance and the kill (with four, it sometimes did).
+  opts=(--set time.periods=10 --set output.checkpoint_every_steps=100)
   run 2 --out straight "${opts[@]}" >/dev/null
   run 2 --out kill_midrun "${opts[@]}" >log 2>&1 &
   launcher=$!
@@ -88,8 +90,14 @@ kill_midrun)
     ls kill_midrun/checkpoints/checkpoint_*.h5 >/dev/null 2>&1 && break
     sleep 0.1
   done
-  pid=$(pgrep -f "^$bin run $input .*--out kill_midrun" | tail -n 1) || fail "no rank running"
-  kill -KILL "$pid"
+  pid=$(pgrep -f "^$bin run $input .*--out kill_midrun" | tail -n 1) || {
+    cat log
+    fail "no rank running"
+  }
+  kill -KILL "$pid" || {
+    cat log
+    fail "rank $pid exited before the kill"
+  }
   status=0
   wait "$launcher" || status=$?
   cat log

@@ -3,8 +3,8 @@
 // population copies of both levels and every interface buffer), for the default case and a
 // reduced paper case, on 1 and 2 ranks. The reference is the allocation itself. Not counted by
 // either: the immersed boundary's Lagrangian points and stencils (small) and output buffers.
-// The estimate may err high (it is what a job script asks for) by up to a quarter, low by no
-// more than 5 %.
+// The estimate may err high (it is what a job script asks for) by up to 10 %, low by no more
+// than 5 %.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -41,7 +41,7 @@ TEST(PlanMemory, EstimateMatchesTheTwoLevelAllocation) {
       std::printf("%s on %d ranks: estimate %.1f MiB, allocated %.1f MiB (ratio %.3f)\n", input,
                   test::world_size(), estimate / (1 << 20), actual / (1 << 20), estimate / actual);
     EXPECT_GT(estimate, 0.95 * actual) << input;
-    EXPECT_LT(estimate, 1.25 * actual) << input;
+    EXPECT_LT(estimate, 1.10 * actual) << input;
   }
 }
 
@@ -69,6 +69,23 @@ void check_two_level_storage(const char* streaming, double (&level_bytes)[2]) {
       Level<T>::bytes_for(spec.fine, grid.fine().decomposition().box);
   EXPECT_EQ(levels_estimate, levels) << streaming;
   level_bytes[in_place] = double(levels);
+  const Box& cbox = grid.coarse().decomposition().box;
+  const Box& fbox = grid.fine().decomposition().box;
+  const double c2f = double(max_over_ranks(grid.coarse_to_fine().bytes()));
+  const double f2c = double(max_over_ranks(grid.fine_to_coarse().bytes()));
+  const double c2f_estimate = double(max_over_ranks(CoarseToFine<T>::bytes_for(spec.block, fbox)));
+  const double f2c_estimate = double(max_over_ranks(FineToCoarse<T>::bytes_for(spec.block, cbox)));
+  if (test::world_rank() == 0)
+    std::printf("  coarse-to-fine: estimate %.3f MiB, allocated %.3f MiB; fine-to-coarse: "
+                "estimate %.3f MiB, allocated %.3f MiB\n",
+                c2f_estimate / (1 << 20), c2f / (1 << 20), f2c_estimate / (1 << 20),
+                f2c / (1 << 20));
+  // Each interface part within the whole estimate's bounds, but up to half high: its counts
+  // per node are bounds on averages (coarse_to_fine.cpp, fine_to_coarse.cpp).
+  EXPECT_GT(c2f_estimate, 0.95 * c2f) << streaming;
+  EXPECT_LT(c2f_estimate, 1.5 * c2f) << streaming;
+  EXPECT_GT(f2c_estimate, 0.95 * f2c) << streaming;
+  EXPECT_LT(f2c_estimate, 1.5 * f2c) << streaming;
   const double actual = double(max_over_ranks(grid.bytes()));
   const double estimate = double(plan.bytes_per_rank);
   if (test::world_rank() == 0)
@@ -78,7 +95,7 @@ void check_two_level_storage(const char* streaming, double (&level_bytes)[2]) {
         streaming, sizeof(T), test::world_size(), estimate / (1 << 20), actual / (1 << 20),
         double(levels) / (1 << 20));
   EXPECT_GT(estimate, 0.95 * actual) << streaming;
-  EXPECT_LT(estimate, 1.25 * actual) << streaming;
+  EXPECT_LT(estimate, 1.10 * actual) << streaming;
 }
 
 TEST(PlanMemory, EstimateMatchesTheTwoLevelAllocationInBothStorages) {
