@@ -76,10 +76,10 @@ void check_two_level_storage(const char* streaming, double (&level_bytes)[2]) {
   const double c2f_estimate = double(max_over_ranks(CoarseToFine<T>::bytes_for(spec.block, fbox)));
   const double f2c_estimate = double(max_over_ranks(FineToCoarse<T>::bytes_for(spec.block, cbox)));
   if (test::world_rank() == 0)
-    std::printf("  coarse-to-fine: estimate %.3f MiB, allocated %.3f MiB; fine-to-coarse: "
-                "estimate %.3f MiB, allocated %.3f MiB\n",
-                c2f_estimate / (1 << 20), c2f / (1 << 20), f2c_estimate / (1 << 20),
-                f2c / (1 << 20));
+    std::printf(
+        "  coarse-to-fine: estimate %.3f MiB, allocated %.3f MiB; fine-to-coarse: "
+        "estimate %.3f MiB, allocated %.3f MiB\n",
+        c2f_estimate / (1 << 20), c2f / (1 << 20), f2c_estimate / (1 << 20), f2c / (1 << 20));
   // Each interface part within the whole estimate's bounds, but up to half high: its counts
   // per node are bounds on averages (coarse_to_fine.cpp, fine_to_coarse.cpp).
   EXPECT_GT(c2f_estimate, 0.95 * c2f) << streaming;

@@ -127,7 +127,7 @@ class Level {
 
   LevelSpec spec_;
   Decomposition dec_;
-  Field<T> f_, f_next_;  // f_next_: two arrays only
+  Field<T> f_, f_next_;  // f_next_: two arrays, or in place once the block has shifted
   Parity parity_ = Parity::canonical;
   PopulationSlots slots_;
   PopulationHalo<T> halo_;
