@@ -460,6 +460,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
                                                                             // the run says done
   profile.set_checkpoint_commits(checkpoints.commits(), checkpoints.commit_seconds());
   profile.stop();
+  profile.gather_ranks(world);
   if (rank == 0) {
     write_summary(dir, plan, step, averager.periods(), state, profile, flight_columns);
     print_periods(plan, averager.periods(), flight_columns);

@@ -1,5 +1,6 @@
 #include "winglbm/app/run_profile.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "winglbm/io/json.hpp"
@@ -42,6 +43,33 @@ double RunProfile::ib_share_of_step() const {
   return seconds_[grid_step] > 0 ? seconds_[ib] / seconds_[grid_step] : 0;
 }
 
+void RunProfile::gather_ranks(MPI_Comm comm) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  std::vector<double> mine;
+  for (const Row& r : rows()) mine.push_back(r.seconds);
+  const int n = int(mine.size());
+  std::vector<double> all(rank == 0 ? std::size_t(n) * size : 0);
+  MPI_Gather(mine.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, 0, comm);
+  if (rank != 0) return;
+  ranks_ = size;
+  least_.assign(n, 0);
+  most_.assign(n, 0);
+  most_rank_.assign(n, 0);
+  for (int k = 0; k < n; ++k) {
+    least_[k] = most_[k] = all[k];
+    for (int r = 1; r < size; ++r) {
+      const double v = all[std::size_t(r) * n + k];
+      least_[k] = std::min(least_[k], v);
+      if (v > most_[k]) {
+        most_[k] = v;
+        most_rank_[k] = r;
+      }
+    }
+  }
+}
+
 std::string RunProfile::table() const {
   const double total = total_seconds();
   const double per_step = steps_ > 0 ? 1e3 / double(steps_) : 0;
@@ -51,16 +79,23 @@ std::string RunProfile::table() const {
                 "profile     where the wall time went (rank 0): %.3f s, %lld steps%s\n", total,
                 steps_, two_level_ ? " (coarse steps of 2 fine steps)" : "");
   s += line;
-  std::snprintf(line, sizeof line, "            %-36s %10s %7s %9s\n", "phase", "seconds", "share",
-                "ms/step");
+  const bool spread = ranks_ > 1;
+  std::snprintf(line, sizeof line, "            %-36s %10s %7s %9s%s\n", "phase", "seconds",
+                "share", "ms/step", spread ? "  over the ranks: least, most (rank)" : "");
   s += line;
-  auto add = [&](const std::string& name, double seconds) {
-    std::snprintf(line, sizeof line, "            %-36s %10.3f %5.1f %% %9.3f\n", name.c_str(),
+  auto add = [&](const std::string& name, double seconds, int k) {
+    std::snprintf(line, sizeof line, "            %-36s %10.3f %5.1f %% %9.3f", name.c_str(),
                   seconds, total > 0 ? 100 * seconds / total : 0.0, seconds * per_step);
     s += line;
+    if (spread && k >= 0) {
+      std::snprintf(line, sizeof line, "  %10.3f %10.3f (%d)", least_[k], most_[k], most_rank_[k]);
+      s += line;
+    }
+    s += "\n";
   };
-  for (const Row& r : rows()) add(r.name, r.seconds);
-  add("total", total);
+  int k = 0;
+  for (const Row& r : rows()) add(r.name, r.seconds, k++);
+  add("total", total, -1);
   std::snprintf(line, sizeof line,
                 "            immersed boundary: %.1f %% of the time step (the grid step with it)\n",
                 100 * ib_share_of_step());
@@ -96,8 +131,17 @@ std::string RunProfile::json() const {
         .add("MB_per_s", number(f.mb_per_s()))
         .inline_text();
   };
-  return json::Object()
-      .add("clock", json::quote("rank 0, MPI_Wtime"))
+  json::Object least, most;
+  if (ranks_ > 0) {
+    int k = 0;
+    for (const Row& r : rows()) {
+      least.add(r.key, number(least_[k]));
+      most.add(r.key, number(most_[k]));
+      ++k;
+    }
+  }
+  json::Object o;
+  o.add("clock", json::quote("rank 0, MPI_Wtime"))
       .add("total_seconds", number(total_seconds()))
       .add("steps", number(steps_))
       .add("phases", phases.inline_text())
@@ -108,8 +152,12 @@ std::string RunProfile::json() const {
                                      .add("background_seconds", number(commit_seconds_))
                                      .add("MB_per_s_with_write", number(committed_mb_per_s()))
                                      .inline_text())
-      .add("field_files", files(field_files_))
-      .block_text(1);
+      .add("field_files", files(field_files_));
+  if (ranks_ > 0)  // gathered at the end: each phase's least and most seconds over the ranks
+    o.add("ranks", number(ranks_))
+        .add("phases_least_over_ranks", least.inline_text())
+        .add("phases_most_over_ranks", most.inline_text());
+  return o.block_text(1);
 }
 
 }  // namespace winglbm

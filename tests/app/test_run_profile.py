@@ -11,7 +11,9 @@ time went. No timing value is asserted, only relations that hold whatever the ma
 - the checkpoint and field-file bytes are the sizes of the files on disk;
 - --profile prints the table, whose printed rows sum to its printed total (3 decimals each);
   without it nothing is printed, and summary.json has the profile all the same;
-- on one level there are no coarse or interface rows.
+- on one level there are no coarse or interface rows;
+- each phase's least and most seconds over the ranks bracket rank 0's (equal on one rank), and
+  the table prints them on 2 ranks.
 
     test_run_profile.py WINGLBM MPIEXEC [MPIEXEC_FLAGS...]
 """
@@ -60,6 +62,16 @@ class RunProfile(unittest.TestCase):
         self.assertGreaterEqual(p["ib_share_of_step"], 0.0)
         self.assertLessEqual(p["ib_share_of_step"], 1.0)
         self.assertEqual(p["steps"] * (2 if "coarse_sweep" in phases else 1), summary["steps"])
+        # The spread over the ranks (gathered at the end): rank 0's seconds of each phase lie
+        # between the least and the most of any rank.
+        least, most = p["phases_least_over_ranks"], p["phases_most_over_ranks"]
+        self.assertEqual(list(least), phases)
+        self.assertEqual(list(most), phases)
+        for name, seconds in p["phases"].items():
+            self.assertLessEqual(least[name], seconds, name)
+            self.assertGreaterEqual(most[name], seconds, name)
+            if p["ranks"] == 1:
+                self.assertEqual(least[name], most[name], name)
 
     def test_two_levels_with_profile(self):
         out, stdout, summary, elapsed = self.run_case(
@@ -68,6 +80,7 @@ class RunProfile(unittest.TestCase):
             "output.fields_every_periods=0.05")
         self.check_partition(summary, elapsed, TWO_LEVEL_PHASES)
         p = summary["profile"]
+        self.assertEqual(p["ranks"], 2)
         checkpoints = sorted((out / "checkpoints").glob("*.h5"))
         fields = sorted((out / "fields").glob("*.h5"))
         self.assertEqual(p["checkpoints"]["count"], len(checkpoints))
@@ -84,6 +97,7 @@ class RunProfile(unittest.TestCase):
         self.assertEqual(len(rows), len(TWO_LEVEL_PHASES), rows)
         self.assertAlmostEqual(sum(map(float, rows.values())), total,
                                delta=0.0005 * len(rows) + 1e-9)
+        self.assertRegex(table, r"over the ranks: least, most \(rank\)")
         self.assertRegex(table, r"immersed boundary: [0-9.]+ % of the time step")
         self.assertRegex(table, r"checkpoints: [0-9]+ written, [0-9.]+ MB in [0-9.]+ s: "
                                 r"[0-9]+ MB/s")

@@ -80,6 +80,12 @@ class RunProfile {
   // The immersed boundary's share of the time step (grid step with it, on rank 0).
   double ib_share_of_step() const;
 
+  // Collective, after stop(): every rank's rows to rank 0, which keeps each phase's least and
+  // most seconds over the ranks and the rank of the most. A phase where rank 0 waits for a
+  // slower rank (an allreduce, a transfer) is long on rank 0 and short on that rank: the
+  // spread names the imbalance that rank 0's clock alone books to the phase it waits in.
+  void gather_ranks(MPI_Comm comm);
+
   std::string table() const;  // for rank 0 to print
   std::string json() const;   // summary.json's "profile" object (inline)
 
@@ -104,6 +110,9 @@ class RunProfile {
   int commits_ = 0;
   double commit_seconds_ = 0;
   long long steps_ = 0;
+  int ranks_ = 0;                     // ranks gathered (0: not gathered)
+  std::vector<double> least_, most_;  // per row of rows(), over the ranks
+  std::vector<int> most_rank_;
 };
 
 }  // namespace winglbm
