@@ -144,7 +144,16 @@ def has_checkpoint(run_dir):
 
 
 def selected(manifest, only):
-    return [p for p in manifest["points"] if not only or any(o in p["name"] for o in only)]
+    """The points --only names: a value that is a point's whole name picks that point alone
+    (a name can be the start of another's: ..._retraction_cells0 and ..._retraction_cells0.65),
+    any other value every point whose name contains it."""
+    names = {p["name"] for p in manifest["points"]}
+
+    def picks(o, name):
+        return name == o if o in names else o in name
+
+    return [p for p in manifest["points"]
+            if not only or any(picks(o, p["name"]) for o in only)]
 
 
 # ---- subcommands -------------------------------------------------------------------------
@@ -301,7 +310,8 @@ def main(argv=None):
     common.add_argument("sweep", help="a sweep file (inputs/sweeps/*.toml) or an expanded folder")
     common.add_argument("--dir", help="sweep folder (default output/sweeps/<name>)")
     common.add_argument("--only", action="append", default=[],
-                        help="points whose name contains this (repeatable)")
+                        help="points whose name contains this, or the point of this "
+                        "exact name (repeatable)")
     common.add_argument("--binary", help="winglbm executable (default $WINGLBM_BINARY, else "
                         "build/winglbm of this repository)")
     sub.add_parser("expand", parents=[common], help="write the point folders")

@@ -114,6 +114,16 @@ class Sweep(unittest.TestCase):
                 self.assertEqual(c[section], base[section])
             self.assertEqual(c["time"]["period_steps"], base["time"]["period_steps"])
 
+    def test_only_picks_an_exact_name_alone(self):
+        import sweep as sweep_module
+        manifest = {"points": [{"name": n} for n in ("L20_r0", "L20_r0.65", "L24_r0")]}
+        pick = lambda *only: [p["name"] for p in sweep_module.selected(manifest, list(only))]
+        self.assertEqual(pick("L20_r0"), ["L20_r0"])  # not L20_r0.65, whose name it starts
+        self.assertEqual(pick("L20_"), ["L20_r0", "L20_r0.65"])
+        self.assertEqual(pick("r0"), ["L20_r0", "L20_r0.65", "L24_r0"])
+        self.assertEqual(pick("L20_r0", "L24"), ["L20_r0", "L24_r0"])
+        self.assertEqual(pick(), ["L20_r0", "L20_r0.65", "L24_r0"])
+
     def test_parts_union_without_duplicates(self):
         self.file.write_text(textwrap.dedent("""
             [sweep]
