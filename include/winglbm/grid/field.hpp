@@ -10,6 +10,8 @@
 #include <memory>
 #include <new>
 
+#include <sys/mman.h>
+
 #include "winglbm/grid/box.hpp"
 
 namespace winglbm {
@@ -25,8 +27,14 @@ class Field {
     sz_ = sy_ * (n_[1] + 2);
     stride_ = sz_ * (n_[2] + 2);
     const std::size_t bytes = std::size_t(stride_) * components_ * sizeof(T);
-    data_.reset(static_cast<T*>(std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
+    // A large field on 2 MiB pages where the kernel has transparent huge pages (also in its
+    // "madvise" mode): its allocation faults 512 times less often, and a sweep over its 15
+    // component streams needs fewer TLB entries. WINGLBM_HUGE_PAGES=0 turns it off.
+    const std::size_t align = bytes >= 2 * huge_page && huge_pages_wanted() ? huge_page : 64;
+    const std::size_t size = (bytes + align - 1) / align * align;
+    data_.reset(static_cast<T*>(std::aligned_alloc(align, size)));
     if (!data_) throw std::bad_alloc();
+    if (align == huge_page) madvise(data_.get(), size, MADV_HUGEPAGE);  // a hint: no error
     fill(T(0));
   }
 
@@ -69,6 +77,14 @@ class Field {
   static std::int64_t padded_row(int nx) {
     const std::int64_t per_line = 64 / sizeof(T);
     return ((nx + 2 + per_line - 1) / per_line) * per_line;
+  }
+  static constexpr std::size_t huge_page = std::size_t(2) << 20;
+  static bool huge_pages_wanted() {
+    static const bool wanted = [] {
+      const char* v = std::getenv("WINGLBM_HUGE_PAGES");
+      return !(v && v[0] == '0');
+    }();
+    return wanted;
   }
   struct Free {
     void operator()(T* p) const { std::free(p); }
