@@ -117,18 +117,26 @@ std::string xdmf_temporal_text(const std::vector<XdmfSnapshot>& snapshots) {
   return x.str();
 }
 
-std::vector<std::uint8_t> hidden_coarse_cells(const Index3& cn, const LevelPlacement& coarse,
-                                              const Index3& fn, const LevelPlacement& fine) {
-  const Index3 cells{std::max(cn[0] - 1, 0), std::max(cn[1] - 1, 0), std::max(cn[2] - 1, 0)};
-  std::vector<std::uint8_t> ghost(static_cast<std::size_t>(cells[0]) * cells[1] * cells[2], 0);
+// Per axis, the coarse cells i (between nodes i and i + 1) within the fine block's span: a
+// cell is under the block where it is on all three axes.
+std::array<std::vector<bool>, 3> hidden_coarse_axes(const Index3& cn, const LevelPlacement& coarse,
+                                                    const Index3& fn, const LevelPlacement& fine) {
   std::array<std::vector<bool>, 3> in;
   for (int a = 0; a < 3; ++a) {
     const double block_lo = fine.origin[a], block_hi = fine.origin[a] + (fn[a] - 1) * fine.spacing;
-    for (int i = 0; i < cells[a]; ++i) {
+    for (int i = 0; i < std::max(cn[a] - 1, 0); ++i) {
       const double lo = coarse.origin[a] + i * coarse.spacing;
       in[a].push_back(inside(lo, lo + coarse.spacing, block_lo, block_hi));
     }
   }
+  return in;
+}
+
+std::vector<std::uint8_t> hidden_coarse_cells(const Index3& cn, const LevelPlacement& coarse,
+                                              const Index3& fn, const LevelPlacement& fine) {
+  const Index3 cells{std::max(cn[0] - 1, 0), std::max(cn[1] - 1, 0), std::max(cn[2] - 1, 0)};
+  std::vector<std::uint8_t> ghost(static_cast<std::size_t>(cells[0]) * cells[1] * cells[2], 0);
+  const auto in = hidden_coarse_axes(cn, coarse, fn, fine);
   std::size_t k = 0;
   for (int z = 0; z < cells[2]; ++z)
     for (int y = 0; y < cells[1]; ++y)
@@ -158,9 +166,10 @@ void write_field_file(const std::string& path, MPI_Comm comm,
       // The coarse cells that the fine block covers, hidden (VTK's ghost convention).
       const LevelView<T>& c = levels[0];
       const LevelView<T>& f = levels[1];
-      const Index3 cn = c.level->decomposition().global;
-      const auto flags =
-          hidden_coarse_cells(cn, c.placement, f.level->decomposition().global, f.placement);
+      const Decomposition& d = c.level->decomposition();
+      const Index3 cn = d.global;
+      const auto in =
+          hidden_coarse_axes(cn, c.placement, f.level->decomposition().global, f.placement);
       h5::Handle group = h5::open_group(file, c.name);
       const char* axes[3] = {"xc", "yc", "zc"};
       for (int a = 0; a < 3; ++a) {
@@ -170,10 +179,16 @@ void write_field_file(const std::string& path, MPI_Comm comm,
         h5::write_array(group, axes[a], H5T_NATIVE_DOUBLE, {hsize_t(v.size())}, v, writer);
         h5::make_scale(group, axes[a]);
       }
-      h5::write_array(group, "vtkGhostType", H5T_NATIVE_UINT8,
-                      {hsize_t(std::max(cn[2] - 1, 0)), hsize_t(std::max(cn[1] - 1, 0)),
-                       hsize_t(std::max(cn[0] - 1, 0))},
-                      std::vector<double>(flags.begin(), flags.end()), writer);
+      // Each rank writes the cells that start at its nodes (the whole array on every rank, as
+      // before, was 9 bytes per coarse cell on each: 3.4 GB per rank on the Re = 1000 grid).
+      h5::NodeLayout cells{{std::max(cn[0] - 1, 0), std::max(cn[1] - 1, 0), std::max(cn[2] - 1, 0)},
+                           d.box};
+      for (int a = 0; a < 3; ++a) cells.box.hi[a] = std::min(cells.box.hi[a], cells.global[a]);
+      const Index3 lo = cells.box.lo;
+      h5::write_nodes(
+          group, "vtkGhostType", cells, H5T_NATIVE_UINT8, [&](int, int x, int y, int z) {
+            return in[0][lo[0] + x] && in[1][lo[1] + y] && in[2][lo[2] + z] ? 32.0 : 0.0;
+          });
       h5::attach_scales(group, "vtkGhostType", {"zc", "yc", "xc"});
       for (const char* s : {"xc", "yc", "zc", "vtkGhostType"}) {
         const Description d = describe_field(s);

@@ -94,6 +94,49 @@ TEST(FieldFile, CoarseCellsUnderTheFineBlockAreHidden) {
   EXPECT_EQ(hidden, 4u);
 }
 
+// With two levels each rank writes the vtkGhostType of the coarse cells at its own nodes: the
+// dataset read back on rank 0 is hidden_coarse_cells of the whole level (the test above), on 1
+// and 2 ranks alike.
+TEST(FieldFile, EveryRankWritesItsPartOfTheHiddenCells) {
+  int size = 1, rank = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  LevelSpec cs, fs;
+  cs.nodes = {10, 9, 12};
+  fs.nodes = {7, 5, 9};
+  cs.tau = fs.tau = 0.6;
+  cs.rank_grid = choose_rank_grid(size, cs.nodes, {0, 0, 0});
+  fs.rank_grid = choose_rank_grid(size, fs.nodes, {0, 0, 0});
+  Level<double> coarse(MPI_COMM_WORLD, cs), fine(MPI_COMM_WORLD, fs);
+  const LevelPlacement cp{{0, 0, 0}, 2.0}, fp{{4, 6, 2}, 1.0};
+  FieldFileInfo info;
+  const std::string path = "field_file_ghost_np" + std::to_string(size) + ".h5";
+  write_field_file<double>(path, MPI_COMM_WORLD, {{"coarse", &coarse, cp}, {"fine", &fine, fp}},
+                           info);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank != 0) return;
+  const auto want = hidden_coarse_cells(cs.nodes, cp, fs.nodes, fp);
+  std::size_t hidden = 0;
+  for (auto g : want) hidden += g != 0;
+  EXPECT_EQ(hidden, std::size_t(3 * 2 * 4));  // x 4..10, y 6..10, z 2..10 in fine cells
+  std::vector<std::uint8_t> got(want.size(), 99);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const hid_t d = H5Dopen2(file, "coarse/vtkGhostType", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t space = H5Dget_space(d);
+  hsize_t shape[3];
+  ASSERT_EQ(H5Sget_simple_extent_dims(space, shape, nullptr), 3);
+  EXPECT_EQ(shape[0], 11u);
+  EXPECT_EQ(shape[1], 8u);
+  EXPECT_EQ(shape[2], 9u);
+  H5Dread(d, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, got.data());
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(file);
+  EXPECT_EQ(got, want);
+}
+
 // fields.xmf lists the complete field files of a run folder up to a step, in step order, and
 // leaves out those after it (a crashed run's, before a restart rewrites them) and broken ones.
 TEST(FieldFile, TemporalXdmfIsRebuiltFromTheFilesPresent) {
