@@ -4,7 +4,7 @@ namespace winglbm {
 
 Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghost, double h) {
   const Index3 n = u.interior();
-  Field<double> q(1, n);
+  Field<double> q(1, n, Field<double>::Uninitialised{});  // every owned node written below
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const Index3 p{x, y, z};
     double g[3][3];  // g[i][j] = du_i / dx_j

@@ -25,7 +25,8 @@ template <class T>
 void write_level_fields(hid_t file, const std::string& name, const Level<T>& level,
                         const LevelPlacement& placement) {
   const Index3 n = level.populations().interior();
-  Field<double> u(3, n), p(1, n);
+  // Written in full below (u's ghost faces by the exchange, where a neighbour has them).
+  Field<double> u(3, n, Field<double>::Uninitialised{}), p(1, n, Field<double>::Uninitialised{});
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const d3q15::Moments m = level.moments_at(x, y, z);
     p(0, x, y, z) = m.p;

@@ -4,13 +4,13 @@
 // write its ghost and boundary layers.
 #pragma once
 
+#include <sys/mman.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <new>
-
-#include <sys/mman.h>
 
 #include "winglbm/grid/box.hpp"
 
@@ -22,7 +22,14 @@ class Field {
   Field() = default;
   // `interior`: the number of owned nodes per axis. Local node coordinates run from -1
   // (ghost) through 0 .. n-1 (owned) to n (ghost).
-  Field(int components, Index3 interior) : components_(components), n_(interior) {
+  // Every value zero.
+  Field(int components, Index3 interior) : Field(components, interior, Uninitialised{}) {
+    fill(T(0));
+  }
+  // Values left as the allocation has them, for a field its user writes in full before it
+  // reads (field files' moments): no pass over memory to zero it.
+  struct Uninitialised {};
+  Field(int components, Index3 interior, Uninitialised) : components_(components), n_(interior) {
     sy_ = padded_row(n_[0]);
     sz_ = sy_ * (n_[1] + 2);
     stride_ = sz_ * (n_[2] + 2);
@@ -35,7 +42,6 @@ class Field {
     data_.reset(static_cast<T*>(std::aligned_alloc(align, size)));
     if (!data_) throw std::bad_alloc();
     if (align == huge_page) madvise(data_.get(), size, MADV_HUGEPAGE);  // a hint: no error
-    fill(T(0));
   }
 
   int components() const { return components_; }
