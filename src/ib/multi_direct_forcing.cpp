@@ -107,16 +107,24 @@ void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
                                         double* extra_total) const {
   // eqs. (A.10), (A.16): the partial sums over this rank's nodes, then the sum over ranks (with
   // `extra` added up in the same reduction, when given).
+  // The sums are kept in locals: through partial[] the compiler must assume that each store may
+  // change node_u, and every entry waited for the last one's store (a chain of store-to-load
+  // latencies). Same additions in the same order, so the same bits.
   const std::size_t n = stencil_begin_.size() - 1;
   std::vector<double> partial(3 * n + (extra ? 3 : 0), 0.0);
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < n; ++k) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
     for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
       const double w = stencil_weight_[e];
       const double* u = &node_u[3 * std::size_t(stencil_slot_[e])];
-      partial[3 * k] += w * u[0];
-      partial[3 * k + 1] += w * u[1];
-      partial[3 * k + 2] += w * u[2];
+      s0 += w * u[0];
+      s1 += w * u[1];
+      s2 += w * u[2];
     }
+    partial[3 * k] = s0;
+    partial[3 * k + 1] = s1;
+    partial[3 * k + 2] = s2;
+  }
   if (extra) std::copy(extra, extra + 3, partial.begin() + 3 * std::ptrdiff_t(n));
   point_u.resize(partial.size());
   reduce_(partial.data(), point_u.data(), int(partial.size()));
@@ -130,12 +138,14 @@ void MultiDirectForcing<T>::spread(const std::vector<double>& g_points, const Ei
   std::fill(g_nodes.begin(), g_nodes.end(), 0.0);
   for (std::size_t k = 0; k + 1 < stencil_begin_.size(); ++k) {
     const double dv = dV(Eigen::Index(k));
+    // The point's g in locals: g_nodes' stores could otherwise change g_points for the compiler.
+    const double g0 = g_points[3 * k], g1 = g_points[3 * k + 1], g2 = g_points[3 * k + 2];
     for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
       const double wd = stencil_weight_[e] * dv;
       double* g = &g_nodes[3 * std::size_t(stencil_slot_[e])];
-      g[0] += wd * g_points[3 * k];
-      g[1] += wd * g_points[3 * k + 1];
-      g[2] += wd * g_points[3 * k + 2];
+      g[0] += wd * g0;
+      g[1] += wd * g1;
+      g[2] += wd * g2;
     }
   }
 }
