@@ -107,6 +107,18 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         // 1. The receives, then the rows that feed the messages (interior_rows): the planes
         //    below and above the interior's, and the rows beside it in each of its planes.
         halo([&] { halo_.begin(move); });
+        // A periodic x with one rank along it: its copies plane by plane behind the sweep
+        // (PopulationHalo::copy_x_planes), up to plane `ready` - 1: a pulled plane once its
+        // rows are swept, a pushed one once the planes on either side are too.
+        const bool x_planes = halo_.has_x_self();
+        if (x_planes) halo_.begin_copying_x_by_planes();
+        int copied = 0;
+        const auto copy_x_until = [&](int ready) {
+          if (!x_planes || ready <= copied) return;
+          halo([&] { halo_.copy_x_planes(streamed, copied, ready); });
+          copied = ready;
+        };
+        const int lag = move == PopulationHalo<T>::Move::push ? 1 : 0;
         sweep({0, n[1], 0, interior->z_lo});
         sweep({0, interior->y_lo, interior->z_lo, interior->z_hi});
         sweep({interior->y_hi, n[1], interior->z_lo, interior->z_hi});
@@ -122,11 +134,13 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         constexpr int planes_per_test = 4;
         for (int z = interior->z_lo; z < interior->z_hi; ++z) {
           sweep({interior->y_lo, interior->y_hi, z, z + 1});
+          copy_x_until(z + 1 - lag);
           plane_read(z);
           if ((z - interior->z_lo) % planes_per_test == planes_per_test - 1)
             halo([&] { halo_.test(); });
         }
         complete_sweep_stores();
+        copy_x_until(n[2]);
         for (int z = interior->z_hi; z < n[2]; ++z) plane_read(z);
         // 3. Wait, and unpack what came.
         halo([&] { halo_.finish(streamed); });

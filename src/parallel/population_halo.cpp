@@ -1,5 +1,7 @@
 #include "winglbm/parallel/population_halo.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -70,6 +72,8 @@ PopulationHalo<T>::PopulationHalo(const Decomposition& dec, const Field<T>& layo
         link.to = to;
         link.from = from;
         link.tag = direction_index(dx, dy, dz);
+        link.x_self = to == dec.rank && from == dec.rank && dy == 0 && dz == 0;
+        has_x_self_ = has_x_self_ || link.x_self;
         for (int i = 0; i < d3q15::Q; ++i) {
           bool crosses = true;
           for (int a = 0; a < 3; ++a)
@@ -111,6 +115,7 @@ void PopulationHalo<T>::begin(Move move) {
   if (in_move_) throw std::logic_error("PopulationHalo::begin: the last move is not finished");
   in_move_ = true;
   move_ = move;
+  x_by_planes_ = false;
   const bool pull = move == Move::pull;
   posted_ = 0;
   for (std::size_t k = 0; k < links_.size(); ++k) {
@@ -148,29 +153,47 @@ void PopulationHalo<T>::test() {
   if (posted_ > 0) MPI_Testall(posted_, requests_.data(), &done, MPI_STATUSES_IGNORE);
 }
 
+// A periodic axis with a single rank along it: this rank is its own neighbour, and a direct
+// copy between the ghost layer and the owned nodes replaces the message: the slabs of `l`
+// within planes [z_lo, z_hi).
+template <class T>
+void PopulationHalo<T>::copy_self(Field<T>& f, const Link& l, int z_lo, int z_hi) const {
+  const bool pull = move_ == Move::pull;
+  const std::vector<Slab>& packed = pull ? l.recv : l.send;
+  const std::vector<Slab>& unpacked = pull ? l.send : l.recv;
+  for (std::size_t s = 0; s < l.send.size(); ++s) {
+    T* data = f.component(l.send[s].population);
+    const Box& to = unpacked[s].box;
+    Box from = packed[s].box;
+    const std::int64_t shift =
+        f.index(to.lo[0], to.lo[1], to.lo[2]) - f.index(from.lo[0], from.lo[1], from.lo[2]);
+    from.lo[2] = std::max(from.lo[2], z_lo);
+    from.hi[2] = std::min(from.hi[2], z_hi);
+    for_each_node(from, [&](int x, int y, int z) {
+      const std::int64_t k = f.index(x, y, z);
+      data[k + shift] = data[k];
+    });
+  }
+}
+
+template <class T>
+void PopulationHalo<T>::copy_x_planes(Field<T>& f, int z_lo, int z_hi) const {
+  if (!in_move_ || !x_by_planes_)
+    throw std::logic_error("PopulationHalo::copy_x_planes outside a move copying x by planes");
+  for (const Link& l : links_)
+    if (l.x_self) copy_self(f, l, z_lo, z_hi);
+}
+
 template <class T>
 void PopulationHalo<T>::finish(Field<T>& f) {
   if (!in_move_) throw std::logic_error("PopulationHalo::finish before begin");
   const bool pull = move_ == Move::pull;
-  auto packed = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.recv : l.send; };
   auto unpacked = [&](const Link& l) -> const std::vector<Slab>& { return pull ? l.send : l.recv; };
-  // A periodic axis with a single rank along it: this rank is its own neighbour, and a
-  // direct copy between the ghost layer and the owned nodes replaces the message. It comes
-  // here, after every sweep, since a sweep's line kernel writes the owned x-face slots it fills.
-  for (const Link& l : links_) {
-    if (l.to != rank_ || l.from != rank_) continue;
-    for (std::size_t s = 0; s < l.send.size(); ++s) {
-      T* data = f.component(l.send[s].population);
-      const Box& from = packed(l)[s].box;
-      const Box& to = unpacked(l)[s].box;
-      const std::int64_t shift =
-          f.index(to.lo[0], to.lo[1], to.lo[2]) - f.index(from.lo[0], from.lo[1], from.lo[2]);
-      for_each_node(from, [&](int x, int y, int z) {
-        const std::int64_t k = f.index(x, y, z);
-        data[k + shift] = data[k];
-      });
-    }
-  }
+  // The self copies come here, after every sweep, since a sweep's line kernel writes the
+  // owned x-face slots it fills (those of x made by copy_x_planes when the sweep asked).
+  for (const Link& l : links_)
+    if (l.to == rank_ && l.from == rank_ && !(l.x_self && x_by_planes_))
+      copy_self(f, l, INT_MIN, INT_MAX);
   MPI_Waitall(posted_, requests_.data(), MPI_STATUSES_IGNORE);
   posted_ = 0;
   in_move_ = false;

@@ -44,8 +44,22 @@ class PopulationHalo {
   void test();
   void finish(Field<T>& f);
 
+  // A periodic x axis with one rank along it makes this rank its own neighbour along x: its
+  // copies go from one end of each row to the other end of the same row, a strided pass over
+  // every row of the box when finish() makes them after the sweep. A sweep that goes plane by
+  // plane can make them itself while the rows are in cache: begin_copying_x_by_planes()
+  // (between begin and finish) takes them out of finish(), and copy_x_planes(f, z_lo, z_hi)
+  // makes those of planes [z_lo, z_hi) (each plane once, all of them before finish). After a
+  // pull a plane's copies may be made once its own rows are swept; after a push once the
+  // planes z - 1 .. z + 1 are (its ghost values come from them).
+  bool has_x_self() const { return has_x_self_; }
+  void begin_copying_x_by_planes() { x_by_planes_ = true; }
+  void copy_x_planes(Field<T>& f, int z_lo, int z_hi) const;
+
  private:
   void move(Field<T>& f, Move move);
+  struct Link;
+  void copy_self(Field<T>& f, const Link& l, int z_lo, int z_hi) const;
   struct Slab {
     int population;
     Box box;  // local node coordinates (ghosts at -1 and n)
@@ -54,6 +68,7 @@ class PopulationHalo {
   // its values beyond d, which land on this rank's owned nodes facing -d. Tag: index of d.
   struct Link {
     int to = MPI_PROC_NULL, from = MPI_PROC_NULL, tag = 0;
+    bool x_self = false;     // its own neighbour, direction (+-1, 0, 0): copies within rows
     std::vector<Slab> send;  // ghost nodes of this rank
     std::vector<Slab> recv;  // owned nodes of this rank
     std::size_t send_count = 0, recv_count = 0;
@@ -65,6 +80,8 @@ class PopulationHalo {
   std::vector<MPI_Request> requests_;
   int posted_ = 0;        // requests_ in flight
   bool in_move_ = false;  // between begin and finish
+  bool has_x_self_ = false;
+  bool x_by_planes_ = false;  // this move's x self-copies made by copy_x_planes
   Move move_ = Move::push;
 };
 
