@@ -108,8 +108,8 @@ void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
   // eqs. (A.10), (A.16): the partial sums over this rank's nodes, then the sum over ranks (with
   // `extra` added up in the same reduction, when given).
   // The sums are kept in locals: through partial[] the compiler must assume that each store may
-  // change node_u, and every entry waited for the last one's store (a chain of store-to-load
-  // latencies). Same additions in the same order, so the same bits.
+  // change node_u, and every entry would wait for the last one's store (a chain of store-to-
+  // load latencies).
   const std::size_t n = stencil_begin_.size() - 1;
   std::vector<double> partial(3 * n + (extra ? 3 : 0), 0.0);
   for (std::size_t k = 0; k < n; ++k) {

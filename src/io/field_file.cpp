@@ -179,8 +179,7 @@ void write_field_file(const std::string& path, MPI_Comm comm,
         h5::write_array(group, axes[a], H5T_NATIVE_DOUBLE, {hsize_t(v.size())}, v, writer);
         h5::make_scale(group, axes[a]);
       }
-      // Each rank writes the cells that start at its nodes (the whole array on every rank, as
-      // before, was 9 bytes per coarse cell on each: 3.4 GB per rank on the Re = 1000 grid).
+      // Each rank writes the cells that start at its nodes: no rank holds the whole array.
       h5::NodeLayout cells{{std::max(cn[0] - 1, 0), std::max(cn[1] - 1, 0), std::max(cn[2] - 1, 0)},
                            d.box};
       for (int a = 0; a < 3; ++a) cells.box.hi[a] = std::min(cells.box.hi[a], cells.global[a]);

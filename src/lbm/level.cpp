@@ -161,8 +161,8 @@ void Level<T>::replace_populations(const std::function<void(const Field<T>&, Fie
     throw std::logic_error("replace_populations needs the canonical storage");
   // In place, the moved populations are built in a second array allocated at the first shift
   // and kept: a free-flight run shifts its block tens of times per period, and a fresh array
-  // each time paid its page faults (the fine level's whole size) on every shift. check counts
-  // it (plan.cpp) for a block that follows the body.
+  // would pay its page faults (the fine level's whole size) on every shift. check counts it
+  // (plan.cpp) for a block that follows the body.
   if (spec_.streaming == Streaming::aa && f_next_.bytes() == 0)
     f_next_ = Field<T>(d3q15::Q, box_size(dec_));
   build(f_, f_next_);

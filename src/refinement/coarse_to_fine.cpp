@@ -160,8 +160,7 @@ std::size_t CoarseToFine<T>::bytes() const {
 // cubic stencil), 6.25 on average over a face whose in-plane positions alternate, counted as 7;
 // and the coarse nodes it receives, each sent and received once (15 values both ways, the
 // sender's offset and the receiver's index). A rank's patch of m x m face nodes needs about
-// (m/2 + 3)^2 coarse nodes, 1/4 + 3/m per face node: counted as 1/2 (m >= 12). The earlier
-// count (16 entries and 16 received nodes per node) was 4.8x the allocation of the default case.
+// (m/2 + 3)^2 coarse nodes, 1/4 + 3/m per face node: counted as 1/2 (m >= 12).
 template <class T>
 std::size_t CoarseToFine<T>::bytes_for(const BlockGeometry& block, const Box& fine) {
   const double per_node = 3 * 15 * 8 + 3 * sizeof(std::int64_t) + sizeof(Index3) +
