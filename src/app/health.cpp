@@ -1,6 +1,7 @@
 #include "winglbm/app/health.hpp"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 
@@ -19,25 +20,39 @@ NodePlace share(const std::vector<LevelView<T>>& levels, int owner, int level, c
   return {levels.at(std::size_t(buffer[0])).name, {buffer[1], buffer[2], buffer[3]}};
 }
 
-// Whether node `g` of level `l` lies within a finer level's nodes: its values there are
-// restricted from that level (refinement/restriction.hpp), so a fault is named where it was
-// computed.
+// Which of this rank's nodes of level `l` lie within a finer level's nodes: their values there
+// are restricted from that level (refinement/restriction.hpp), so a fault is named where it was
+// computed. A node is covered when it is inside a finer level on every axis, so the test is
+// kept per axis, once per check: `axis[a][i]` for local index i along axis a, one set per
+// finer level.
+struct Cover {
+  std::array<std::vector<char>, 3> axis;
+  bool contains(int x, int y, int z) const { return axis[0][x] && axis[1][y] && axis[2][z]; }
+};
+
 template <class T>
-bool covered_by_finer(const std::vector<LevelView<T>>& levels, std::size_t l, const Index3& g) {
+std::vector<Cover> finer_levels_over(const std::vector<LevelView<T>>& levels, std::size_t l) {
   const LevelPlacement& at = levels[l].placement;
+  const Level<T>& level = *levels[l].level;
+  const Index3& lo = level.decomposition().box.lo;
+  const Index3 n_local = level.populations().interior();
+  std::vector<Cover> covers;
   for (const LevelView<T>& finer : levels) {
     const LevelPlacement& p = finer.placement;
     if (p.spacing >= at.spacing) continue;
     const Index3& n = finer.level->decomposition().global;
-    bool inside = true;
+    Cover c;
     for (int a = 0; a < 3; ++a) {
-      const double position = at.origin[a] + at.spacing * g[a];
-      inside =
-          inside && position >= p.origin[a] && position <= p.origin[a] + p.spacing * (n[a] - 1);
+      c.axis[a].resize(std::size_t(n_local[a]));
+      for (int i = 0; i < n_local[a]; ++i) {
+        const double position = at.origin[a] + at.spacing * (lo[a] + i);
+        c.axis[a][std::size_t(i)] =
+            position >= p.origin[a] && position <= p.origin[a] + p.spacing * (n[a] - 1);
+      }
     }
-    if (inside) return true;
+    covers.push_back(std::move(c));
   }
-  return false;
+  return covers;
 }
 
 }  // namespace
@@ -59,12 +74,14 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
   for (std::size_t l = 0; l < levels.size(); ++l) {
     const Level<T>& level = *levels[l].level;
     const Index3& lo = level.decomposition().box.lo;
+    const std::vector<Cover> covers = finer_levels_over(levels, l);
     for_each_node(Box{{0, 0, 0}, level.populations().interior()}, [&](int x, int y, int z) {
       T fi[d3q15::Q];
       double node_mass = 0;
       for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = level.population(i, x, y, z);
       mass += node_mass;
-      if (covered_by_finer(levels, l, {lo[0] + x, lo[1] + y, lo[2] + z})) return;
+      for (const Cover& c : covers)
+        if (c.contains(x, y, z)) return;
       const d3q15::Moments m = d3q15::moments(fi);
       const double u2 = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
       if (!std::isfinite(node_mass) || !std::isfinite(u2)) {
