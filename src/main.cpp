@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
                       "time the kernel and the two-level step (fine fraction 0.25 unless "
                       "given) and keep their per-rank rates for check's estimates "
                       "($WINGLBM_CALIBRATION, else ~/.config/winglbm/calibration.json)");
+  bench_cmd->add_flag("--ib", bench.ib,
+                      "time the immersed boundary's forcing (5 iterations) alone: two spheres "
+                      "of points, 0.25 and 0.75 of the cube's side across, in ms per forcing");
 
   int status = 0;
   try {

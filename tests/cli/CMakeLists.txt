@@ -49,6 +49,9 @@ winglbm_cli_test(cli_bench_two_level EXPECT_RC 0
                  EXPECT_REGEX "repeat 2: two-level.*fine->coarse restriction.*coupling \\(interface\\) overhead: .* median of the repeats.*multi-block overhead .* median of the repeats"
                  PROCESSES 2 LABELS unit mpi
                  ARGS bench --cells 32 --fine-fraction 0.25 --steps 2 --repeat 2)
+winglbm_cli_test(cli_bench_ib EXPECT_RC 0
+                 EXPECT_REGEX "immersed boundary, [0-9]+ points: .* ms per forcing.*ib: .* ms fixed \\+ .* us per point per forcing \\(2 ranks\\)"
+                 PROCESSES 2 LABELS unit mpi ARGS bench --cells 24 --ib --steps 2 --repeat 1)
 winglbm_cli_test(cli_bench_bad_fraction EXPECT_RC 2 EXPECT_REGEX "--fine-fraction in .0, 1. .got 1.5."
                  LABELS unit ARGS bench --cells 32 --fine-fraction 1.5)
 

@@ -36,6 +36,9 @@ struct BenchOptions {
   // Time the kernel (--cells) and the two-level step (--fine-fraction, default 0.25) and keep
   // their per-rank rates in the calibration file (app/calibration.hpp).
   bool calibrate = false;
+  // Time the immersed boundary's forcing alone (two spheres of points in the --cells cube):
+  // ms per forcing of each, and the fit fixed + per point.
+  bool ib = false;
   std::string streaming =
       "aa";  // the population storage: aa (in place, the runs' default) or two_array
 };
