@@ -331,9 +331,9 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
   try {
     if (o.calibrate) return calibrate(o, world, rank, size);
     if (o.ib) {
-      const auto [fixed, per_point] =
-          o.precision == "double" ? bench_ib<double>(o, world, rank, size, o.cells)
-                                  : bench_ib<float>(o, world, rank, size, o.cells);
+      const auto [fixed, per_point] = o.precision == "double"
+                                          ? bench_ib<double>(o, world, rank, size, o.cells)
+                                          : bench_ib<float>(o, world, rank, size, o.cells);
       if (rank == 0)
         std::printf("ib: %.3f ms fixed + %.3f us per point per forcing (%d ranks)\n", 1e3 * fixed,
                     1e6 * per_point, size);
