@@ -27,7 +27,6 @@ NodePlace share(const std::vector<LevelView<T>>& levels, int owner, int level, c
 // finer level.
 struct Cover {
   std::array<std::vector<char>, 3> axis;
-  bool contains(int x, int y, int z) const { return axis[0][x] && axis[1][y] && axis[2][z]; }
 };
 
 template <class T>
@@ -75,26 +74,40 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
     const Level<T>& level = *levels[l].level;
     const Index3& lo = level.decomposition().box.lo;
     const std::vector<Cover> covers = finer_levels_over(levels, l);
-    for_each_node(Box{{0, 0, 0}, level.populations().interior()}, [&](int x, int y, int z) {
-      T fi[d3q15::Q];
-      double node_mass = 0;
-      for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = level.population(i, x, y, z);
-      mass += node_mass;
-      for (const Cover& c : covers)
-        if (c.contains(x, y, z)) return;
-      const d3q15::Moments m = d3q15::moments(fi);
-      const double u2 = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
-      if (!std::isfinite(node_mass) || !std::isfinite(u2)) {
-        if (bad_level < 0) {
-          bad_level = int(l);
-          bad_node = {lo[0] + x, lo[1] + y, lo[2] + z};
+    // Row by row (x fastest, as for_each_node): f_i of node (x, y, z) at row_i[x].
+    const Field<T>& f = level.populations();
+    const Index3 n = f.interior();
+    std::vector<const Cover*> over_row;  // the covers that hold the row's (y, z)
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y) {
+        const T* row_i[d3q15::Q];
+        for (int i = 0; i < d3q15::Q; ++i)
+          row_i[i] = f.component(0) + level.slots().at[i] + f.index(0, y, z);
+        over_row.clear();
+        for (const Cover& c : covers)
+          if (c.axis[1][std::size_t(y)] && c.axis[2][std::size_t(z)]) over_row.push_back(&c);
+        for (int x = 0; x < n[0]; ++x) {
+          T fi[d3q15::Q];
+          double node_mass = 0;
+          for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = row_i[i][x];
+          mass += node_mass;
+          bool covered = false;
+          for (const Cover* c : over_row) covered = covered || c->axis[0][std::size_t(x)];
+          if (covered) continue;
+          const d3q15::Moments m = d3q15::moments(fi);
+          const double u2 = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
+          if (!std::isfinite(node_mass) || !std::isfinite(u2)) {
+            if (bad_level < 0) {
+              bad_level = int(l);
+              bad_node = {lo[0] + x, lo[1] + y, lo[2] + z};
+            }
+          } else if (u2 > speed2) {
+            speed2 = u2;
+            fast_level = int(l);
+            fast_node = {lo[0] + x, lo[1] + y, lo[2] + z};
+          }
         }
-      } else if (u2 > speed2) {
-        speed2 = u2;
-        fast_level = int(l);
-        fast_node = {lo[0] + x, lo[1] + y, lo[2] + z};
       }
-    });
   }
   FlowHealth h;
   MPI_Allreduce(&mass, &h.mass, 1, MPI_DOUBLE, MPI_SUM, comm);
