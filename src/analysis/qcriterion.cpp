@@ -2,9 +2,12 @@
 
 namespace winglbm {
 
-Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghost, double h) {
+namespace {
+
+// store(x, y, z, Q) for every owned node, in for_each_node's order.
+template <class Store>
+void each_q(const Field<double>& u, const FaceGhosts& ghost, double h, Store store) {
   const Index3 n = u.interior();
-  Field<double> q(1, n, Field<double>::Uninitialised{});  // every owned node written below
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const Index3 p{x, y, z};
     double g[3][3];  // g[i][j] = du_i / dx_j
@@ -33,9 +36,21 @@ Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghost, doubl
     double tr = 0;  // (du_i/dx_j)(du_j/dx_i)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) tr += g[i][j] * g[j][i];
-    q(0, x, y, z) = -tr;  // eq. (13)
+    store(x, y, z, -tr);  // eq. (13)
   });
+}
+
+}  // namespace
+
+Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghost, double h) {
+  Field<double> q(1, u.interior(), Field<double>::Uninitialised{});  // every owned node written
+  each_q(u, ghost, h, [&](int x, int y, int z, double v) { q(0, x, y, z) = v; });
   return q;
+}
+
+void q_criterion(const Field<double>& u, const FaceGhosts& ghost, double h, float* out) {
+  std::size_t k = 0;
+  each_q(u, ghost, h, [&](int, int, int, double v) { out[k++] = float(v); });
 }
 
 }  // namespace winglbm

@@ -363,6 +363,22 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
     write_as(0.0);
 }
 
+template <class S>
+void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
+                        const S* data) {
+  std::vector<hsize_t> dims, start, count;
+  shape(layout, dims, start, count);
+  const std::size_t n = std::size_t(layout.box.cells()) * layout.components;
+  Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle dataset = create_dataset(parent, name, native_type<S>(), file_space);
+  Handle mem_space = select_box(file_space, layout, start, count);
+  write_checked(parent, name, dataset, native_type<S>(), mem_space, file_space, data,
+                sizeof(S) * n);
+}
+
+template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const float*);
+template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const double*);
+
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
                 const std::function<void(int, int, int, int, double)>& store) {
   std::vector<hsize_t> start, count;

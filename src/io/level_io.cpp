@@ -24,31 +24,48 @@ h5::NodeLayout layout_of(const Level<T>& level, int components, bool components_
 template <class T>
 void write_level_fields(hid_t file, const std::string& name, const Level<T>& level,
                         const LevelPlacement& placement) {
-  const Index3 n = level.populations().interior();
-  // Written in full below (u's ghost faces by the exchange, where a neighbour has them).
-  Field<double> u(3, n, Field<double>::Uninitialised{}), p(1, n, Field<double>::Uninitialised{});
-  for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
-    const d3q15::Moments m = level.moments_at(x, y, z);
-    p(0, x, y, z) = m.p;
-    u(0, x, y, z) = m.ux;
-    u(1, x, y, z) = m.uy;
-    u(2, x, y, z) = m.uz;
-  });
+  // One pass over the populations, row by row (a row of f_i is contiguous whatever the parity):
+  // u and p as float in the file's order, and u in double with ghost layers for Q's
+  // differences. The values are those of moments_at, converted to float once.
+  const Field<T>& f = level.populations();
+  const Index3 n = f.interior();
+  const std::size_t cells = std::size_t(n[0]) * n[1] * n[2];
+  Field<double> u(3, n, Field<double>::Uninitialised{});  // ghosts set by the exchange below
+  // The file's buffers, uninitialised (written in full) and on huge pages.
+  const LargeArray<float> u_out = allocate_large<float>(3 * cells),
+                          p_out = allocate_large<float>(cells),
+                          q_out = allocate_large<float>(cells);
+  const T* base = f.component(0);
+  const auto& at = level.slots().at;
+  std::size_t k = 0;
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y) {
+      const T* row = base + f.index(0, y, z);
+      for (int x = 0; x < n[0]; ++x, ++k) {
+        T fi[d3q15::Q];
+        for (int i = 0; i < d3q15::Q; ++i) fi[i] = row[at[i] + x];
+        const d3q15::Moments m = d3q15::moments(fi);
+        p_out[k] = float(m.p);
+        u_out[3 * k] = float(m.ux);
+        u_out[3 * k + 1] = float(m.uy);
+        u_out[3 * k + 2] = float(m.uz);
+        u(0, x, y, z) = m.ux;
+        u(1, x, y, z) = m.uy;
+        u(2, x, y, z) = m.uz;
+      }
+    }
   const FaceExchange faces(level.decomposition());
   faces.exchange(u);
-  const Field<double> q = q_criterion(u, faces.neighbours(), placement.spacing);
+  q_criterion(u, faces.neighbours(), placement.spacing, q_out.get());
 
   h5::Handle group = h5::create_group(file, name);
   h5::write_attribute(group, "origin",
                       std::vector<double>(placement.origin.begin(), placement.origin.end()));
   h5::write_attribute(group, "spacing", std::vector<double>(3, placement.spacing));
   h5::write_attribute(group, "Q_convention", std::string(kQConvention));
-  h5::write_nodes(group, "u", layout_of(level, 3, false), H5T_NATIVE_FLOAT,
-                  [&](int c, int x, int y, int z) { return u(c, x, y, z); });
-  h5::write_nodes(group, "p", layout_of(level, 1, false), H5T_NATIVE_FLOAT,
-                  [&](int, int x, int y, int z) { return p(0, x, y, z); });
-  h5::write_nodes(group, "Q", layout_of(level, 1, false), H5T_NATIVE_FLOAT,
-                  [&](int, int x, int y, int z) { return q(0, x, y, z); });
+  h5::write_nodes_buffer(group, "u", layout_of(level, 3, false), u_out.get());
+  h5::write_nodes_buffer(group, "p", layout_of(level, 1, false), p_out.get());
+  h5::write_nodes_buffer(group, "Q", layout_of(level, 1, false), q_out.get());
 
   // Coordinates as dimension scales, so xarray sees (z, y, x, component) with positions.
   const Decomposition& d = level.decomposition();

@@ -127,6 +127,32 @@ TEST(LevelIO, FieldsHoldTheSolverValues) {
     EXPECT_NEAR(u[3 * g + 2], expected.uz[g], 1e-8);
     EXPECT_NEAR(p[g], expected.p[g], 1e-7);
   }
+  // Q of eq. (13) from the gathered velocities by central differences of spacing 2 (written
+  // here, not the solver's q_criterion), at the nodes whose neighbours are all inside the box.
+  std::vector<float> q(count);
+  const hid_t dq = H5Dopen2(file, "coarse/Q", H5P_DEFAULT);
+  ASSERT_GE(dq, 0);
+  H5Dread(dq, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, q.data());
+  H5Dclose(dq);
+  const std::vector<double>* comp[3] = {&expected.ux, &expected.uy, &expected.uz};
+  int checked = 0;
+  for (int z = 1; z + 1 < n[2]; ++z)
+    for (int y = 1; y + 1 < n[1]; ++y)
+      for (int x = 1; x + 1 < n[0]; ++x) {
+        double g[3][3];
+        for (int i = 0; i < 3; ++i) {
+          const std::vector<double>& c = *comp[i];
+          g[i][0] = (c[expected.at(x + 1, y, z)] - c[expected.at(x - 1, y, z)]) / 4.0;
+          g[i][1] = (c[expected.at(x, y + 1, z)] - c[expected.at(x, y - 1, z)]) / 4.0;
+          g[i][2] = (c[expected.at(x, y, z + 1)] - c[expected.at(x, y, z - 1)]) / 4.0;
+        }
+        double tr = 0;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) tr += g[i][j] * g[j][i];
+        EXPECT_NEAR(q[expected.at(x, y, z)], -tr, 1e-7 * std::abs(tr) + 1e-12) << x << y << z;
+        ++checked;
+      }
+  EXPECT_EQ(checked, (n[0] - 2) * (n[1] - 2) * (n[2] - 2));
   const hid_t group = H5Gopen2(file, "coarse", H5P_DEFAULT);
   EXPECT_EQ(h5::read_attribute_doubles(group, "spacing"), std::vector<double>(3, 2.0));
   EXPECT_NE(h5::read_attribute_string(group, "Q_convention").find("eq. 13"), std::string::npos);

@@ -23,5 +23,7 @@ using FaceGhosts = std::array<std::array<bool, 2>, 3>;
 // `u`: 3 components, owned values and the ghost layers named in `ghosts` set. Returns Q at
 // the owned nodes (1 component) for node spacing `h`.
 Field<double> q_criterion(const Field<double>& u, const FaceGhosts& ghosts, double h);
+// The same values as float into out[0 .. owned nodes), x fastest (a field file's order).
+void q_criterion(const Field<double>& u, const FaceGhosts& ghosts, double h, float* out);
 
 }  // namespace winglbm

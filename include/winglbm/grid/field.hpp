@@ -4,15 +4,12 @@
 // write its ghost and boundary layers.
 #pragma once
 
-#include <sys/mman.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <memory>
-#include <new>
+#include <utility>
 
 #include "winglbm/grid/box.hpp"
+#include "winglbm/grid/large_array.hpp"
 
 namespace winglbm {
 
@@ -33,15 +30,8 @@ class Field {
     sy_ = padded_row(n_[0]);
     sz_ = sy_ * (n_[1] + 2);
     stride_ = sz_ * (n_[2] + 2);
-    const std::size_t bytes = std::size_t(stride_) * components_ * sizeof(T);
-    // A large field on 2 MiB pages where the kernel has transparent huge pages (also in its
-    // "madvise" mode): its allocation faults 512 times less often, and a sweep over its 15
-    // component streams needs fewer TLB entries. WINGLBM_HUGE_PAGES=0 turns it off.
-    const std::size_t align = bytes >= 2 * huge_page && huge_pages_wanted() ? huge_page : 64;
-    const std::size_t size = (bytes + align - 1) / align * align;
-    data_.reset(static_cast<T*>(std::aligned_alloc(align, size)));
-    if (!data_) throw std::bad_alloc();
-    if (align == huge_page) madvise(data_.get(), size, MADV_HUGEPAGE);  // a hint: no error
+    // On 2 MiB pages when large (grid/large_array.hpp).
+    data_ = allocate_large<T>(std::size_t(stride_) * components_);
   }
 
   int components() const { return components_; }
@@ -84,21 +74,10 @@ class Field {
     const std::int64_t per_line = 64 / sizeof(T);
     return ((nx + 2 + per_line - 1) / per_line) * per_line;
   }
-  static constexpr std::size_t huge_page = std::size_t(2) << 20;
-  static bool huge_pages_wanted() {
-    static const bool wanted = [] {
-      const char* v = std::getenv("WINGLBM_HUGE_PAGES");
-      return !(v && v[0] == '0');
-    }();
-    return wanted;
-  }
-  struct Free {
-    void operator()(T* p) const { std::free(p); }
-  };
   int components_ = 0;
   Index3 n_{0, 0, 0};
   std::int64_t sy_ = 0, sz_ = 0, stride_ = 0;
-  std::unique_ptr<T, Free> data_;
+  LargeArray<T> data_;
 };
 
 }  // namespace winglbm

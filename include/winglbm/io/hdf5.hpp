@@ -86,6 +86,13 @@ void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
                 const std::function<void(int, int, int, int, double)>& store);
 
+// The dataset of write_nodes from `data`: box.cells() x components values of this rank's box,
+// already in the file's order (x fastest; components last or first as `layout` says) and
+// type (S: float or double): no call per value and no second buffer (the field files).
+template <class S>
+void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
+                        const S* data);
+
 // The same datasets, components first, for the large ones (checkpoints): stored as T, the
 // values of one component and one row at a time, with no per-value call and no buffer of the
 // whole box. write_rows fills `out` with the box.size(0) values of row (y, z) of component c
