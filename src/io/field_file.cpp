@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "winglbm/grid/large_array.hpp"
 #include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/hdf5.hpp"
 
@@ -184,10 +186,18 @@ void write_field_file(const std::string& path, MPI_Comm comm,
                            d.box};
       for (int a = 0; a < 3; ++a) cells.box.hi[a] = std::min(cells.box.hi[a], cells.global[a]);
       const Index3 lo = cells.box.lo;
-      h5::write_nodes(
-          group, "vtkGhostType", cells, H5T_NATIVE_UINT8, [&](int, int x, int y, int z) {
-            return in[0][lo[0] + x] && in[1][lo[1] + y] && in[2][lo[2] + z] ? 32.0 : 0.0;
-          });
+      const Index3 m = cells.box.empty()
+                           ? Index3{0, 0, 0}
+                           : Index3{cells.box.size(0), cells.box.size(1), cells.box.size(2)};
+      const LargeArray<std::uint8_t> hidden =
+          allocate_large<std::uint8_t>(std::size_t(m[0]) * m[1] * m[2]);
+      std::size_t k = 0;
+      for (int z = 0; z < m[2]; ++z)
+        for (int y = 0; y < m[1]; ++y) {
+          const bool yz = in[1][lo[1] + y] && in[2][lo[2] + z];
+          for (int x = 0; x < m[0]; ++x, ++k) hidden[k] = yz && in[0][lo[0] + x] ? 32 : 0;
+        }
+      h5::write_nodes_buffer(group, "vtkGhostType", cells, hidden.get());
       h5::attach_scales(group, "vtkGhostType", {"zc", "yc", "xc"});
       for (const char* s : {"xc", "yc", "zc", "vtkGhostType"}) {
         const Description d = describe_field(s);

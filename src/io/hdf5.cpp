@@ -4,6 +4,7 @@
 #include <sys/statvfs.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -161,6 +162,7 @@ void write_checked(hid_t parent, const std::string& name, hid_t dataset, hid_t m
 
 template <class T>
 hid_t native_type() {
+  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
   return std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT;
 }
 
@@ -378,6 +380,7 @@ void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout&
 
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const float*);
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const double*);
+template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const std::uint8_t*);
 
 void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
                 const std::function<void(int, int, int, int, double)>& store) {

@@ -88,7 +88,8 @@ void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
 
 // The dataset of write_nodes from `data`: box.cells() x components values of this rank's box,
 // already in the file's order (x fastest; components last or first as `layout` says) and
-// type (S: float or double): no call per value and no second buffer (the field files).
+// type (S: float, double or std::uint8_t): no call per value and no second buffer (the
+// field files).
 template <class S>
 void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
                         const S* data);
