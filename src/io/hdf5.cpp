@@ -43,22 +43,6 @@ void shape(const NodeLayout& l, std::vector<hsize_t>& dims, std::vector<hsize_t>
   }
 }
 
-// Calls fn(c, x, y, z, k): k the position of the value in this box's C-order buffer.
-template <class Fn>
-void for_each_value(const NodeLayout& l, Fn&& fn) {
-  const Index3 n{l.box.size(0), l.box.size(1), l.box.size(2)};
-  std::size_t k = 0;
-  const int nc = l.components;
-  if (l.components_first) {
-    for (int c = 0; c < nc; ++c)
-      for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) { fn(c, x, y, z, k++); });
-  } else {
-    for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
-      for (int c = 0; c < nc; ++c) fn(c, x, y, z, k++);
-    });
-  }
-}
-
 // This rank's hyperslab of the file space, and a memory space of its box; a rank with an
 // empty box still takes part in the collective call, with nothing selected.
 Handle select_box(hid_t file_space, const NodeLayout& layout, const std::vector<hsize_t>& start,
@@ -340,31 +324,6 @@ std::string read_attribute_string(hid_t loc, const std::string& name) {
   return s;
 }
 
-void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout, hid_t file_type,
-                 const std::function<double(int, int, int, int)>& value) {
-  std::vector<hsize_t> dims, start, count;
-  shape(layout, dims, start, count);
-  Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle dataset = create_dataset(parent, name, file_type, file_space);
-  Handle mem_space = select_box(file_space, layout, start, count);
-  const std::size_t n = std::size_t(layout.box.cells()) * layout.components;
-  // Held as the file's type when it is float (the field files): half the buffer, and no
-  // conversion inside HDF5.
-  auto write_as = [&](auto zero) {
-    using S = decltype(zero);
-    std::vector<S> buffer(n);
-    for_each_value(layout, [&](int c, int x, int y, int z, std::size_t k) {
-      buffer[k] = S(value(c, x, y, z));
-    });
-    write_checked(parent, name, dataset, native_type<S>(), mem_space, file_space, buffer.data(),
-                  sizeof(S) * n);
-  };
-  if (H5Tequal(file_type, H5T_NATIVE_FLOAT) > 0)
-    write_as(0.0f);
-  else
-    write_as(0.0);
-}
-
 template <class S>
 void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
                         const S* data) {
@@ -381,20 +340,6 @@ void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout&
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const float*);
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const double*);
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const std::uint8_t*);
-
-void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
-                const std::function<void(int, int, int, int, double)>& store) {
-  std::vector<hsize_t> start, count;
-  Handle file_space;
-  const Handle dataset = open_nodes(parent, name, layout, file_space, start, count);
-  Handle mem_space = select_box(file_space, layout, start, count);
-  std::vector<double> buffer(std::size_t(layout.box.cells()) * layout.components);
-  Handle xfer = transfer_collective();
-  check_status(H5Dread(dataset, H5T_NATIVE_DOUBLE, mem_space, file_space, xfer, buffer.data()),
-               "reading dataset " + name);
-  for_each_value(layout,
-                 [&](int c, int x, int y, int z, std::size_t k) { store(c, x, y, z, buffer[k]); });
-}
 
 template <class T>
 void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,

@@ -67,11 +67,10 @@ void attach_scales(hid_t parent, const std::string& dataset,
 
 // A dataset of shape (components?, nz, ny, nx) over a level of `global` nodes, C order with
 // x fastest; `components_first` puts the component axis first (populations), otherwise last
-// (vectors, as XDMF wants them). Every rank passes its own `box` (global indices) and the
-// values of its nodes through `value(c, x, y, z)` with local coordinates. Collective. A write
-// that fails (a full disk) prints the file and the error, removes the file and ends every rank
-// with MPI_Abort and exit status write_failure_status: the other ranks could not leave the
-// collective otherwise.
+// (vectors, as XDMF wants them). Every rank passes its own `box` (global indices). Collective.
+// A write that fails (a full disk) prints the file and the error, removes the file and ends
+// every rank with MPI_Abort and exit status write_failure_status: the other ranks could not
+// leave the collective otherwise.
 inline constexpr int write_failure_status = 3;
 struct NodeLayout {
   Index3 global{0, 0, 0};
@@ -79,17 +78,9 @@ struct NodeLayout {
   int components = 1;
   bool components_first = false;
 };
-void write_nodes(hid_t parent, const std::string& name, const NodeLayout& layout, hid_t file_type,
-                 const std::function<double(int, int, int, int)>& value);
-// Reads this rank's box of a dataset written by write_nodes (any rank count), calling
-// `store(c, x, y, z, v)`. Throws when the dataset's shape does not match `layout`.
-void read_nodes(hid_t parent, const std::string& name, const NodeLayout& layout,
-                const std::function<void(int, int, int, int, double)>& store);
-
-// The dataset of write_nodes from `data`: box.cells() x components values of this rank's box,
-// already in the file's order (x fastest; components last or first as `layout` says) and
-// type (S: float, double or std::uint8_t): no call per value and no second buffer (the
-// field files).
+// The dataset from `data`: box.cells() x components values of this rank's box, already in the
+// file's order (x fastest; components last or first as `layout` says) and type (S: float,
+// double or std::uint8_t): no call per value and no second buffer (the field files).
 template <class S>
 void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
                         const S* data);
