@@ -13,8 +13,10 @@ script's comment, so that stdout stays the options alone (`sbatch $(jobs/slurm_s
 Without --ranks the rank count is the smallest power of two whose estimated run time
 (check's core-hours, rescaled from the per-rank rate check uses, `assumed_mlups_per_rank`
 of its JSON, to --mlups-per-rank where given) fits in
---target-hours and whose memory per rank fits in --max-mem-mib. The time limit is the
-estimate plus a quarter and 20 minutes, at most --max-hours; a longer run continues in
+--target-hours and whose peak memory per rank (check's `peak_mib_per_rank`: the populations
+and interface buffers, plus a field file's buffers while one is written) fits in
+--max-mem-mib. The memory asked for is that peak plus a quarter and 256 MiB. The time limit is
+the estimate plus a quarter and 20 minutes, at most --max-hours; a longer run continues in
 resubmitted jobs from its checkpoints.
 """
 
@@ -70,15 +72,18 @@ def size(config, sets=(), ranks=None, mlups_per_rank=None, target_hours=12.0,
         ib = plan.get("ib_core_hours", 0.0)
         return (plan["core_hours"] - ib) * scale + ib
 
+    def peak(plan):  # older builds of check have no peak figure
+        return plan.get("peak_mib_per_rank", plan["mib_per_rank"])
+
     first = check(config, sets, 1, binary)
     plan = first
     if ranks is None:
         # From the one-rank plan (time and memory scale about as 1/ranks), then confirmed.
-        need = max(core_hours_of(first) / target_hours, first["mib_per_rank"] / max_mem_mib, 1.0)
+        need = max(core_hours_of(first) / target_hours, peak(first) / max_mem_mib, 1.0)
         ranks = min(max_ranks, 2 ** math.ceil(math.log2(need) - 1e-9))
         while True:
             plan = first if ranks == 1 else check(config, sets, ranks, binary)
-            if plan["mib_per_rank"] <= max_mem_mib or ranks >= max_ranks:
+            if peak(plan) <= max_mem_mib or ranks >= max_ranks:
                 break
             ranks *= 2
     elif ranks != 1:
@@ -89,8 +94,8 @@ def size(config, sets=(), ranks=None, mlups_per_rank=None, target_hours=12.0,
     source = ("given (--mlups-per-rank)" if mlups_per_rank else
               f"winglbm check: {plan.get('rate_source', 'assumed')}")
     hours = core_hours / ranks
-    return {"ranks": ranks, "mib_per_rank": plan["mib_per_rank"],
-            "mem_per_cpu_mib": math.ceil(plan["mib_per_rank"] * 1.25 + 256),
+    return {"ranks": ranks, "mib_per_rank": plan["mib_per_rank"], "peak_mib_per_rank": peak(plan),
+            "mem_per_cpu_mib": math.ceil(peak(plan) * 1.25 + 256),
             "hours": hours, "time": hhmmss(min(max_hours, hours * 1.25 + 1 / 3)),
             "core_hours": core_hours, "output_dir": plan["output_dir"],
             "mlups_per_rank": rate, "rate_source": source}
@@ -129,7 +134,8 @@ def single_run_script(config, sets, s, path, binary=None):
             f"exec bash \"$root/jobs/slurm_run.sh\" {shlex.quote(str(config))} {args}")
     comment = (f"One winglbm run of {config.name}, sized by winglbm check: about "
                f"{s['core_hours']:.3g} core-hours, {s['hours']:.3g} h on {s['ranks']} ranks, "
-               f"{s['mib_per_rank']:.0f} MiB per rank.\n{rate_line(s)}\n"
+               f"{s['mib_per_rank']:.0f} MiB per rank ({s['peak_mib_per_rank']:.0f} while a field "
+               f"file is written).\n{rate_line(s)}\n"
                f"Submit with: sbatch {path}")
     options = sbatch_options(s) + [f"--output={path.parent}/{path.stem}-%j.out"]
     return job_script(config.stem, options, body, comment)

@@ -8,6 +8,7 @@
 #include "winglbm/analysis/coefficients.hpp"
 #include "winglbm/app/wing_body.hpp"
 #include "winglbm/body/free_body.hpp"
+#include "winglbm/io/level_io.hpp"
 
 namespace winglbm {
 
@@ -244,6 +245,9 @@ RunPlan plan_run(const Config& config, int ranks) {
         bytes += real == sizeof(double) ? Level<double>::bytes_for(t.fine, bf)
                                         : Level<float>::bytes_for(t.fine, bf);
       plan.bytes_per_rank = std::max(plan.bytes_per_rank, bytes);
+      plan.field_file_bytes_per_rank =
+          std::max({plan.field_file_bytes_per_rank, level_fields_bytes(bc.extent()),
+                    level_fields_bytes(bf.extent())});
       plan.max_cells_per_rank = std::max(plan.max_cells_per_rank, bc.cells() + bf.cells());
     }
   } else {
@@ -265,6 +269,7 @@ RunPlan plan_run(const Config& config, int ranks) {
     plan.max_cells_per_rank = largest.cells();
     plan.bytes_per_rank = real == sizeof(double) ? Level<double>::bytes_for(level, largest)
                                                  : Level<float>::bytes_for(level, largest);
+    plan.field_file_bytes_per_rank = level_fields_bytes(largest.extent());
   }
   for (const LevelPlan& l : plan.levels) plan.cells += l.cells;
   if (config.case_.model == Model::revolving || config.case_.model == Model::flapping)

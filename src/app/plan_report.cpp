@@ -132,6 +132,11 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
     << to_string(c.lattice.precision) << ", streaming " << to_string(c.lattice.streaming)
     << (c.lattice.streaming == Streaming::aa ? " (one population array)\n"
                                              : " (two population arrays)\n");
+  s << "            + " << double(p.field_file_bytes_per_rank) / (1 << 20)
+    << " MiB per rank while a field file is written (u, p, Q of the largest level's box)"
+    << (c.output.fields_every_periods > 0
+            ? "\n"
+            : ": none in this run (output.fields_every_periods = 0)\n");
   // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate,
   // and the immersed boundary's forcing of every fine step.
   const RunTime t = run_time(p, r);
@@ -196,6 +201,12 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
              .add("max_nodes_per_rank", number(p.max_cells_per_rank))
              .add("bytes_per_rank", number(p.bytes_per_rank))
              .add("mib_per_rank", number(double(p.bytes_per_rank) / (1 << 20)))
+             .add("field_file_bytes_per_rank", number(p.field_file_bytes_per_rank))
+             .add("peak_mib_per_rank",
+                  number(double(p.bytes_per_rank + (c.output.fields_every_periods > 0
+                                                        ? p.field_file_bytes_per_rank
+                                                        : 0)) /
+                         (1 << 20)))
              .add("precision", quote(to_string(c.lattice.precision)))
              .add("total_updates", number(t.updates))
              .add("assumed_mlups_per_rank", number(r.updates_per_rank_second / 1e6))

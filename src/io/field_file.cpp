@@ -186,9 +186,7 @@ void write_field_file(const std::string& path, MPI_Comm comm,
                            d.box};
       for (int a = 0; a < 3; ++a) cells.box.hi[a] = std::min(cells.box.hi[a], cells.global[a]);
       const Index3 lo = cells.box.lo;
-      const Index3 m = cells.box.empty()
-                           ? Index3{0, 0, 0}
-                           : Index3{cells.box.size(0), cells.box.size(1), cells.box.size(2)};
+      const Index3 m = cells.box.empty() ? Index3{0, 0, 0} : cells.box.extent();
       const LargeArray<std::uint8_t> hidden =
           allocate_large<std::uint8_t>(std::size_t(m[0]) * m[1] * m[2]);
       std::size_t k = 0;

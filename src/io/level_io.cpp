@@ -21,6 +21,11 @@ h5::NodeLayout layout_of(const Level<T>& level, int components, bool components_
 
 }  // namespace
 
+std::size_t level_fields_bytes(const Index3& owned) {
+  const std::size_t cells = std::size_t(owned[0]) * owned[1] * owned[2];
+  return Field<double>::bytes_for(3, owned) + 5 * sizeof(float) * cells;
+}
+
 template <class T>
 void write_level_fields(hid_t file, const std::string& name, const Level<T>& level,
                         const LevelPlacement& placement) {

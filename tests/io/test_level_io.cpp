@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -161,6 +163,58 @@ TEST(LevelIO, FieldsHoldTheSolverValues) {
   H5Dclose(dp);
   H5Fclose(file);
   std::remove(path.c_str());
+}
+
+// What writing a level's fields adds to a rank's memory, against level_fields_bytes (the
+// figure `winglbm check` reports): the rise of the resident set's high-water mark (VmHWM, reset
+// through /proc/self/clear_refs) over the resident set before the write. The reference is the
+// kernel's count of the pages the write touches; the estimate may miss MPI-IO's and HDF5's own
+// buffers, so it is held to 15 % below and 5 % above.
+namespace {
+long long proc_status_kib(const char* key) {
+  FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  long long v = -1;
+  const std::size_t n = std::strlen(key);
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, key, n) == 0) v = std::atoll(line + n);
+  std::fclose(f);
+  return v;
+}
+}  // namespace
+
+TEST(LevelIO, FieldWriteMemoryIsItsEstimate) {
+  const std::string path = temp_name("fields_memory");
+  LevelSpec spec;
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  spec.nodes = {128, 128, 128 * size};
+  spec.periodic = {true, false, false};
+  spec.tau = 0.55;
+  spec.rank_grid = {1, 1, size};
+  Level<double> level(MPI_COMM_WORLD, spec);
+  start(level, 1);
+  {
+    std::FILE* reset = std::fopen("/proc/self/clear_refs", "w");
+    if (!reset || std::fputs("5", reset) < 0) GTEST_SKIP() << "cannot reset VmHWM here";
+    std::fclose(reset);
+  }
+  const long long before = proc_status_kib("VmRSS:");
+  ASSERT_GT(before, 0);
+  MPI_Barrier(MPI_COMM_WORLD);
+  {
+    h5::Handle file = h5::create_parallel(path, MPI_COMM_WORLD);
+    write_level_fields(file, "fine", level, LevelPlacement{});
+  }
+  const double rise = 1024.0 * double(proc_status_kib("VmHWM:") - before);
+  const double estimate = double(level_fields_bytes(level.populations().interior()));
+  std::printf("rank %d: field write raised the resident set by %.1f MiB, estimate %.1f MiB\n",
+              world_rank(), rise / (1 << 20), estimate / (1 << 20));
+  EXPECT_GT(estimate, 0.85 * rise);
+  EXPECT_LT(estimate, 1.05 * rise);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (world_rank() == 0) std::remove(path.c_str());
 }
 
 TEST(LevelIO, MissingOrCorruptFileIsAClearError) {

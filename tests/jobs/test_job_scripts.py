@@ -51,7 +51,7 @@ def expected_options(plan, ranks, mlups=None):
     rate = plan["assumed_mlups_per_rank"]
     hours = plan["core_hours"] * (rate / mlups if mlups else 1.0) / ranks
     minutes = max(10, math.ceil(min(24.0, hours * 1.25 + 1 / 3) * 60))
-    mem = math.ceil(plan["mib_per_rank"] * 1.25 + 256)
+    mem = math.ceil(plan["peak_mib_per_rank"] * 1.25 + 256)
     return [f"--ntasks={ranks}", f"--mem-per-cpu={mem}M",
             f"--time={minutes // 60:02d}:{minutes % 60:02d}:00"]
 

@@ -52,14 +52,16 @@ struct RunPlan {
   std::optional<FreeFlightPlan> free_flight;
   std::vector<LevelPlan> levels;
   int ranks = 1;
-  std::int64_t cells = 0;               // nodes of all levels
-  double updates_per_fine_step = 0;     // lattice updates per fine step, all levels
-  std::int64_t max_cells_per_rank = 0;  // nodes of all levels on the most loaded rank
-  std::size_t bytes_per_rank = 0;       // populations (two copies per level, one in place),
-                                        // interface buffers and, in place with a block that
-                                        // follows the body, the block shift's temporary fine
-                                        // array, on the most loaded rank
-  std::int64_t ib_points = 0;           // Lagrangian points of the immersed boundary (0: none)
+  std::int64_t cells = 0;                     // nodes of all levels
+  double updates_per_fine_step = 0;           // lattice updates per fine step, all levels
+  std::int64_t max_cells_per_rank = 0;        // nodes of all levels on the most loaded rank
+  std::size_t bytes_per_rank = 0;             // populations (two copies per level, one in place),
+                                              // interface buffers and, in place with a block that
+                                              // follows the body, the block shift's temporary fine
+                                              // array, on the most loaded rank
+  std::size_t field_file_bytes_per_rank = 0;  // what writing a field file adds while it lasts
+                                              // (io/level_io.hpp), the most over ranks and levels
+  std::int64_t ib_points = 0;  // Lagrangian points of the immersed boundary (0: none)
 };
 
 // Throws ConfigError for any input the solver cannot run.

@@ -13,6 +13,7 @@ struct Box {
   Index3 hi{0, 0, 0};  // one past the last node
 
   int size(int axis) const { return hi[axis] - lo[axis]; }
+  Index3 extent() const { return {size(0), size(1), size(2)}; }
   std::int64_t cells() const {
     return std::int64_t(size(0)) * std::int64_t(size(1)) * std::int64_t(size(2));
   }

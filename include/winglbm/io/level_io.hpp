@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <array>
+#include <cstddef>
 #include <string>
 
 #include "winglbm/lbm/level.hpp"
@@ -24,6 +25,10 @@ struct LevelPlacement {
 template <class T>
 void write_level_fields(hid_t file, const std::string& name, const Level<T>& level,
                         const LevelPlacement& placement);
+// The memory write_level_fields holds while it writes a rank's box of `owned` nodes (u in
+// double with ghost layers for Q's differences; u, p, Q as float), freed when it returns: what
+// a field file adds to a run's memory, for `winglbm check`.
+std::size_t level_fields_bytes(const Index3& owned);
 
 // Group `name` with dataset f (15, nz, ny, nx) in the level's precision and attributes
 // nodes (x, y, z). Collective.
