@@ -67,6 +67,13 @@ RunTime run_time(const RunPlan& p, const EstimateRate& r) {
   return t;
 }
 
+bool writes_fields(const RunPlan& p) { return p.config.output.fields_every_periods > 0; }
+
+// The most a rank holds: the plan's memory, and a field file's buffers while one is written.
+std::size_t peak_bytes_per_rank(const RunPlan& p) {
+  return p.bytes_per_rank + (writes_fields(p) ? p.field_file_bytes_per_rank : 0);
+}
+
 }  // namespace
 
 std::string describe(const RunPlan& p, const EstimateRate& r) {
@@ -134,9 +141,7 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
                                              : " (two population arrays)\n");
   s << "            + " << double(p.field_file_bytes_per_rank) / (1 << 20)
     << " MiB per rank while a field file is written (u, p, Q of the largest level's box)"
-    << (c.output.fields_every_periods > 0
-            ? "\n"
-            : ": none in this run (output.fields_every_periods = 0)\n");
+    << (writes_fields(p) ? "\n" : ": none in this run (output.fields_every_periods = 0)\n");
   // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate,
   // and the immersed boundary's forcing of every fine step.
   const RunTime t = run_time(p, r);
@@ -202,11 +207,7 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
              .add("bytes_per_rank", number(p.bytes_per_rank))
              .add("mib_per_rank", number(double(p.bytes_per_rank) / (1 << 20)))
              .add("field_file_bytes_per_rank", number(p.field_file_bytes_per_rank))
-             .add("peak_mib_per_rank",
-                  number(double(p.bytes_per_rank + (c.output.fields_every_periods > 0
-                                                        ? p.field_file_bytes_per_rank
-                                                        : 0)) /
-                         (1 << 20)))
+             .add("peak_mib_per_rank", number(double(peak_bytes_per_rank(p)) / (1 << 20)))
              .add("precision", quote(to_string(c.lattice.precision)))
              .add("total_updates", number(t.updates))
              .add("assumed_mlups_per_rank", number(r.updates_per_rank_second / 1e6))
