@@ -54,6 +54,47 @@ std::vector<Cover> finer_levels_over(const std::vector<LevelView<T>>& levels, st
   return covers;
 }
 
+// One row (f_i of node x at row[i][x]): per node its mass, sum f_i in the order i = 0 .. 14 in
+// double, and |u|^2 with u of eq. (A.6), eight nodes at a time as vectors of doubles (float
+// populations widened), then the last ones one by one; returns the row's mass (eight lanes
+// summed at the end: a single chain of additions would wait out the adder's latency at every
+// node). The check then reads these two short arrays (in L1) instead of fifteen streams.
+template <class T>
+double row_mass_and_speed(const T* const* row, int n, double* mass, double* u2) {
+  typedef double V __attribute__((vector_size(8 * sizeof(double))));
+  typedef T Vt __attribute__((vector_size(8 * sizeof(T))));
+  V lanes{};
+  int x = 0;
+  for (; x + 8 <= n; x += 8) {
+    V fi[d3q15::Q];
+    for (int i = 0; i < d3q15::Q; ++i) {
+      Vt v;
+      __builtin_memcpy(&v, row[i] + x, sizeof v);
+      fi[i] = __builtin_convertvector(v, V);
+    }
+    V m = fi[0];
+    for (int i = 1; i < d3q15::Q; ++i) m += fi[i];
+    const d3q15::Velocity<V> u = d3q15::velocity(fi);
+    const V s = u.x * u.x + u.y * u.y + u.z * u.z;
+    lanes += m;
+    __builtin_memcpy(mass + x, &m, sizeof m);
+    __builtin_memcpy(u2 + x, &s, sizeof s);
+  }
+  double total = 0;
+  for (int l = 0; l < 8; ++l) total += lanes[l];
+  for (; x < n; ++x) {
+    double fi[d3q15::Q];
+    for (int i = 0; i < d3q15::Q; ++i) fi[i] = double(row[i][x]);
+    double m = fi[0];
+    for (int i = 1; i < d3q15::Q; ++i) m += fi[i];
+    const d3q15::Velocity<double> u = d3q15::velocity(fi);
+    mass[x] = m;
+    u2[x] = u.x * u.x + u.y * u.y + u.z * u.z;
+    total += m;
+  }
+  return total;
+}
+
 }  // namespace
 
 double FlowHealth::max_mach() const { return max_speed * std::sqrt(3.0); }  // c_s = 1/sqrt(3)
@@ -78,24 +119,22 @@ FlowHealth flow_health(const std::vector<LevelView<T>>& levels, MPI_Comm comm) {
     const Field<T>& f = level.populations();
     const Index3 n = f.interior();
     std::vector<const Cover*> over_row;  // the covers that hold the row's (y, z)
+    std::vector<double> row_mass(std::size_t(std::max(n[0], 0))), row_u2(row_mass.size());
     for (int z = 0; z < n[2]; ++z)
       for (int y = 0; y < n[1]; ++y) {
         const T* row_i[d3q15::Q];
         for (int i = 0; i < d3q15::Q; ++i)
           row_i[i] = f.component(0) + level.slots().at[i] + f.index(0, y, z);
+        mass += row_mass_and_speed(row_i, n[0], row_mass.data(), row_u2.data());
         over_row.clear();
         for (const Cover& c : covers)
           if (c.axis[1][std::size_t(y)] && c.axis[2][std::size_t(z)]) over_row.push_back(&c);
         for (int x = 0; x < n[0]; ++x) {
-          T fi[d3q15::Q];
-          double node_mass = 0;
-          for (int i = 0; i < d3q15::Q; ++i) node_mass += fi[i] = row_i[i][x];
-          mass += node_mass;
+          const double node_mass = row_mass[std::size_t(x)];
           bool covered = false;
           for (const Cover* c : over_row) covered = covered || c->axis[0][std::size_t(x)];
           if (covered) continue;
-          const d3q15::Moments m = d3q15::moments(fi);
-          const double u2 = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
+          const double u2 = row_u2[std::size_t(x)];
           if (!std::isfinite(node_mass) || !std::isfinite(u2)) {
             if (bad_level < 0) {
               bad_level = int(l);

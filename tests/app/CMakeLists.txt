@@ -12,6 +12,9 @@ endforeach()
 winglbm_test(test_app_plan_memory SOURCES test_plan_memory.cpp PROCESSES 1 2 LABELS unit mpi)
 target_compile_definitions(test_app_plan_memory PRIVATE WINGLBM_INPUTS="${WINGLBM_INPUTS}")
 
+# The health check (finite populations, mass, fastest node) against a node-by-node reference.
+winglbm_test(test_app_health SOURCES test_health.cpp PROCESSES 1 2 LABELS unit mpi)
+
 # Free flight: restart across block shifts, the block stopped by a wall.
 foreach(t restart translate wall streaming)
   add_test(NAME app_free_flight_${t}
