@@ -360,8 +360,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   // The flow's health: a non-finite population stops the run, saying where; a local Mach
   // number above 0.3 is warned of once.
   bool mach_warned = false;
-  auto flow_is_sound = [&](long long step) {
-    const FlowHealth h = flow_health<T>(sim.levels(), world);
+  auto judge = [&](const FlowHealth& h, long long step) {
     if (!mach_warned && h.finite && h.max_mach() > 0.3) {
       mach_warned = true;
       if (rank == 0)
@@ -381,6 +380,21 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       std::fprintf(stderr, "winglbm: error: the run diverged: a non-finite force at step %lld\n",
                    step);
     return h.finite && history->force_finite();
+  };
+  // As a pass of its own over the populations: before anything is written, and at the end.
+  auto flow_is_sound = [&](long long step) {
+    return judge(flow_health<T>(sim.levels_as_swept(), world), step);
+  };
+  // At a progress line, taken by the next advance's sweeps as they read each row (no pass of
+  // its own; the same answer): the state of step `swept_step`, judged after that advance. (A
+  // block shift at the start of that advance moves the block under the coarse nodes the
+  // check leaves out by one coarse cell; both sides of it hold the fine solution.)
+  long long swept_step = -1;
+  auto swept_flow_is_sound = [&] {
+    const long long measured = swept_step;
+    swept_step = -1;
+    const std::vector<LevelView<T>> levels = sim.levels_as_swept();
+    return judge(agreed_health<T>(levels, sim.swept_health(), world), measured);
   };
 
   // 3. The time loop.
@@ -425,13 +439,28 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     int any[3] = {0, 0, 0};
     MPI_Allreduce(local, any, 3, MPI_INT, MPI_MAX, world);
     // The whole flow is checked at every progress line and before anything is written, so
-    // a blow-up stops the run within one progress interval and no file holds its state.
+    // a blow-up stops the run within one progress interval and no file holds its state: a
+    // progress line's check rides on the next advance's sweeps, any other is a pass now.
     const bool last_step = step >= plan.derived.total_steps;
-    if (any[0] || any[1] || any[2] || fields_due || checkpoint_due || last_step)
-      any[1] = !profile.timed(RunProfile::health, [&] { return flow_is_sound(step); }) || any[1];
+    long long diverged_at = step;
+    if (swept_step >= 0) {  // the state before this advance, judged now
+      const long long measured = swept_step;
+      if (!profile.timed(RunProfile::health, swept_flow_is_sound)) {
+        any[1] = 1;
+        diverged_at = measured;
+      }
+    }
+    if (diverged_at == step) {  // not already found diverged
+      if (any[0] || any[1] || fields_due || checkpoint_due || last_step)
+        any[1] = !profile.timed(RunProfile::health, [&] { return flow_is_sound(step); }) || any[1];
+      else if (any[2]) {
+        sim.measure_health_in_next_advance(health_covers(sim.levels_as_swept()));
+        swept_step = step;
+      }
+    }
     if (any[1]) {
       state.diverged = true;
-      state.diverged_step = step;
+      state.diverged_step = diverged_at;
       break;
     }
     if (fields_due) write_fields(step);

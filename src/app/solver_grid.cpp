@@ -49,6 +49,15 @@ class UniformGrid final : public SolverGrid<T> {
     return {{"coarse", &level_, LevelPlacement{{0, 0, 0}, 1.0}}};
   }
   std::vector<CheckpointLevel<T>> checkpoint_levels() override { return {{"coarse", &level_}}; }
+  std::vector<LevelView<T>> levels_as_swept() const override {
+    return {{"coarse", &level_, LevelPlacement{{0, 0, 0}, 1.0}}};
+  }
+  void measure_health_in_next_step(std::vector<std::vector<AxisCover>> covers) override {
+    level_.measure_health_in_next_step(std::move(covers.at(0)));
+  }
+  std::vector<RowHealth::Summary> swept_health() const override {
+    return {level_.swept_health().summary()};
+  }
   void set_profile(RunProfile* p) override {
     level_.set_halo_timer(p ? p->halo_seconds(false) : nullptr);
   }
@@ -95,6 +104,19 @@ class RefinedGrid final : public SolverGrid<T> {
   }
   std::vector<CheckpointLevel<T>> checkpoint_levels() override {
     return {{"coarse", &grid_.coarse_for_update()}, {"fine", &grid_.fine()}};
+  }
+  std::vector<LevelView<T>> levels_as_swept() const override {
+    const Index3& o = grid_.block().origin;
+    return {
+        {"coarse", &grid_.coarse_as_swept(), LevelPlacement{{0, 0, 0}, 2.0}},
+        {"fine", &grid_.fine(), LevelPlacement{{double(o[0]), double(o[1]), double(o[2])}, 1.0}}};
+  }
+  void measure_health_in_next_step(std::vector<std::vector<AxisCover>> covers) override {
+    grid_.measure_health_in_next_step(std::move(covers.at(0)), std::move(covers.at(1)));
+  }
+  std::vector<RowHealth::Summary> swept_health() const override {
+    return {grid_.coarse_as_swept().swept_health().summary(),
+            grid_.fine().swept_health().summary()};
   }
   void set_profile(RunProfile* p) override {
     grid_.set_profile(p ? p->two_level() : nullptr);

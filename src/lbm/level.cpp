@@ -61,9 +61,14 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
   const bool measure = energy_requested_;
   if (measure) energy_.start(f_.interior(), std::move(energy_weights_));
   energy_requested_ = false;
+  // The health check's rows likewise (lbm/row_health.hpp).
+  const bool check = health_requested_;
+  if (check) health_.start(f_.interior(), std::move(health_covers_));
+  health_requested_ = false;
   const PopulationSlots at_t = slots_;
   auto before_row = [&](int y, int z) {
     if (measure) energy_.measure_row(f_, at_t, y, z);
+    if (check) health_.measure_row(f_, at_t, y, z);
   };
   const bool in_place = spec_.streaming == Streaming::aa;
   if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");

@@ -91,6 +91,13 @@ class Simulation {
   // nodes under the block on demand). Collective.
   std::vector<LevelView<T>> levels() { return grid_->levels(); }
   std::vector<CheckpointLevel<T>> checkpoint_levels() { return grid_->checkpoint_levels(); }
+  // The levels as the last advance left them (no restriction first), and the health check of
+  // the state before the next advance taken by its sweeps: app/health.hpp.
+  std::vector<LevelView<T>> levels_as_swept() const { return grid_->levels_as_swept(); }
+  void measure_health_in_next_advance(std::vector<std::vector<AxisCover>> covers) {
+    grid_->measure_health_in_next_step(std::move(covers));
+  }
+  std::vector<RowHealth::Summary> swept_health() const { return grid_->swept_health(); }
   std::array<int, 3> block_origin() const;
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
     grid_->set_equilibrium(state);

@@ -58,6 +58,14 @@ class SolverGrid {
   // first when the fine level changed since (collective).
   virtual std::vector<LevelView<T>> levels() = 0;
   virtual std::vector<CheckpointLevel<T>> checkpoint_levels() = 0;
+  // The levels as the last step left them, no restriction first: for the health check, which
+  // skips the coarse nodes under the block.
+  virtual std::vector<LevelView<T>> levels_as_swept() const = 0;
+  // The health check's rows of the state at the start of the next step, taken by that step's
+  // sweeps (lbm/row_health.hpp); `covers` per level of levels_as_swept(); swept_health() after
+  // the step, one summary per level.
+  virtual void measure_health_in_next_step(std::vector<std::vector<AxisCover>> covers) = 0;
+  virtual std::vector<RowHealth::Summary> swept_health() const = 0;
   // The clocks of run --profile: the levels' halo exchanges and the two-level phases
   // (nullptr: none).
   virtual void set_profile(RunProfile* profile) = 0;

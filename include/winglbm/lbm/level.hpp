@@ -13,6 +13,7 @@
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/lbm/row_energy.hpp"
+#include "winglbm/lbm/row_health.hpp"
 #include "winglbm/lbm/streaming.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/parallel/population_halo.hpp"
@@ -94,6 +95,15 @@ class Level {
     energy_weights_ = std::move(weights);
   }
   double swept_energy() const { return swept_energy_; }
+  // The health check's row results (lbm/row_health.hpp) of the state at the start of the next
+  // step(), taken by that step's sweep as it reads each row; swept_health() has them after the
+  // step, bitwise those of RowHealth::measure_all on that state. `covers`: this rank's nodes
+  // under finer levels.
+  void measure_health_in_next_step(std::vector<AxisCover> covers) {
+    health_requested_ = true;
+    health_covers_ = std::move(covers);
+  }
+  const RowHealth& swept_health() const { return health_; }
 
   // Replaces the state: `build(now, next)` writes every owned node of `next` (the level's
   // second copy of the populations, free between steps; in place, a temporary array for the
@@ -139,6 +149,9 @@ class Level {
   RowWeights energy_weights_;
   RowEnergy energy_;
   double swept_energy_ = 0;
+  bool health_requested_ = false;
+  std::vector<AxisCover> health_covers_;
+  RowHealth health_;
 };
 
 }  // namespace winglbm

@@ -14,6 +14,7 @@
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/row_lanes.hpp"
 
 namespace winglbm {
 
@@ -36,8 +37,7 @@ class RowEnergy {
   template <class T>
   __attribute__((noinline)) void measure_row(const Field<T>& f, const PopulationSlots& slots, int y,
                                              int z) {
-    typedef double V __attribute__((vector_size(8 * sizeof(double))));
-    typedef T Vt __attribute__((vector_size(8 * sizeof(T))));
+    typedef RowLanes V;
     if (weights_) weights_(y, z, w_.data());
     const T* p[d3q15::Q];
     for (int i = 0; i < d3q15::Q; ++i) p[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
@@ -46,11 +46,7 @@ class RowEnergy {
     int x = 0;
     for (; x + 8 <= n; x += 8) {
       V fi[d3q15::Q];
-      for (int i = 0; i < d3q15::Q; ++i) {
-        Vt v;
-        __builtin_memcpy(&v, p[i] + x, sizeof v);
-        fi[i] = __builtin_convertvector(v, V);
-      }
+      load_row_lanes(p, x, fi);
       const d3q15::Velocity<V> u = d3q15::velocity(fi);
       V w;
       __builtin_memcpy(&w, w_.data() + x, sizeof w);

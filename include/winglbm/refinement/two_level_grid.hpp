@@ -124,6 +124,15 @@ class TwoLevelGrid {
   const Level<T>& coarse();
   // The same, for a caller that may change it (the restriction is redone at the next read).
   Level<T>& coarse_for_update();
+  // The coarse level as the last step left it: of its nodes under the block only the block's
+  // border layer is restricted each step. For readers that skip those nodes (the health check).
+  const Level<T>& coarse_as_swept() const { return coarse_; }
+  // The health check of the state at the start of the next step(), taken by that step's
+  // sweeps (Level::measure_health_in_next_step; the fine level's by its first fine step).
+  void measure_health_in_next_step(std::vector<AxisCover> coarse, std::vector<AxisCover> fine) {
+    coarse_.measure_health_in_next_step(std::move(coarse));
+    fine_.measure_health_in_next_step(std::move(fine));
+  }
   // The fine level; the non-const form marks the coarse level for restriction.
   Level<T>& fine();
   const Level<T>& fine() const { return fine_; }
