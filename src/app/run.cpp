@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "winglbm/analysis/coefficients.hpp"
 #include "winglbm/analysis/flight_stats.hpp"
@@ -385,17 +386,11 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   auto flow_is_sound = [&](long long step) {
     return judge(flow_health<T>(sim.levels_as_swept(), world), step);
   };
-  // At a progress line, taken by the next advance's sweeps as they read each row (no pass of
-  // its own; the same answer): the state of step `swept_step`, judged after that advance. (A
-  // block shift at the start of that advance moves the block under the coarse nodes the
-  // check leaves out by one coarse cell; both sides of it hold the fine solution.)
+  // At a progress line the check is taken by the next advance's sweeps as they read each row
+  // (no pass of its own; the same answer) and judged after that advance: the state of step
+  // `swept_step`. (Should the block shift at the start of that advance, the coarse nodes the
+  // check leaves out are one coarse cell off for it; they hold valid values either way.)
   long long swept_step = -1;
-  auto swept_flow_is_sound = [&] {
-    const long long measured = swept_step;
-    swept_step = -1;
-    const std::vector<LevelView<T>> levels = sim.levels_as_swept();
-    return judge(agreed_health<T>(levels, sim.swept_health(), world), measured);
-  };
 
   // 3. The time loop.
   profile.start();  // before progress's clock: the profile holds the run's wall_seconds
@@ -442,25 +437,21 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     // a blow-up stops the run within one progress interval and no file holds its state: a
     // progress line's check rides on the next advance's sweeps, any other is a pass now.
     const bool last_step = step >= plan.derived.total_steps;
-    long long diverged_at = step;
-    if (swept_step >= 0) {  // the state before this advance, judged now
-      const long long measured = swept_step;
-      if (!profile.timed(RunProfile::health, swept_flow_is_sound)) {
-        any[1] = 1;
-        diverged_at = measured;
-      }
-    }
-    if (diverged_at == step) {  // not already found diverged
-      if (any[0] || any[1] || fields_due || checkpoint_due || last_step)
-        any[1] = !profile.timed(RunProfile::health, [&] { return flow_is_sound(step); }) || any[1];
-      else if (any[2]) {
-        sim.measure_health_in_next_advance(health_covers(sim.levels_as_swept()));
-        swept_step = step;
-      }
+    const long long measured = std::exchange(swept_step, -1);
+    const bool swept_unsound = measured >= 0 && !profile.timed(RunProfile::health, [&] {
+      return judge(agreed_health<T>(sim.levels_as_swept(), sim.swept_health(), world), measured);
+    });
+    if (swept_unsound)
+      any[1] = 1;
+    else if (any[0] || any[1] || fields_due || checkpoint_due || last_step)
+      any[1] = !profile.timed(RunProfile::health, [&] { return flow_is_sound(step); }) || any[1];
+    else if (any[2]) {
+      sim.measure_health_in_next_advance(health_covers(sim.levels_as_swept()));
+      swept_step = step;
     }
     if (any[1]) {
       state.diverged = true;
-      state.diverged_step = diverged_at;
+      state.diverged_step = swept_unsound ? measured : step;
       break;
     }
     if (fields_due) write_fields(step);
