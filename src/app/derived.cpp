@@ -122,6 +122,11 @@ Derived derive(const Config& config) {
   } else {
     d.total_steps = std::llround(steps);
   }
+  d.writes_field_files = config.output.fields_every_periods > 0;
+  for (double t : config.output.fields_at) {
+    const long long at = std::llround(t * T);
+    d.writes_field_files = d.writes_field_files || (at > 0 && at <= d.total_steps);
+  }
 
   if (!errors.empty()) throw ConfigError(join_lines(errors));
   return d;

@@ -67,7 +67,7 @@ RunTime run_time(const RunPlan& p, const EstimateRate& r) {
   return t;
 }
 
-bool writes_fields(const RunPlan& p) { return p.config.output.fields_every_periods > 0; }
+bool writes_fields(const RunPlan& p) { return p.derived.writes_field_files; }
 
 // The most a rank holds: the plan's memory, and a field file's buffers while one is written.
 std::size_t peak_bytes_per_rank(const RunPlan& p) {
@@ -141,7 +141,9 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
                                              : " (two population arrays)\n");
   s << "            + " << double(p.field_file_bytes_per_rank) / (1 << 20)
     << " MiB per rank while a field file is written (u, p, Q of the largest level's box)"
-    << (writes_fields(p) ? "\n" : ": none in this run (output.fields_every_periods = 0)\n");
+    << (writes_fields(p) ? "\n"
+                         : ": none in this run (output.fields_every_periods = 0, no "
+                           "output.fields_at within it)\n");
   // Time: the whole run's lattice updates (all levels, every fine step) at the per-rank rate,
   // and the immersed boundary's forcing of every fine step.
   const RunTime t = run_time(p, r);

@@ -502,7 +502,8 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
                 state.mlups);
     if (print_profile) std::printf("%s", profile.table().c_str());
     std::printf("output in %s: config.toml, %s, summary.json%s%s\n", fs::absolute(dir).c_str(),
-                fs::path(series_path).filename().c_str(), fields_every > 0 ? ", fields/" : "",
+                fs::path(series_path).filename().c_str(),
+                plan.derived.writes_field_files ? ", fields/" : "",
                 last_checkpoint.empty() ? "" : ", checkpoints/");
   }
   return state.diverged || !state.stopped.empty() ? 1 : 0;

@@ -697,6 +697,24 @@ TEST(Derive, CoarseTauMachAndSteps) {
   EXPECT_DOUBLE_EQ(derive(c).U_ref, 2 * pi * 40 / 6000);
 }
 
+// Field files are written at every output.fields_every_periods and at each output.fields_at
+// time whose step (run.cpp: the first step reaching round(t/T * T)) lies within the run; t = 0
+// is the initial state, which no step reaches.
+TEST(Derive, WritesFieldFilesFromEitherKey) {
+  Config c;
+  c.time.period_steps = 6000;
+  c.time.periods = 2.0;  // 12,000 steps
+  c.output.fields_every_periods = 0.0;
+  EXPECT_FALSE(derive(c).writes_field_files);
+  c.output.fields_at = {0.0, 2.5};  // the start and after the end: none written
+  EXPECT_FALSE(derive(c).writes_field_files);
+  c.output.fields_at = {2.5, 2.0};  // t/T = 2 is the last step
+  EXPECT_TRUE(derive(c).writes_field_files);
+  c.output.fields_at.clear();
+  c.output.fields_every_periods = 0.5;
+  EXPECT_TRUE(derive(c).writes_field_files);
+}
+
 TEST(Derive, TauAtOneHalfIsRefused) {
   Config c;
   c.flow.Re = 1e15;

@@ -71,6 +71,24 @@ class SlurmSizing(unittest.TestCase):
         self.assertEqual(sizing("--ranks", "2", "--mlups-per-rank", str(fast)).split(),
                          expected_options(plan, 2, fast))
 
+    def test_peak_counts_field_files_at_explicit_times(self):
+        # check's peak memory adds a field file's buffers exactly when the run writes one:
+        # every output.fields_every_periods, or at an output.fields_at time within the run.
+        def plan(*sets):
+            args = ["--ranks", "2", "--set", "output.fields_every_periods=0"]
+            for s in sets:
+                args += ["--set", s]
+            return check_json(INPUT, *args)
+        file_mib = self.plan["field_file_bytes_per_rank"] / 2**20
+        self.assertGreater(file_mib, 0)
+        none = plan()
+        self.assertEqual(none["peak_mib_per_rank"], none["mib_per_rank"])
+        beyond = plan(f"output.fields_at=[{self.plan['periods'] + 1}]")
+        self.assertEqual(beyond["peak_mib_per_rank"], beyond["mib_per_rank"])
+        within = plan("output.fields_at=[0.5]")
+        self.assertAlmostEqual(within["peak_mib_per_rank"], within["mib_per_rank"] + file_mib,
+                               places=3)
+
     def test_job_script_carries_the_options(self):
         plan = self.plan
         with tempfile.TemporaryDirectory() as tmp:

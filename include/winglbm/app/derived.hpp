@@ -16,6 +16,9 @@ struct Derived {
   double tau_coarse = 0.0;    // 1/2 + (tau_fine - 1/2) / 2         (eq. A.7 with dx = 2)
   double mach = 0.0;          // U_ref * sqrt(3)
   long long total_steps = 0;  // round(periods * period_steps), fine steps
+  // Whether the run writes field files: output.fields_every_periods > 0, or an output.fields_at
+  // time whose step, round(t/T * period_steps), lies in 1 .. total_steps.
+  bool writes_field_files = false;
   std::vector<std::string> warnings;  // e.g. Mach above 0.15
 };
 

@@ -41,6 +41,8 @@ class RowHealth {
   void start(const Index3& interior, std::vector<AxisCover> covers) {
     n_ = interior;
     covers_ = std::move(covers);
+    over_.clear();
+    over_.reserve(covers_.size());  // measure_row then never allocates
     rows_.assign(std::size_t(n_[1]) * n_[2], Row{});
     mass_.resize(std::size_t(n_[0]));
     u2_.resize(std::size_t(n_[0]));
@@ -54,16 +56,14 @@ class RowHealth {
     const T* row[d3q15::Q];
     for (int i = 0; i < d3q15::Q; ++i) row[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
     nodes(row);
-    const AxisCover* over[4];  // the covers that hold the row's (y, z)
-    int covering = 0;
+    over_.clear();  // the covers that hold the row's (y, z)
     for (const AxisCover& c : covers_)
-      if (covering < 4 && c.axis[1][std::size_t(y)] && c.axis[2][std::size_t(z)])
-        over[covering++] = &c;
+      if (c.axis[1][std::size_t(y)] && c.axis[2][std::size_t(z)]) over_.push_back(&c);
     Row r;
     double mass[4] = {0, 0, 0, 0};  // four chains of additions (x mod 4), added at the end
     for (int x = 0; x < n_[0]; ++x) {
       bool covered = false;
-      for (int c = 0; c < covering; ++c) covered = covered || over[c]->axis[0][std::size_t(x)];
+      for (const AxisCover* c : over_) covered = covered || c->axis[0][std::size_t(x)];
       if (covered) continue;
       const double m = mass_[std::size_t(x)], u2 = u2_[std::size_t(x)];
       mass[x & 3] += m;
@@ -138,6 +138,7 @@ class RowHealth {
 
   Index3 n_{0, 0, 0};
   std::vector<AxisCover> covers_;
+  std::vector<const AxisCover*> over_;  // measure_row's covers of its row
   std::vector<Row> rows_;
   std::vector<double> mass_, u2_;
 };
