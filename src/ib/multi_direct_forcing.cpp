@@ -20,6 +20,35 @@ MultiDirectForcing<T>::MultiDirectForcing(const Box& owned, int iterations, Redu
     : owned_(owned), iterations_(iterations), reduce_(std::move(reduce)) {}
 
 template <class T>
+MultiDirectForcing<T>::MultiDirectForcing(const Decomposition& decomposition, int iterations)
+    : MultiDirectForcing(decomposition.box, iterations, sum_over_ranks(decomposition.comm)) {
+  // The boxes are split_lo's parts of each axis (parallel/decomposition.hpp): every rank
+  // knows every cut.
+  for (int a = 0; a < 3; ++a)
+    for (int k = 1; k < decomposition.dims[a]; ++k)
+      cuts_[std::size_t(a)].push_back(split_lo(decomposition.global[a], decomposition.dims[a], k));
+  cuts_known_ = true;
+}
+
+template <class T>
+void MultiDirectForcing<T>::find_shared(const LagrangianPoints& points) {
+  const std::size_t n = std::size_t(points.size());
+  shared_.assign(n, cuts_known_ ? 0 : 1);
+  if (cuts_known_)
+    for (std::size_t k = 0; k < n; ++k) {
+      const DeltaSupport& s = supports_[k];
+      bool crosses = false;
+      for (int a = 0; a < 3; ++a)  // nodes first .. first + 3 on both sides of a cut c
+        for (int c : cuts_[std::size_t(a)])
+          crosses = crosses || (s.first[a] < c && c <= s.first[a] + 3);
+      shared_[k] = crosses ? 1 : 0;
+    }
+  shared_points_.clear();
+  for (std::size_t k = 0; k < n; ++k)
+    if (shared_[k]) shared_points_.push_back(std::int32_t(k));
+}
+
+template <class T>
 bool MultiDirectForcing<T>::supports_inside(const LagrangianPoints& points, const Index3& nodes,
                                             int margin) {
   for (Eigen::Index k = 0; k < points.size(); ++k) {
@@ -38,21 +67,22 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
   // First pass: per point (in point order) its owned support nodes and their weights, each
   // node as its position in `near`, the box of this rank's nodes that some support touches.
   Box near{box.hi, box.lo};
-  std::vector<DeltaSupport> supports(static_cast<std::size_t>(n));
+  supports_.resize(static_cast<std::size_t>(n));
   for (Eigen::Index k = 0; k < n; ++k) {
-    supports[std::size_t(k)] = peskin_support(points.X.col(k));
+    supports_[std::size_t(k)] = peskin_support(points.X.col(k));
     for (int a = 0; a < 3; ++a) {
-      near.lo[a] = std::min(near.lo[a], std::max(supports[std::size_t(k)].first[a], box.lo[a]));
-      near.hi[a] = std::max(near.hi[a], std::min(supports[std::size_t(k)].first[a] + 4, box.hi[a]));
+      near.lo[a] = std::min(near.lo[a], std::max(supports_[std::size_t(k)].first[a], box.lo[a]));
+      near.hi[a] =
+          std::max(near.hi[a], std::min(supports_[std::size_t(k)].first[a] + 4, box.hi[a]));
     }
   }
-  std::vector<std::int64_t> at;  // per stencil entry: its node's position in `near`
-  at.reserve(std::size_t(n) * 64);
+  std::vector<std::int64_t>& at = at_;  // per stencil entry: its node's position in `near`
+  at.clear();
   stencil_weight_.clear();
   stencil_begin_.assign(std::size_t(n) + 1, 0);
   const Index3 m{std::max(near.size(0), 0), std::max(near.size(1), 0), std::max(near.size(2), 0)};
   for (Eigen::Index k = 0; k < n; ++k) {
-    const DeltaSupport& s = supports[std::size_t(k)];
+    const DeltaSupport& s = supports_[std::size_t(k)];
     for (int c = 0; c < 4; ++c) {
       const int z = s.first[2] + c;
       if (z < box.lo[2] || z >= box.hi[2]) continue;
@@ -102,16 +132,13 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
 }
 
 template <class T>
-void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
-                                        std::vector<double>& point_u, const double* extra,
-                                        double* extra_total) const {
-  // eqs. (A.10), (A.16): the partial sums over this rank's nodes, then the sum over ranks (with
-  // `extra` added up in the same reduction, when given).
-  // The sums are kept in locals: through partial[] the compiler must assume that each store may
-  // change node_u, and every entry would wait for the last one's store (a chain of store-to-
-  // load latencies).
+void MultiDirectForcing<T>::local_sums(const std::vector<double>& node_u,
+                                       std::vector<double>& point_u) const {
+  // eqs. (A.10), (A.16) over this rank's nodes. The sums are kept in locals: through point_u[]
+  // the compiler must assume that each store may change node_u, and every entry would wait for
+  // the last one's store (a chain of store-to-load latencies).
   const std::size_t n = stencil_begin_.size() - 1;
-  std::vector<double> partial(3 * n + (extra ? 3 : 0), 0.0);
+  point_u.resize(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0;
     for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
@@ -121,15 +148,29 @@ void MultiDirectForcing<T>::interpolate(const std::vector<double>& node_u,
       s1 += w * u[1];
       s2 += w * u[2];
     }
-    partial[3 * k] = s0;
-    partial[3 * k + 1] = s1;
-    partial[3 * k + 2] = s2;
+    point_u[3 * k] = s0;
+    point_u[3 * k + 1] = s1;
+    point_u[3 * k + 2] = s2;
   }
-  if (extra) std::copy(extra, extra + 3, partial.begin() + 3 * std::ptrdiff_t(n));
-  point_u.resize(partial.size());
-  reduce_(partial.data(), point_u.data(), int(partial.size()));
-  if (extra) std::copy(point_u.begin() + 3 * std::ptrdiff_t(n), point_u.end(), extra_total);
-  point_u.resize(3 * n);
+}
+
+template <class T>
+void MultiDirectForcing<T>::reduce_points(std::vector<double>& point_u, bool all,
+                                          const double* extra, double* extra_total,
+                                          int extra_count) {
+  const std::size_t n = point_u.size() / 3;
+  const std::size_t m = all ? n : shared_points_.size();
+  auto point = [&](std::size_t j) { return all ? j : std::size_t(shared_points_[j]); };
+  partial_.resize(3 * m + std::size_t(extra_count));
+  for (std::size_t j = 0; j < m; ++j)
+    for (int a = 0; a < 3; ++a) partial_[3 * j + a] = point_u[3 * point(j) + a];
+  for (int i = 0; i < extra_count; ++i) partial_[3 * m + std::size_t(i)] = extra[i];
+  if (partial_.empty()) return;  // the same on every rank: the shared set is everyone's
+  reduced_.resize(partial_.size());
+  reduce_(partial_.data(), reduced_.data(), int(partial_.size()));
+  for (std::size_t j = 0; j < m; ++j)
+    for (int a = 0; a < 3; ++a) point_u[3 * point(j) + a] = reduced_[3 * j + a];
+  for (int i = 0; i < extra_count; ++i) extra_total[i] = reduced_[3 * m + std::size_t(i)];
 }
 
 template <class T>
@@ -155,16 +196,21 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
                                            const LagrangianPoints& points) {
   const Eigen::Index n = points.size();
   build_stencils(f, slots, points);
+  find_shared(points);
   const std::size_t nodes = node_index_.size();
 
   // Step 0, eq. (A.13): g_0(X_k) = U_k - u*(X_k).
-  std::vector<double> u_at_points;
-  interpolate(node_u_star_, u_at_points);
-  std::vector<double> g_points(3 * std::size_t(n));
+  std::vector<double>& u_at_points = u_points_;
+  local_sums(node_u_star_, u_at_points);
+  reduce_points(u_at_points, false);
+  std::vector<double>& g_points = g_points_;
+  g_points.resize(3 * std::size_t(n));
   for (Eigen::Index k = 0; k < n; ++k)
     for (int a = 0; a < 3; ++a) g_points[3 * k + a] = points.U(a, k) - u_at_points[3 * k + a];
 
-  std::vector<double> g_nodes(3 * nodes), u_nodes(3 * nodes);
+  std::vector<double>&g_nodes = g_nodes_, &u_nodes = u_nodes_;
+  g_nodes.resize(3 * nodes);
+  u_nodes.resize(3 * nodes);
   auto spread_and_add = [&] {
     spread(g_points, points.dV, g_nodes);
     // eq. (A.15): u_l(x) = u*(x) + g_l(x)
@@ -172,7 +218,8 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
   };
   for (int l = 0; l < iterations_; ++l) {
     spread_and_add();
-    interpolate(u_nodes, u_at_points);    // eq. (A.16)
+    local_sums(u_nodes, u_at_points);  // eq. (A.16)
+    reduce_points(u_at_points, false);
     for (Eigen::Index k = 0; k < n; ++k)  // eq. (A.17)
       for (int a = 0; a < 3; ++a) g_points[3 * k + a] += points.U(a, k) - u_at_points[3 * k + a];
   }
@@ -190,16 +237,25 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
     for (int i = 0; i < d3q15::Q; ++i) p[slots.at[i]] = fi[i];
     local_g += Eigen::Vector3d(g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
   }
-  // Power (A.21) and the remaining slip, from the fluid velocity after forcing; the force's sum
-  // over the ranks rides in the same reduction.
-  Eigen::Vector3d total_g;
-  interpolate(u_nodes, u_at_points, local_g.data(), total_g.data());
-  r.force = -total_g;  // eq. (A.20)
+  // The velocity after forcing at every point: power (A.21) and the remaining slip. A point
+  // that is not shared has its g and its whole u on one rank only, which adds its power to the
+  // reduction, beside the force's sum (A.20); the shared points' power is added on every rank
+  // alike after it.
+  local_sums(u_nodes, u_at_points);
+  double local[4] = {local_g[0], local_g[1], local_g[2], 0.0}, total[4] = {0, 0, 0, 0};
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (!shared_[std::size_t(k)] && stencil_begin_[k] < stencil_begin_[k + 1])
+      for (int a = 0; a < 3; ++a)
+        local[3] += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
+  reduce_points(u_at_points, true, local, total, 4);
+  r.force = -Eigen::Vector3d(total[0], total[1], total[2]);  // eq. (A.20)
+  r.power = total[3];
   double slip2 = 0;
   for (Eigen::Index k = 0; k < n; ++k) {
     double s2 = 0;
     for (int a = 0; a < 3; ++a) {
-      r.power += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
+      if (shared_[std::size_t(k)])
+        r.power += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
       const double d = points.U(a, k) - u_at_points[3 * k + a];
       s2 += d * d;
     }

@@ -55,20 +55,22 @@ ib::LagrangianPoints plate(double x_centre) {
 
 struct History {
   std::vector<double> fx, power, slip;
+  std::size_t shared = 0;  // points reduced over the ranks in the last step's iterations
 };
 
-History run(MPI_Comm comm, int iterations, int steps) {
+History run(MPI_Comm comm, int iterations, int steps, double x_start = 12.3) {
   Level<double> level(comm, box(comm));
   level.set_equilibrium([](int, int, int) { return d3q15::Moments{1.0 / 3, 0, 0, 0}; });
   ib::MultiDirectForcing<double> ib(level.decomposition(), iterations);
   History h;
   for (int s = 1; s <= steps; ++s) {
     level.step();
-    const auto r = ib.apply(level.populations(), plate(12.3 + kSpeed * s));
+    const auto r = ib.apply(level.populations(), plate(x_start + kSpeed * s));
     h.fx.push_back(r.force.x());
     h.power.push_back(r.power);
     h.slip.push_back(r.rms_slip);
   }
+  h.shared = ib.shared_points();
   return h;
 }
 
@@ -124,12 +126,32 @@ TEST(MultiDirectForcing, ForceEqualsTheMomentumTheFluidGains) {
   EXPECT_GT(impulse.x(), 0.0);
 }
 
+// Against one rank: only the points whose supports cross a cut of the rank grid are summed over
+// the ranks in the iterations, so each kind is placed. On 2 ranks (the box split in x at 20) the
+// plate near x = 12.8 has no shared point and near x = 20.2 only shared ones; on 4 ranks (2 x 2
+// x 1: y split at 14 too) the plate's middle rows are shared and the rest not.
 TEST(MultiDirectForcing, ForceAndPowerDoNotDependOnTheRanks) {
-  const History world = run(MPI_COMM_WORLD, 5, 25);
-  if (world_rank() != 0) return;
-  const History one = run(MPI_COMM_SELF, 5, 25);
-  for (std::size_t s = 0; s < one.fx.size(); ++s) {
-    EXPECT_NEAR(world.fx[s], one.fx[s], 1e-10 * std::abs(one.fx[s])) << "step " << s;
-    EXPECT_NEAR(world.power[s], one.power[s], 1e-10 * std::abs(one.power[s])) << "step " << s;
+  const int size = test::world_size();
+  for (double x_start : {12.3, 19.7}) {
+    const History world = run(MPI_COMM_WORLD, 5, 25, x_start);
+    const std::size_t all = std::size_t(kSide) * kSide;
+    if (size == 1 || (size == 2 && x_start < 19)) {
+      EXPECT_EQ(world.shared, 0u);
+    }
+    if (size >= 2 && x_start > 19) {
+      EXPECT_EQ(world.shared, all);
+    }
+    if (size == 4 && x_start < 19) {
+      EXPECT_GT(world.shared, 0u);
+      EXPECT_LT(world.shared, all);
+    }
+    if (world_rank() != 0) continue;
+    const History one = run(MPI_COMM_SELF, 5, 25, x_start);
+    for (std::size_t s = 0; s < one.fx.size(); ++s) {
+      EXPECT_NEAR(world.fx[s], one.fx[s], 1e-10 * std::abs(one.fx[s])) << x_start << " " << s;
+      EXPECT_NEAR(world.power[s], one.power[s], 1e-10 * std::abs(one.power[s]))
+          << x_start << " " << s;
+      EXPECT_NEAR(world.slip[s], one.slip[s], 1e-10 * std::abs(one.slip[s])) << x_start << " " << s;
+    }
   }
 }
