@@ -30,8 +30,9 @@ What one fine step moves, for the busiest rank (one inside the rank grid):
   of it does).
 - immersed boundary (ib/multi_direct_forcing.hpp), per fine step: the forcing of the points on
   the busiest rank, which does not shrink once the wings' ranks hold few points each (the
-  points lie on the ranks the wings cross), and an allreduce of 3 N doubles per pass over
-  all ranks (see ib_seconds);
+  points lie on the ranks the wings cross), and its allreduces over all ranks: of the shared
+  points' 3 velocities in each of its passes but the last, of all 3 N in the last (see
+  ib_seconds);
 - time: compute = the busiest rank's lattice updates per fine step (coarse nodes / 2 + fine
   nodes) / rate; communication = messages x latency + the bytes that leave the node /
   (bandwidth / ranks per node). With R ranks per node taken as a cube of the rank grid, the
@@ -140,10 +141,13 @@ def ib_seconds(plan, us_per_point, latency_s, bandwidth_bytes_s, ranks_per_node=
     forcing on the busiest rank, the points shared by the fine ranks one L x L wing crosses
     (2 ceil(L / b)^2 of them for the two wings, b the fine boxes' mean side: the wings lie
     across the block's middle), at us_per_point (for 5 iterations, scaled by
-    (iterations + 1) / 6); and its collectives over all ranks, an allreduce of the points'
-    3 N velocities per pass and one of the force (multi_direct_forcing.hpp), taken as
-    hierarchical: reduced on each node through memory (its log2 R latencies), then over the
-    nodes at the node's full bandwidth."""
+    (iterations + 1) / 6); and its collectives over all ranks (multi_direct_forcing.hpp): the
+    initial interpolation and each iteration's reduce the 3 velocities of the shared points,
+    those whose 4-node support crosses a cut of the fine rank grid (a fraction
+    1 - prod_a (1 - 3 / b_a) over the split axes, b_a the boxes' side: a support spans 3 of a
+    box's b_a node gaps), the final interpolation all 3 N with the force and the power;
+    taken as hierarchical: reduced on each node through memory (its log2 R latencies), then
+    over the nodes at the node's full bandwidth."""
     points = plan.get("ib_points", 0)
     if not points:
         return 0.0, 0.0
@@ -152,6 +156,11 @@ def ib_seconds(plan, us_per_point, latency_s, bandwidth_bytes_s, ranks_per_node=
     b = sum(n / d for n, d in zip(fine["nodes"], fine["rank_grid"])) / 3
     holders = min(math.prod(fine["rank_grid"]), 2 * math.ceil(plan["L_cells"] / b) ** 2)
     compute = us_per_point * 1e-6 * passes / 6 * points / holders
+    unshared = 1.0
+    for n, d in zip(fine["nodes"], fine["rank_grid"]):
+        if d > 1:
+            unshared *= max(0.0, 1.0 - 3.0 / (n / d))
+    shared = points * (1.0 - unshared)
     r = min(ranks_per_node, plan["ranks"])
     nodes = math.ceil(plan["ranks"] / r)
 
@@ -159,7 +168,7 @@ def ib_seconds(plan, us_per_point, latency_s, bandwidth_bytes_s, ranks_per_node=
         return (2 * math.log2(r) * latency_s +
                 allreduce_seconds(nodes, nbytes, latency_s, bandwidth_bytes_s))
 
-    comm = passes * allreduce(3 * points * 8) + allreduce(3 * 8)
+    comm = passes * allreduce(3 * shared * 8) + allreduce((3 * points + 4) * 8)
     return compute, comm
 
 

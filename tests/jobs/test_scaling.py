@@ -73,19 +73,30 @@ class Model(unittest.TestCase):
 
     def test_immersed_boundary_by_hand(self):
         # 1000 points, 5 iterations (6 passes), wings of L = 20 on fine boxes of 20^3 (a 40^3
-        # block on 2 x 2 x 2 ranks): 2 ceil(20/20)^2 = 2 ranks hold the points, 500 each;
-        # 6 allreduces of 3000 doubles and one of 3 over 8 ranks, one rank per node.
+        # block on 2 x 2 x 2 ranks): 2 ceil(20/20)^2 = 2 ranks hold the points, 500 each.
+        # Shared points: a support crosses a cut on an axis with probability 3/20, so
+        # 1 - (17/20)^3 = 0.385875 of them: 6 allreduces of 3 x 385.875 doubles, then one of
+        # 3 x 1000 + 4 (the velocities of all, the force and the power), over 8 ranks, one
+        # rank per node.
         plan = {"ranks": 8, "ib_points": 1000, "ib_iterations": 5, "L_cells": 20,
                 "levels": [{"nodes": [40, 40, 40], "rank_grid": [2, 2, 2]}]}
         lat, bw = 1.5e-6, 12.5e9
         compute, comm = scaling_model.ib_seconds(plan, 3.75, lat, bw)
         self.assertAlmostEqual(compute, 3.75e-6 * 500, delta=1e-15)
         allreduce = lambda b: 2 * 3 * lat + 2 * 7 / 8 * b / bw
-        self.assertAlmostEqual(comm, 6 * allreduce(24000) + allreduce(24), delta=1e-15)
+        shared_bytes = 3 * 385.875 * 8
+        self.assertAlmostEqual(comm, 6 * allreduce(shared_bytes) + allreduce(3004 * 8),
+                               delta=1e-15)
         # 4 ranks on a node: reduced there first (2 latencies of log2 4), then over 2 nodes.
         _, comm = scaling_model.ib_seconds(plan, 3.75, lat, bw, ranks_per_node=4)
         node = lambda b: 2 * 2 * lat + (2 * 1 * lat + 2 * 1 / 2 * b / bw)
-        self.assertAlmostEqual(comm, 6 * node(24000) + node(24), delta=1e-15)
+        self.assertAlmostEqual(comm, 6 * node(shared_bytes) + node(3004 * 8), delta=1e-15)
+        # Split along one axis only (2 x 1 x 1 of 40 x 40 x 40): 3/20 of the points shared.
+        plan["ranks"] = 2
+        plan["levels"][0]["rank_grid"] = [2, 1, 1]
+        _, comm = scaling_model.ib_seconds(plan, 3.75, lat, bw)
+        two = lambda b: 2 * 1 * lat + 2 * 1 / 2 * b / bw
+        self.assertAlmostEqual(comm, 6 * two(3 * 150 * 8) + two(3004 * 8), delta=1e-15)
 
     def test_halo_against_brute_force(self):
         cases = [([5, 7, 9], [(-1, 1), (-1, 1), (-1, 1)]),
