@@ -27,7 +27,8 @@ std::vector<RunProfile::Row> RunProfile::rows() const {
     r.push_back({"fine_sweep", "sweep", seconds_[grid_step] - seconds_[ib] - halo_fine_});
   }
   r.push_back({"halo_exchange", "halo exchange (in its calls)", halo_coarse_ + halo_fine_});
-  r.push_back({"immersed_boundary", "immersed boundary", seconds_[ib]});
+  r.push_back({"immersed_boundary", "immersed boundary", seconds_[ib] - seconds_[ib_sums]});
+  r.push_back({"immersed_boundary_sums", "immersed boundary, sums over ranks", seconds_[ib_sums]});
   r.push_back({"body_follow", "body and block following", seconds_[body_follow]});
   r.push_back({"history", "history rows, progress", seconds_[history]});
   r.push_back({"field_files", "field files", seconds_[fields]});
@@ -41,6 +42,10 @@ std::vector<RunProfile::Row> RunProfile::rows() const {
 
 double RunProfile::ib_share_of_step() const {
   return seconds_[grid_step] > 0 ? seconds_[ib] / seconds_[grid_step] : 0;
+}
+
+double RunProfile::ib_work_share_of_step() const {
+  return seconds_[grid_step] > 0 ? (seconds_[ib] - seconds_[ib_sums]) / seconds_[grid_step] : 0;
 }
 
 void RunProfile::gather_ranks(MPI_Comm comm) {
@@ -97,8 +102,9 @@ std::string RunProfile::table() const {
   for (const Row& r : rows()) add(r.name, r.seconds, k++);
   add("total", total, -1);
   std::snprintf(line, sizeof line,
-                "            immersed boundary: %.1f %% of the time step (the grid step with it)\n",
-                100 * ib_share_of_step());
+                "            immersed boundary: %.1f %% of the time step (the grid step with it), "
+                "%.1f %% without its sums over the ranks\n",
+                100 * ib_share_of_step(), 100 * ib_work_share_of_step());
   s += line;
   auto files = [&](const char* what, const Files& f) {
     if (f.count == 0) return;
@@ -146,6 +152,7 @@ std::string RunProfile::json() const {
       .add("steps", number(steps_))
       .add("phases", phases.inline_text())
       .add("ib_share_of_step", number(ib_share_of_step()))
+      .add("ib_work_share_of_step", number(ib_work_share_of_step()))
       .add("checkpoints", files(checkpoints_))
       .add("checkpoint_commits", json::Object()
                                      .add("count", number(commits_))

@@ -151,6 +151,7 @@ void Simulation<T>::advance() {
   const double t1 = MPI_Wtime();
   const std::array<int, 3> origin = level_origin();
   double ib_seconds = 0;
+  const double sums0 = ib_ ? ib_->reduce_seconds() : 0.0;
   grid_->step([&](int substep) {
     const double s = MPI_Wtime();
     immersed_boundary(grid_->finest(), step_ + substep, origin);
@@ -160,6 +161,7 @@ void Simulation<T>::advance() {
     profile_->add(RunProfile::body_follow, t1 - t0);
     profile_->add(RunProfile::grid_step, MPI_Wtime() - t1);
     profile_->add(RunProfile::ib, ib_seconds);
+    profile_->add(RunProfile::ib_sums, ib_ ? ib_->reduce_seconds() - sums0 : 0.0);
     profile_->count_steps(1);
   }
   step_ += grid_->fine_steps_per_step();

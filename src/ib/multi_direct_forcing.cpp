@@ -167,7 +167,9 @@ void MultiDirectForcing<T>::reduce_points(std::vector<double>& point_u, bool all
   for (int i = 0; i < extra_count; ++i) partial_[3 * m + std::size_t(i)] = extra[i];
   if (partial_.empty()) return;  // the same on every rank: the shared set is everyone's
   reduced_.resize(partial_.size());
+  const double t0 = MPI_Wtime();
   reduce_(partial_.data(), reduced_.data(), int(partial_.size()));
+  reduce_seconds_ += MPI_Wtime() - t0;
   for (std::size_t j = 0; j < m; ++j)
     for (int a = 0; a < 3; ++a) point_u[3 * point(j) + a] = reduced_[3 * j + a];
   for (int i = 0; i < extra_count; ++i) extra_total[i] = reduced_[3 * m + std::size_t(i)];

@@ -23,6 +23,7 @@ class RunProfile {
   enum Phase {
     grid_step,    // SolverGrid::step, the immersed boundary inside it included
     ib,           // the immersed boundary (multi-direct forcing) of each fine step
+    ib_sums,      // of it, its sums over the ranks (the waits for slower ranks they hold)
     body_follow,  // moving the body and the fine block after it, between steps
     history,      // force / energy history rows, their file, progress lines
     fields,       // field files
@@ -77,8 +78,10 @@ class RunProfile {
   std::vector<Row> rows() const;
   // From start() to stop(), or to now before stop().
   double total_seconds() const;
-  // The immersed boundary's share of the time step (grid step with it, on rank 0).
+  // The immersed boundary's share of the time step (grid step with it, on rank 0), and the
+  // same without its sums over the ranks: its own work, where rank 0 does not wait.
   double ib_share_of_step() const;
+  double ib_work_share_of_step() const;
 
   // Collective, after stop(): every rank's rows to rank 0, which keeps each phase's least and
   // most seconds over the ranks and the rank of the most. A phase where rank 0 waits for a

@@ -75,6 +75,9 @@ class MultiDirectForcing {
 
   // The points of the last apply() whose sums were reduced over the ranks in its iterations.
   std::size_t shared_points() const { return shared_points_.size(); }
+  // The seconds spent in the reducer so far (MPI_Wtime around each call): the sums over the
+  // ranks, with the waits for slower ranks that they hold.
+  double reduce_seconds() const { return reduce_seconds_; }
 
   // True when every point's 4 x 4 x 4 support lies inside the level's nodes [0, n) on every
   // axis (margin: nodes that must stay clear of the level's edges, e.g. 1 for an interface).
@@ -100,6 +103,7 @@ class MultiDirectForcing {
   Box owned_;
   int iterations_;
   Reducer reduce_;
+  double reduce_seconds_ = 0;
   bool cuts_known_ = false;
   std::array<std::vector<int>, 3> cuts_;  // per axis: the first node of each box but the first
   std::vector<char> shared_;              // per point: its support crosses a cut
