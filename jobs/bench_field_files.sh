@@ -10,11 +10,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/output/bench_field_files}
-bin=${WINGLBM:-$root/build/winglbm}
-bins=("$bin")
-[ -n "${BEFORE:-}" ] && bins=("$BEFORE" "$bin")
-flags=(--bind-to core)
-[ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
+source "$root/jobs/bench_common.sh"
 mkdir -p "$out"
 for i in $(seq "${REPEAT:-2}"); do
   for b in "${bins[@]}"; do

@@ -16,18 +16,10 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/output/bench_issue15}
-bin=${WINGLBM:-$root/build/winglbm}
-bins=("$bin")
-[ -n "${BEFORE:-}" ] && bins=("$BEFORE" "$bin")
-roofline=${ROOFLINE:-$root/../shared/tools/roofline}
+source "$root/jobs/bench_common.sh"
 streamings=${STREAMINGS:-two_array aa}
 whole_streaming=${WHOLE_STREAMING:-}
-flags=(--bind-to core)
-[ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
 mkdir -p "$out"
-ceiling() {  # ranks precision
-  "$roofline" "$1" 2>/dev/null | sed -n "s/.*d3q15_ceiling_MLUPS_$2=\([0-9.]*\).*/\1/p"
-}
 load() { cut -d' ' -f1 /proc/loadavg; }
 for b in "${bins[@]}"; do echo "binary $b"; done
 echo "source $(cd "$root" && git log --oneline -1 2>/dev/null | cut -c1-60)"

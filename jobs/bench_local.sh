@@ -7,12 +7,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cells=${1:-160}
 steps=${2:-20}
 precision=${3:-double}
-roofline=${ROOFLINE:-$root/../shared/tools/roofline}
-bin=$root/build/winglbm
-flags=(--bind-to core)
-[ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
+source "$root/jobs/bench_common.sh"
 for ranks in 1 2; do
-  ceiling=$("$roofline" "$ranks" | sed -n "s/.*d3q15_ceiling_MLUPS_${precision}=\([0-9.]*\).*/\1/p")
+  ceiling=$(ceiling "$ranks" "$precision")
   mlups=$(mpirun "${flags[@]}" -np "$ranks" "$bin" bench --cells "$cells" --steps "$steps" \
             --precision "$precision" --repeat 5 | sed -n 's/^mlups=//p')
   awk -v r="$ranks" -v m="$mlups" -v c="$ceiling" -v n="$cells" -v p="$precision" 'BEGIN {

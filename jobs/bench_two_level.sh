@@ -14,12 +14,9 @@ cells=${1:-480}
 fraction=${2:-0.25}
 steps=${3:-5}
 repeats=${4:-5}
-roofline=${ROOFLINE:-$root/../shared/tools/roofline}
-bin=${WINGLBM:-$root/build/winglbm}
-flags=(--bind-to core)
-[ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
+source "$root/jobs/bench_common.sh"
 for ranks in ${RANKS:-1 2}; do
-  ceiling=$("$roofline" "$ranks" | sed -n "s/.*d3q15_ceiling_MLUPS_double=\([0-9.]*\).*/\1/p")
+  ceiling=$(ceiling "$ranks" double)
   out=$(mpirun "${flags[@]}" -np "$ranks" "$bin" bench --cells "$cells" --fine-fraction "$fraction" \
           --steps "$steps" --repeat "$repeats")
   echo "$out" | grep -v '^mlups='

@@ -31,8 +31,8 @@ MultiDirectForcing<T>::MultiDirectForcing(const Decomposition& decomposition, in
 }
 
 template <class T>
-void MultiDirectForcing<T>::find_shared(const LagrangianPoints& points) {
-  const std::size_t n = std::size_t(points.size());
+void MultiDirectForcing<T>::find_shared() {
+  const std::size_t n = supports_.size();
   shared_.assign(n, cuts_known_ ? 0 : 1);
   if (cuts_known_)
     for (std::size_t k = 0; k < n; ++k) {
@@ -198,7 +198,7 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
                                            const LagrangianPoints& points) {
   const Eigen::Index n = points.size();
   build_stencils(f, slots, points);
-  find_shared(points);
+  find_shared();
   const std::size_t nodes = node_index_.size();
 
   // Step 0, eq. (A.13): g_0(X_k) = U_k - u*(X_k).

@@ -88,8 +88,9 @@ class MultiDirectForcing {
   // point, the (slot, weight) pairs of its owned support nodes.
   void build_stencils(const Field<T>& f, const PopulationSlots& slots,
                       const LagrangianPoints& points);
-  // Whether each point's support crosses a cut plane of the rank grid (all, without one).
-  void find_shared(const LagrangianPoints& points);
+  // Whether each point's support (`supports_`, from build_stencils) crosses a cut plane of
+  // the rank grid (all points, without the cuts).
+  void find_shared();
   // u(X_k) = sum_x u(x) W(x - X_k) (eqs. A.10, A.16): this rank's partial sums.
   void local_sums(const std::vector<double>& node_u, std::vector<double>& point_u) const;
   // point_u summed over the ranks: the shared points' values only, or all if `all`. `extra`
