@@ -19,8 +19,10 @@ Index3 box_size(const Decomposition& d) { return {d.box.size(0), d.box.size(1), 
 // neighbour rank across an x face (dy = dz = 0) needs a node of every row. What is left, the
 // interior rows, can be swept while the messages fly: none of their nodes writes or reads a
 // slot that the halo packs or unpacks.
-// nullopt where every row feeds them, or none does (no neighbour rank): then nothing overlaps.
-std::optional<RowBlock> interior_rows(const Decomposition& dec, const Index3& n) {
+// nullopt where every row feeds them, or none does (no neighbour rank) and no x self-copies
+// are made behind the sweep (`x_self`: a periodic x with one rank along it, whose copies
+// then follow the sweep row by row or plane by plane instead of a pass after it).
+std::optional<RowBlock> interior_rows(const Decomposition& dec, const Index3& n, bool x_self) {
   bool side[3][2] = {};  // [axis][high side]: a neighbour rank across it
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
@@ -31,7 +33,8 @@ std::optional<RowBlock> interior_rows(const Decomposition& dec, const Index3& n)
         side[axis][(axis == 2 ? dz : axis == 1 ? dy : dx) > 0] = true;
       }
   if (side[0][0] || side[0][1]) return std::nullopt;
-  if (!side[1][0] && !side[1][1] && !side[2][0] && !side[2][1]) return std::nullopt;
+  if (!side[1][0] && !side[1][1] && !side[2][0] && !side[2][1])
+    return x_self ? std::optional<RowBlock>(RowBlock{0, n[1], 0, n[2]}) : std::nullopt;
   RowBlock in;
   in.y_lo = side[1][0] ? 1 : 0;
   in.y_hi = std::max(in.y_lo, side[1][1] ? n[1] - 1 : n[1]);
@@ -84,7 +87,8 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
     if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
   };
   const Index3 n = f_.interior();
-  const std::optional<RowBlock> interior = overlap_ ? interior_rows(dec_, n) : std::nullopt;
+  const std::optional<RowBlock> interior =
+      overlap_ ? interior_rows(dec_, n, halo_.has_x_self()) : std::nullopt;
   std::visit(
       [&](const auto& collision) {
         if (!interior) {  // every row, then the exchange
@@ -100,9 +104,31 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
           halo([&] { in_place&& even ? halo_.pull(f_) : halo_.exchange(streamed); });
           return;
         }
+        // A periodic x with one rank along it: its copies made behind the sweep. Pulled
+        // (the even in-place sweep), each row's right after the row, while it is in L1
+        // (PopulationHalo::copy_x_row: the row before the one about to be swept, and the
+        // last of each block after it; not timed apart, so in the sweep's phase); pushed,
+        // plane by plane (copy_x_planes) up to plane `ready` - 1, once the planes on
+        // either side are swept too.
+        const bool x_planes = halo_.has_x_self();
+        const bool x_rows = x_planes && move == PopulationHalo<T>::Move::pull;
+        int pending_y = -1, pending_z = -1;  // the last row swept, its copies not made
+        const auto copy_pending_row = [&] {
+          if (pending_y >= 0) halo_.copy_x_row(f_, pending_y, pending_z);
+          pending_y = -1;
+        };
+        auto before_row_copying = [&](int y, int z) {
+          copy_pending_row();
+          pending_y = y;
+          pending_z = z;
+          before_row(y, z);
+        };
         // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
         auto sweep = [&](const RowBlock& rows) {
-          if (in_place && even)
+          if (in_place && even && x_rows) {
+            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying);
+            copy_pending_row();
+          } else if (in_place && even)
             collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row);
           else if (in_place)
             stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines, before_row);
@@ -112,14 +138,10 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         // 1. The receives, then the rows that feed the messages (interior_rows): the planes
         //    below and above the interior's, and the rows beside it in each of its planes.
         halo([&] { halo_.begin(move); });
-        // A periodic x with one rank along it: its copies plane by plane behind the sweep
-        // (PopulationHalo::copy_x_planes), up to plane `ready` - 1: a pulled plane once its
-        // rows are swept, a pushed one once the planes on either side are too.
-        const bool x_planes = halo_.has_x_self();
         if (x_planes) halo_.begin_copying_x_by_planes();
         int copied = 0;
         const auto copy_x_until = [&](int ready) {
-          if (!x_planes || ready <= copied) return;
+          if (!x_planes || x_rows || ready <= copied) return;
           halo([&] { halo_.copy_x_planes(streamed, copied, ready); });
           copied = ready;
         };

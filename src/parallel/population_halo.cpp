@@ -185,6 +185,24 @@ void PopulationHalo<T>::copy_x_planes(Field<T>& f, int z_lo, int z_hi) const {
 }
 
 template <class T>
+void PopulationHalo<T>::copy_x_row(Field<T>& f, int y, int z) const {
+  if (!in_move_ || !x_by_planes_ || move_ != Move::pull)
+    throw std::logic_error("PopulationHalo::copy_x_row outside a pull copying x by planes");
+  for (const Link& l : links_) {
+    if (!l.x_self) continue;
+    // A pull: from the owned slab (x = 0 or n - 1) to the ghost slab at the row's other end,
+    // as copy_self, for the slabs whose (y, z) range holds this row.
+    for (std::size_t s = 0; s < l.send.size(); ++s) {
+      const Box& from = l.recv[s].box;
+      if (y < from.lo[1] || y >= from.hi[1] || z < from.lo[2] || z >= from.hi[2]) continue;
+      T* data = f.component(l.send[s].population);
+      const Box& to = l.send[s].box;
+      data[f.index(to.lo[0], y, z)] = data[f.index(from.lo[0], y, z)];
+    }
+  }
+}
+
+template <class T>
 void PopulationHalo<T>::finish(Field<T>& f) {
   if (!in_move_) throw std::logic_error("PopulationHalo::finish before begin");
   const bool pull = move_ == Move::pull;

@@ -2,9 +2,11 @@
 // messages are swept first, the rest while the messages fly. Reference: the same level stepped
 // in the old order (Level::set_overlap(false): every row, then the exchange). Every node's
 // update is independent of the order and no slot has two writers, so every population must be
-// bitwise equal after each step, on every rank grid of 2 to 4 ranks (across x splits nothing
-// overlaps), with walls, edges and periodic faces, body force, both streamings (the push and
-// the pull halo), double and float. The fine level's after_plane hook must still see the
+// bitwise equal after each step, on every rank grid of 1 to 4 ranks (across x splits nothing
+// overlaps; on one rank, or with ranks along x only, a periodic x's self-copies follow the
+// sweep row by row after a pull and plane by plane after a push instead of a pass after it),
+// with walls, edges and periodic faces, body force, both streamings (the push and the pull
+// halo), double and float. The fine level's after_plane hook must still see the
 // planes once each, in order.
 #include <gtest/gtest.h>
 #include <mpi.h>

@@ -51,10 +51,14 @@ class PopulationHalo {
   // (between begin and finish) takes them out of finish(), and copy_x_planes(f, z_lo, z_hi)
   // makes those of planes [z_lo, z_hi) (each plane once, all of them before finish). After a
   // pull a plane's copies may be made once its own rows are swept; after a push once the
-  // planes z - 1 .. z + 1 are (its ghost values come from them).
+  // planes z - 1 .. z + 1 are (its ghost values come from them). After a pull a row's copies
+  // go from one end of the row to the other and nothing else writes them, so they may also be
+  // made row by row, right after the row's own sweep (copy_x_row, in L1): each row once,
+  // instead of its planes' copy_x_planes.
   bool has_x_self() const { return has_x_self_; }
   void begin_copying_x_by_planes() { x_by_planes_ = true; }
   void copy_x_planes(Field<T>& f, int z_lo, int z_hi) const;
+  void copy_x_row(Field<T>& f, int y, int z) const;
 
  private:
   void move(Field<T>& f, Move move);
