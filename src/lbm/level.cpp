@@ -125,7 +125,7 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         };
         // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
         auto sweep = [&](const RowBlock& rows) {
-          if (in_place && even && x_rows) {
+          if (x_rows) {  // a pull: the even in-place sweep
             collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying);
             copy_pending_row();
           } else if (in_place && even)
