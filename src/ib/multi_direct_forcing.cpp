@@ -64,48 +64,63 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
                                            const LagrangianPoints& points) {
   const Box& box = owned_;
   const Eigen::Index n = points.size();
-  // First pass: per point (in point order) its owned support nodes and their weights, each
-  // node as its position in `near`, the box of this rank's nodes that some support touches.
+  // The support of a point is separable, W = w_x w_y w_z (eq. (A.11)): it is kept as its x
+  // weights and, per row (y, z) of its 4 x 4 support rows that this rank owns, w_y w_z and the
+  // number of the row's first node; the row's four nodes are numbered consecutively. Across a
+  // rank cut in x a row's nodes beyond the box are numbered too (phantoms: no population, u = 0)
+  // and the point's x weights there are 0, so no sum reads them and no spreading adds to them.
+  // First pass: the box of nodes (phantoms included) that some support row touches.
   Box near{box.hi, box.lo};
   supports_.resize(static_cast<std::size_t>(n));
+  auto touches_box = [&](const DeltaSupport& s) {
+    for (int a = 0; a < 3; ++a)
+      if (s.first[a] + 4 <= box.lo[a] || s.first[a] >= box.hi[a]) return false;
+    return true;
+  };
   for (Eigen::Index k = 0; k < n; ++k) {
-    supports_[std::size_t(k)] = peskin_support(points.X.col(k));
-    for (int a = 0; a < 3; ++a) {
-      near.lo[a] = std::min(near.lo[a], std::max(supports_[std::size_t(k)].first[a], box.lo[a]));
-      near.hi[a] =
-          std::max(near.hi[a], std::min(supports_[std::size_t(k)].first[a] + 4, box.hi[a]));
+    const DeltaSupport& s = supports_[std::size_t(k)] = peskin_support(points.X.col(k));
+    if (!touches_box(s)) continue;
+    near.lo[0] = std::min(near.lo[0], s.first[0]);
+    near.hi[0] = std::max(near.hi[0], s.first[0] + 4);
+    for (int a = 1; a < 3; ++a) {
+      near.lo[a] = std::min(near.lo[a], std::max(s.first[a], box.lo[a]));
+      near.hi[a] = std::max(near.hi[a], std::min(s.first[a] + 4, box.hi[a]));
     }
   }
-  std::vector<std::int64_t>& at = at_;  // per stencil entry: its node's position in `near`
+  std::vector<std::int64_t>& at = at_;  // per row: its first node's position in `near`
   at.clear();
-  stencil_weight_.clear();
-  stencil_begin_.assign(std::size_t(n) + 1, 0);
+  row_weight_.clear();
+  row_begin_.assign(std::size_t(n) + 1, 0);
+  x_weight_.resize(4 * std::size_t(n));
   const Index3 m{std::max(near.size(0), 0), std::max(near.size(1), 0), std::max(near.size(2), 0)};
   for (Eigen::Index k = 0; k < n; ++k) {
     const DeltaSupport& s = supports_[std::size_t(k)];
+    for (int a = 0; a < 4; ++a) {
+      const int x = s.first[0] + a;
+      x_weight_[4 * std::size_t(k) + a] = x < box.lo[0] || x >= box.hi[0] ? 0.0 : s.w[0][a];
+    }
+    if (!touches_box(s)) {  // no rows: another rank's point
+      row_begin_[std::size_t(k) + 1] = std::int32_t(at.size());
+      continue;
+    }
     for (int c = 0; c < 4; ++c) {
       const int z = s.first[2] + c;
       if (z < box.lo[2] || z >= box.hi[2]) continue;
       for (int b = 0; b < 4; ++b) {
         const int y = s.first[1] + b;
         if (y < box.lo[1] || y >= box.hi[1]) continue;
-        for (int a = 0; a < 4; ++a) {
-          const int x = s.first[0] + a;
-          if (x < box.lo[0] || x >= box.hi[0]) continue;
-          const double w = s.weight(a, b, c);
-          if (w == 0.0) continue;
-          at.push_back((std::int64_t(z - near.lo[2]) * m[1] + (y - near.lo[1])) * m[0] +
-                       (x - near.lo[0]));
-          stencil_weight_.push_back(w);
-        }
+        at.push_back((std::int64_t(z - near.lo[2]) * m[1] + (y - near.lo[1])) * m[0] +
+                     (s.first[0] - near.lo[0]));
+        row_weight_.push_back(s.w[1][b] * s.w[2][c]);
       }
     }
-    stencil_begin_[std::size_t(k) + 1] = std::int32_t(at.size());
+    row_begin_[std::size_t(k) + 1] = std::int32_t(at.size());
   }
-  // The touched nodes, numbered in the order of their local index (z, y, x: a scan of `near`,
-  // no sort), and each entry's node number.
+  // The touched nodes, numbered in the order of their position in `near` (z, y, x: a scan of
+  // `near`, no sort), so that a row's four are consecutive, and each row's first node number.
   slot_of_.assign(std::size_t(m[0]) * m[1] * m[2], -1);
-  for (std::int64_t p : at) slot_of_[std::size_t(p)] = 0;
+  for (std::int64_t p : at)
+    for (int a = 0; a < 4; ++a) slot_of_[std::size_t(p + a)] = 0;
   node_index_.clear();
   for (int z = 0; z < m[2]; ++z)
     for (int y = 0; y < m[1]; ++y)
@@ -113,15 +128,19 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
         std::int32_t& slot = slot_of_[(std::size_t(z) * m[1] + y) * m[0] + x];
         if (slot < 0) continue;
         slot = std::int32_t(node_index_.size());
-        node_index_.push_back(f.index(near.lo[0] + x - box.lo[0], near.lo[1] + y - box.lo[1],
-                                      near.lo[2] + z - box.lo[2]));
+        const int gx = near.lo[0] + x;
+        node_index_.push_back(
+            gx < box.lo[0] || gx >= box.hi[0]
+                ? phantom
+                : f.index(gx - box.lo[0], near.lo[1] + y - box.lo[1], near.lo[2] + z - box.lo[2]));
       }
-  stencil_slot_.resize(at.size());
-  for (std::size_t e = 0; e < at.size(); ++e) stencil_slot_[e] = slot_of_[std::size_t(at[e])];
-  // u* at the touched nodes (eq. (A.6) on the streamed populations).
+  row_slot_.resize(at.size());
+  for (std::size_t r = 0; r < at.size(); ++r) row_slot_[r] = slot_of_[std::size_t(at[r])];
+  // u* at the touched nodes (eq. (A.6) on the streamed populations); 0 at the phantoms.
   node_u_star_.assign(3 * node_index_.size(), 0.0);
   const T* base = f.component(0);
   for (std::size_t j = 0; j < node_index_.size(); ++j) {
+    if (node_index_[j] == phantom) continue;
     T fi[d3q15::Q];
     for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[slots.at[i] + node_index_[j]];
     const d3q15::Moments mo = d3q15::moments(fi);
@@ -134,19 +153,23 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
 template <class T>
 void MultiDirectForcing<T>::local_sums(const std::vector<double>& node_u,
                                        std::vector<double>& point_u) const {
-  // eqs. (A.10), (A.16) over this rank's nodes. The sums are kept in locals: through point_u[]
-  // the compiler must assume that each store may change node_u, and every entry would wait for
-  // the last one's store (a chain of store-to-load latencies).
-  const std::size_t n = stencil_begin_.size() - 1;
+  // eqs. (A.10), (A.16) over this rank's nodes, sum over the rows of w_y w_z times the row's
+  // sum of w_x u. The sums are kept in locals: through point_u[] the compiler must assume that
+  // each store may change node_u, and every row would wait for the last one's store.
+  const std::size_t n = row_begin_.size() - 1;
   point_u.resize(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
+    const double* wx = &x_weight_[4 * k];
     double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-    for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
-      const double w = stencil_weight_[e];
-      const double* u = &node_u[3 * std::size_t(stencil_slot_[e])];
-      s0 += w * u[0];
-      s1 += w * u[1];
-      s2 += w * u[2];
+    for (std::int32_t r = row_begin_[k]; r < row_begin_[k + 1]; ++r) {
+      const double* u = &node_u[3 * std::size_t(row_slot_[r])];  // 4 nodes, 3 values each
+      const double r0 = wx[0] * u[0] + wx[1] * u[3] + wx[2] * u[6] + wx[3] * u[9];
+      const double r1 = wx[0] * u[1] + wx[1] * u[4] + wx[2] * u[7] + wx[3] * u[10];
+      const double r2 = wx[0] * u[2] + wx[1] * u[5] + wx[2] * u[8] + wx[3] * u[11];
+      const double w = row_weight_[r];
+      s0 += w * r0;
+      s1 += w * r1;
+      s2 += w * r2;
     }
     point_u[3 * k] = s0;
     point_u[3 * k + 1] = s1;
@@ -179,16 +202,24 @@ template <class T>
 void MultiDirectForcing<T>::spread(const std::vector<double>& g_points, const Eigen::VectorXd& dV,
                                    std::vector<double>& g_nodes) const {
   std::fill(g_nodes.begin(), g_nodes.end(), 0.0);
-  for (std::size_t k = 0; k + 1 < stencil_begin_.size(); ++k) {
+  for (std::size_t k = 0; k + 1 < row_begin_.size(); ++k) {
     const double dv = dV(Eigen::Index(k));
-    // The point's g in locals: g_nodes' stores could otherwise change g_points for the compiler.
-    const double g0 = g_points[3 * k], g1 = g_points[3 * k + 1], g2 = g_points[3 * k + 2];
-    for (std::int32_t e = stencil_begin_[k]; e < stencil_begin_[k + 1]; ++e) {
-      const double wd = stencil_weight_[e] * dv;
-      double* g = &g_nodes[3 * std::size_t(stencil_slot_[e])];
-      g[0] += wd * g0;
-      g[1] += wd * g1;
-      g[2] += wd * g2;
+    // The point's g and x weights in locals: g_nodes' stores could otherwise change them for
+    // the compiler, which would load them again for every node.
+    const double g0 = g_points[3 * k] * dv, g1 = g_points[3 * k + 1] * dv,
+                 g2 = g_points[3 * k + 2] * dv;
+    double wx[4];
+    for (int a = 0; a < 4; ++a) wx[a] = x_weight_[4 * k + a];
+    const std::int32_t end = row_begin_[k + 1];
+    for (std::int32_t r = row_begin_[k]; r < end; ++r) {
+      const double w = row_weight_[r];
+      const double t0 = w * g0, t1 = w * g1, t2 = w * g2;
+      double* g = &g_nodes[3 * std::size_t(row_slot_[r])];  // 4 nodes, 3 values each
+      for (int a = 0; a < 4; ++a) {
+        g[3 * a] += wx[a] * t0;
+        g[3 * a + 1] += wx[a] * t1;
+        g[3 * a + 2] += wx[a] * t2;
+      }
     }
   }
 }
@@ -232,6 +263,7 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
   Eigen::Vector3d local_g(0, 0, 0);
   T* base = f.component(0);
   for (std::size_t m = 0; m < nodes; ++m) {
+    if (node_index_[m] == phantom) continue;
     T fi[d3q15::Q];
     T* p = base + node_index_[m];
     for (int i = 0; i < d3q15::Q; ++i) fi[i] = p[slots.at[i]];
@@ -246,7 +278,7 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
   local_sums(u_nodes, u_at_points);
   double local[4] = {local_g[0], local_g[1], local_g[2], 0.0}, total[4] = {0, 0, 0, 0};
   for (Eigen::Index k = 0; k < n; ++k)
-    if (!shared_[std::size_t(k)] && stencil_begin_[k] < stencil_begin_[k + 1])
+    if (!shared_[std::size_t(k)] && row_begin_[k] < row_begin_[k + 1])
       for (int a = 0; a < 3; ++a)
         local[3] += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
   reduce_points(u_at_points, true, local, total, 4);

@@ -85,7 +85,7 @@ class MultiDirectForcing {
 
  private:
   // For the nodes of this rank that some support touches: their local index and u*; per
-  // point, the (slot, weight) pairs of its owned support nodes.
+  // point, its x weights and its owned support rows (first node, w_y w_z).
   void build_stencils(const Field<T>& f, const PopulationSlots& slots,
                       const LagrangianPoints& points);
   // Whether each point's support (`supports_`, from build_stencils) crosses a cut plane of
@@ -109,12 +109,15 @@ class MultiDirectForcing {
   std::array<std::vector<int>, 3> cuts_;  // per axis: the first node of each box but the first
   std::vector<char> shared_;              // per point: its support crosses a cut
   std::vector<std::int32_t> shared_points_;
-  std::vector<std::int64_t> node_index_;  // local linear index of each touched owned node
-  std::vector<double> node_u_star_;       // 3 per touched node
-  std::vector<std::int32_t> stencil_slot_;
-  std::vector<double> stencil_weight_;
-  std::vector<std::int32_t> stencil_begin_;  // per point, into stencil_slot_/weight_
-  std::vector<std::int32_t> slot_of_;        // build_stencils' scratch: node number by position
+  // Per touched node: its local linear index, or `phantom` (beyond the box in x, build_stencils).
+  static constexpr std::int64_t phantom = -1;
+  std::vector<std::int64_t> node_index_;
+  std::vector<double> node_u_star_;      // 3 per touched node
+  std::vector<double> x_weight_;         // 4 per point: w_x, 0 beyond the box
+  std::vector<std::int32_t> row_slot_;   // per support row: its first node's number
+  std::vector<double> row_weight_;       // per support row: w_y w_z
+  std::vector<std::int32_t> row_begin_;  // per point, into row_slot_ / row_weight_
+  std::vector<std::int32_t> slot_of_;    // build_stencils' scratch: node number by position
   // Scratch kept between forcings (no allocation, no page faults per step).
   std::vector<DeltaSupport> supports_;
   std::vector<std::int64_t> at_;
