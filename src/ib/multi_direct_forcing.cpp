@@ -91,13 +91,14 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
   at.clear();
   row_weight_.clear();
   row_begin_.assign(std::size_t(n) + 1, 0);
-  x_weight_.resize(4 * std::size_t(n));
+  x_weight_.resize(12 * std::size_t(n));
   const Index3 m{std::max(near.size(0), 0), std::max(near.size(1), 0), std::max(near.size(2), 0)};
   for (Eigen::Index k = 0; k < n; ++k) {
     const DeltaSupport& s = supports_[std::size_t(k)];
     for (int a = 0; a < 4; ++a) {
       const int x = s.first[0] + a;
-      x_weight_[4 * std::size_t(k) + a] = x < box.lo[0] || x >= box.hi[0] ? 0.0 : s.w[0][a];
+      const double w = x < box.lo[0] || x >= box.hi[0] ? 0.0 : s.w[0][a];
+      for (int c = 0; c < 3; ++c) x_weight_[12 * std::size_t(k) + 3 * a + c] = w;
     }
     if (!touches_box(s)) {  // no rows: another rank's point
       row_begin_[std::size_t(k) + 1] = std::int32_t(at.size());
@@ -153,27 +154,23 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
 template <class T>
 void MultiDirectForcing<T>::local_sums(const std::vector<double>& node_u,
                                        std::vector<double>& point_u) const {
-  // eqs. (A.10), (A.16) over this rank's nodes, sum over the rows of w_y w_z times the row's
-  // sum of w_x u. The sums are kept in locals: through point_u[] the compiler must assume that
-  // each store may change node_u, and every row would wait for the last one's store.
+  // eqs. (A.10), (A.16) over this rank's nodes: a row's four nodes are 12 consecutive values
+  // (u_x, u_y, u_z of each), weighted by w_x (x_weight_, each repeated three times) and w_y w_z
+  // and added into 12 lanes, which are summed per component at the end of the point. The lanes
+  // are locals: through point_u[] the compiler must assume that each store may change node_u.
   const std::size_t n = row_begin_.size() - 1;
   point_u.resize(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double* wx = &x_weight_[4 * k];
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    const double* wx = &x_weight_[12 * k];
+    double lanes[12] = {};
     for (std::int32_t r = row_begin_[k]; r < row_begin_[k + 1]; ++r) {
-      const double* u = &node_u[3 * std::size_t(row_slot_[r])];  // 4 nodes, 3 values each
-      const double r0 = wx[0] * u[0] + wx[1] * u[3] + wx[2] * u[6] + wx[3] * u[9];
-      const double r1 = wx[0] * u[1] + wx[1] * u[4] + wx[2] * u[7] + wx[3] * u[10];
-      const double r2 = wx[0] * u[2] + wx[1] * u[5] + wx[2] * u[8] + wx[3] * u[11];
+      const double* u = &node_u[3 * std::size_t(row_slot_[r])];
       const double w = row_weight_[r];
-      s0 += w * r0;
-      s1 += w * r1;
-      s2 += w * r2;
+#pragma omp simd
+      for (int e = 0; e < 12; ++e) lanes[e] += w * (wx[e] * u[e]);
     }
-    point_u[3 * k] = s0;
-    point_u[3 * k + 1] = s1;
-    point_u[3 * k + 2] = s2;
+    for (int c = 0; c < 3; ++c)
+      point_u[3 * k + c] = (lanes[c] + lanes[3 + c]) + (lanes[6 + c] + lanes[9 + c]);
   }
 }
 
@@ -204,22 +201,16 @@ void MultiDirectForcing<T>::spread(const std::vector<double>& g_points, const Ei
   std::fill(g_nodes.begin(), g_nodes.end(), 0.0);
   for (std::size_t k = 0; k + 1 < row_begin_.size(); ++k) {
     const double dv = dV(Eigen::Index(k));
-    // The point's g and x weights in locals: g_nodes' stores could otherwise change them for
-    // the compiler, which would load them again for every node.
-    const double g0 = g_points[3 * k] * dv, g1 = g_points[3 * k + 1] * dv,
-                 g2 = g_points[3 * k + 2] * dv;
-    double wx[4];
-    for (int a = 0; a < 4; ++a) wx[a] = x_weight_[4 * k + a];
+    // The point's w_x g dV for the 12 values of a row's four nodes, in locals: g_nodes' stores
+    // could otherwise change them for the compiler, which would load them again for every row.
+    double share[12];
+    for (int e = 0; e < 12; ++e) share[e] = x_weight_[12 * k + e] * (g_points[3 * k + e % 3] * dv);
     const std::int32_t end = row_begin_[k + 1];
     for (std::int32_t r = row_begin_[k]; r < end; ++r) {
       const double w = row_weight_[r];
-      const double t0 = w * g0, t1 = w * g1, t2 = w * g2;
       double* g = &g_nodes[3 * std::size_t(row_slot_[r])];  // 4 nodes, 3 values each
-      for (int a = 0; a < 4; ++a) {
-        g[3 * a] += wx[a] * t0;
-        g[3 * a + 1] += wx[a] * t1;
-        g[3 * a + 2] += wx[a] * t2;
-      }
+#pragma omp simd
+      for (int e = 0; e < 12; ++e) g[e] += w * share[e];
     }
   }
 }

@@ -113,7 +113,7 @@ class MultiDirectForcing {
   static constexpr std::int64_t phantom = -1;
   std::vector<std::int64_t> node_index_;
   std::vector<double> node_u_star_;      // 3 per touched node
-  std::vector<double> x_weight_;         // 4 per point: w_x, 0 beyond the box
+  std::vector<double> x_weight_;         // 12 per point: each node's w_x thrice, 0 beyond the box
   std::vector<std::int32_t> row_slot_;   // per support row: its first node's number
   std::vector<double> row_weight_;       // per support row: w_y w_z
   std::vector<std::int32_t> row_begin_;  // per point, into row_slot_ / row_weight_
