@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
 #include <immintrin.h>
@@ -51,7 +52,11 @@ inline void store_line(T* p, const typename Line<T>::type& v) {
   else
     _mm512_stream_ps(reinterpret_cast<float*>(p), reinterpret_cast<const __m512&>(v));
 #elif defined(__AVX__)
-  const auto* half = reinterpret_cast<const __m256i*>(&v);
+  // The two halves by copy, not by reading `v` through a __m256i pointer: GCC 12.2 at -O2/-O3
+  // for an AVX2 Zen 2 (-march=znver2) stored wrong values that way in the push sweep's shifted
+  // lines (test_lbm_stream_collide_aa caught it, found 2026-12-17); the copy costs nothing.
+  __m256i half[2];
+  std::memcpy(half, &v, sizeof half);
   _mm256_stream_si256(reinterpret_cast<__m256i*>(p), half[0]);
   _mm256_stream_si256(reinterpret_cast<__m256i*>(p) + 1, half[1]);
 #else
