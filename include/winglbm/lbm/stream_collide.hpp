@@ -9,8 +9,8 @@
 // source is a ghost node, ghost slots no owned node streams into, row padding) is left
 // undefined, and is filled by the halo exchange, the walls or the grid interface.
 //
-// The production sweep works on whole 64-byte lines: it relaxes a line of nodes at a time as
-// one SIMD vector and writes each population's destination line with a non-temporal store,
+// The production sweep works on whole lines of one vector register (kLineBytes): it relaxes a
+// line of nodes at a time as one SIMD vector and writes each population's destination line with a non-temporal store,
 // so the destination is never read into the cache first (a third less memory traffic:
 // docs/design/kernel.md). Populations that move along x land one lane to the side; a lane
 // shift across two consecutive vectors re-aligns them to the destination lines.
@@ -30,17 +30,29 @@ namespace winglbm {
 
 namespace detail {
 
+// A line is one vector register: 64 bytes with AVX-512, 32 otherwise. On an AVX2 host a
+// 64-byte line is two registers per population, 30 for a node's 15 against the 16 registers
+// there are, and the sweep spilled: with 32-byte lines the in-place sweep went from 45 to 66
+// MLUPS in double and from 88 to 124 in float on one core of an AVX2 EPYC (Zen 2), against a
+// ceiling of 73-82 / 145-164 (docs/performance.md, 2026-12-17, seventh). The field's rows are
+// padded to 64 bytes (grid/field.hpp), whole lines either way.
+#if defined(__AVX512F__)
+inline constexpr int kLineBytes = 64;
+#else
+inline constexpr int kLineBytes = 32;
+#endif
+
 template <class T>
-struct Line;  // a 64-byte SIMD vector of T (GCC/Clang vector extension)
+struct Line;  // one line of T as a SIMD vector (GCC/Clang vector extension)
 template <>
 struct Line<double> {
-  typedef double type __attribute__((vector_size(64)));
-  typedef long long index __attribute__((vector_size(64)));
+  typedef double type __attribute__((vector_size(kLineBytes)));
+  typedef long long index __attribute__((vector_size(kLineBytes)));
 };
 template <>
 struct Line<float> {
-  typedef float type __attribute__((vector_size(64)));
-  typedef int index __attribute__((vector_size(64)));
+  typedef float type __attribute__((vector_size(kLineBytes)));
+  typedef int index __attribute__((vector_size(kLineBytes)));
 };
 
 // Stores one line without reading it first (non-temporal) where the processor allows.
@@ -52,13 +64,18 @@ inline void store_line(T* p, const typename Line<T>::type& v) {
   else
     _mm512_stream_ps(reinterpret_cast<float*>(p), reinterpret_cast<const __m512&>(v));
 #elif defined(__AVX__)
-  // The two halves by copy, not by reading `v` through a __m256i pointer: GCC 12.2 at -O2/-O3
-  // for an AVX2 Zen 2 (-march=znver2) stored wrong values that way in the push sweep's shifted
-  // lines (test_lbm_stream_collide_aa caught it, found 2026-12-17); the copy costs nothing.
-  __m256i half[2];
-  std::memcpy(half, &v, sizeof half);
-  _mm256_stream_si256(reinterpret_cast<__m256i*>(p), half[0]);
-  _mm256_stream_si256(reinterpret_cast<__m256i*>(p) + 1, half[1]);
+  // The register by copy, not by reading `v` through an __m256 pointer: with 64-byte lines
+  // GCC 12.2 for an AVX2 Zen 2 (-march=znver2) stored wrong values that way in the push
+  // sweep's shifted lines (test_lbm_stream_collide_aa caught it, 2026-12-17); the copy is free.
+  if constexpr (sizeof(T) == 8) {
+    __m256d r;
+    std::memcpy(&r, &v, sizeof r);
+    _mm256_stream_pd(reinterpret_cast<double*>(p), r);
+  } else {
+    __m256 r;
+    std::memcpy(&r, &v, sizeof r);
+    _mm256_stream_ps(reinterpret_cast<float*>(p), r);
+  }
 #else
   *reinterpret_cast<typename Line<T>::type*>(p) = v;
 #endif
@@ -73,13 +90,13 @@ inline void store_fence() {
 template <class T, int shift>
 inline typename Line<T>::index lane_shift_mask() {
   // shift = +1: [prev[last], cur[0 .. last-1]]; shift = -1: [prev[1 .. last], cur[0]]
-  constexpr int lanes = 64 / sizeof(T);
+  constexpr int lanes = kLineBytes / sizeof(T);
   typename Line<T>::index m{};
   for (int k = 0; k < lanes; ++k) m[k] = shift > 0 ? lanes - 1 + k : 1 + k;
   return m;
 }
 
-// One row: `in` and `out` point at the row's ghost node x = -1, which starts a 64-byte line
+// One row: `in` and `out` point at the row's ghost node x = -1, which starts a line
 // (grid/field.hpp pads rows to whole lines); `row_shift[i]` is the y/z part of c_i's offset.
 template <class T, class Collision>
 inline void stream_collide_row_lines(const T* __restrict in, T* __restrict out, std::int64_t stride,
@@ -87,7 +104,7 @@ inline void stream_collide_row_lines(const T* __restrict in, T* __restrict out, 
                                      const Collision& collision) {
   using namespace d3q15;
   using V = typename Line<T>::type;
-  constexpr int lanes = 64 / sizeof(T);
+  constexpr int lanes = kLineBytes / sizeof(T);
   const auto right = lane_shift_mask<T, +1>();
   const auto left = lane_shift_mask<T, -1>();
   V prev[Q] = {};
@@ -179,7 +196,7 @@ void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& c
   const Collision collision = collision_params;
   const Index3 n = src.interior();
   const std::int64_t stride = src.stride();
-  constexpr int lanes = 64 / sizeof(T);
+  constexpr int lanes = kLineBytes / sizeof(T);
   const bool whole_lines = src.sy() % lanes == 0 && src.stride() % lanes == 0;
   std::int64_t shift[Q], row_shift[Q];
   for (int i = 0; i < Q; ++i) {

@@ -13,7 +13,7 @@
 //   15 slots, which belong to no other node, so the sweep is race-free in place; populations
 //   that leave the box land in the ghost layer exactly as the push sweep leaves them.
 //
-// The line forms relax 64-byte lines of nodes as one SIMD vector, as the push sweep does; the
+// The line forms relax lines of nodes (kLineBytes) as one SIMD vector, as the push sweep does; the
 // even sweep's loads and stores are aligned, the odd sweep's are an unaligned load and store
 // at one address per population (the lines of a row do not overlap). Ghost lanes and row
 // padding are relaxed too; what they write lands only in slots of ghost or padding nodes.
@@ -30,7 +30,7 @@ namespace detail {
 
 template <class T>
 struct UnalignedLine {
-  typedef T type __attribute__((vector_size(64), aligned(sizeof(T))));
+  typedef T type __attribute__((vector_size(kLineBytes), aligned(sizeof(T))));
 };
 
 // Where a sweep reads node x's population i (row[load[i] + x]) and writes its g_i
@@ -59,7 +59,7 @@ struct InPlaceSlots {
   }
 };
 
-// One row of 64-byte lines; the loads and stores are aligned in the even sweep and not in
+// One row of lines; the loads and stores are aligned in the even sweep and not in
 // the odd one (the processor's unaligned access costs nothing on aligned addresses).
 template <class T, class Collision>
 inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
@@ -67,7 +67,7 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
-  constexpr int lanes = 64 / sizeof(T);
+  constexpr int lanes = kLineBytes / sizeof(T);
   for (int j = 0; j < lines; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
@@ -101,7 +101,7 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = f.interior();
-  constexpr int lanes = 64 / sizeof(T);
+  constexpr int lanes = kLineBytes / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
