@@ -394,7 +394,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
 
   // 3. The time loop.
   profile.start();  // before progress's clock: the profile holds the run's wall_seconds
-  Progress progress(plan.derived.total_steps - state.start_step, c.time.period_steps,
+  Progress progress(state.start_step, plan.derived.total_steps, c.time.period_steps,
                     plan.updates_per_fine_step, c.output.progress_seconds, rank == 0);
   std::signal(SIGTERM, request_stop);
   std::signal(SIGUSR1, request_stop);
@@ -462,7 +462,7 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
     if (any[2]) {
       profile.timed(RunProfile::history, [&] {
-        progress.report(step - state.start_step, history->progress());
+        progress.report(step, history->progress());
         if (series) series->flush();
       });
     }

@@ -4,15 +4,16 @@
 
 namespace winglbm {
 
-Progress::Progress(std::int64_t total_steps, int period_steps, double cells_per_step,
-                   double seconds, bool enabled)
+Progress::Progress(std::int64_t first_step, std::int64_t total_steps, int period_steps,
+                   double cells_per_step, double seconds, bool enabled)
     : total_steps_(total_steps),
       period_steps_(period_steps),
       cells_per_step_(cells_per_step),
       seconds_(seconds),
       enabled_(enabled),
       start_(clock::now()),
-      last_(start_) {}
+      last_(start_),
+      last_step_(first_step) {}
 
 bool Progress::due() const {
   return enabled_ && std::chrono::duration<double>(clock::now() - last_).count() >= seconds_;

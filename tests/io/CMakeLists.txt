@@ -10,6 +10,7 @@ winglbm_test(test_io_time_series SOURCES test_time_series.cpp PROCESSES 1 LABELS
 winglbm_test(test_io_restart_check SOURCES test_restart_check.cpp PROCESSES 1 LABELS unit)
 winglbm_test(test_io_run_lock SOURCES test_run_lock.cpp PROCESSES 1 LABELS unit)
 winglbm_test(test_io_json_read SOURCES test_json_read.cpp PROCESSES 1 LABELS unit)
+winglbm_test(test_io_progress SOURCES test_progress.cpp PROCESSES 1 LABELS unit)
 # ParaView and xarray, as a user opens a run's output (Debian's paraview, python3-paraview,
 # xvfb, python3-xarray, python3-h5netcdf; scripts/setup.sh installs them).
 add_test(NAME io_short_run

@@ -10,9 +10,9 @@
 // undefined, and is filled by the halo exchange, the walls or the grid interface.
 //
 // The production sweep works on whole lines of one vector register (kLineBytes): it relaxes a
-// line of nodes at a time as one SIMD vector and writes each population's destination line with a non-temporal store,
-// so the destination is never read into the cache first (a third less memory traffic:
-// docs/design/kernel.md). Populations that move along x land one lane to the side; a lane
+// line of nodes at a time as one SIMD vector and writes each population's destination line with a
+// non-temporal store, so the destination is never read into the cache first (a third less memory
+// traffic: docs/design/kernel.md). Populations that move along x land one lane to the side; a lane
 // shift across two consecutive vectors re-aligns them to the destination lines.
 #pragma once
 
