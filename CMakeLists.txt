@@ -46,7 +46,7 @@ winglbm_require(CLI11_FOUND "CLI11" "libcli11-dev")
 # ---- flags for winglbm's own code --------------------------------------------------------
 add_library(winglbm_flags INTERFACE)
 target_compile_options(winglbm_flags INTERFACE -Wall -Wextra -Wpedantic -fopenmp-simd)
-# The sweep's 64-byte vector lines (lbm/stream_collide.hpp, Line<T>) go by value between inline
+# The interface's 64-byte node vectors (refinement/node_simd.hpp) go by value between inline
 # functions; on a CPU without AVX-512 (e.g. an AVX2 EPYC) GCC notes that the ABI for such
 # arguments changed in GCC 4.6 (-Wpsabi). No such value crosses a library's interface, so the
 # note says nothing here, and with -Werror it stopped the build on those machines.

@@ -32,10 +32,8 @@ namespace detail {
 
 // A line is one vector register: 64 bytes with AVX-512, 32 otherwise. On an AVX2 host a
 // 64-byte line is two registers per population, 30 for a node's 15 against the 16 registers
-// there are, and the sweep spilled: with 32-byte lines the in-place sweep went from 45 to 66
-// MLUPS in double and from 88 to 124 in float on one core of an AVX2 EPYC (Zen 2), against a
-// ceiling of 73-82 / 145-164 (docs/performance.md, 2026-12-17, seventh). The field's rows are
-// padded to 64 bytes (grid/field.hpp), whole lines either way.
+// there are, and the sweep spilled (docs/design/kernel.md). The field's rows are padded to
+// 64 bytes (grid/field.hpp), whole lines either way.
 #if defined(__AVX512F__)
 inline constexpr int kLineBytes = 64;
 #else
