@@ -7,26 +7,28 @@
 
 using namespace winglbm;
 
+namespace {
+std::string printed(Progress& progress, std::int64_t step, const std::string& extra) {
+  testing::internal::CaptureStdout();
+  progress.report(step, extra);
+  return testing::internal::GetCapturedStdout();
+}
+}  // namespace
+
 TEST(Progress, RestartedRunShowsItsOwnStepAndTime) {
   Progress progress(600, 1000, 100, 1.0, 0.0, true);
-  testing::internal::CaptureStdout();
-  progress.report(700, "CL 0.1");
-  const std::string line = testing::internal::GetCapturedStdout();
+  const std::string line = printed(progress, 700, "CL 0.1");
   EXPECT_EQ(line.rfind("step 700/1000  t/T 7.0000  ", 0), 0u) << line;
   EXPECT_NE(line.find("CL 0.1"), std::string::npos) << line;
 }
 
 TEST(Progress, FreshRunCountsFromZero) {
   Progress progress(0, 400, 100, 1.0, 0.0, true);
-  testing::internal::CaptureStdout();
-  progress.report(50, "");
-  const std::string line = testing::internal::GetCapturedStdout();
+  const std::string line = printed(progress, 50, "");
   EXPECT_EQ(line.rfind("step 50/400  t/T 0.5000  ", 0), 0u) << line;
 }
 
 TEST(Progress, DisabledPrintsNothing) {
   Progress progress(0, 400, 100, 1.0, 0.0, false);
-  testing::internal::CaptureStdout();
-  progress.report(50, "x");
-  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(printed(progress, 50, "x"), "");
 }
