@@ -5,6 +5,7 @@
 
 #include <utility>
 
+#include "winglbm/common/inline.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
@@ -19,15 +20,15 @@ struct BGK {
 
   // V is T, or a SIMD vector of T (the sweep relaxes several nodes at once).
   template <class V>
-  void apply(V (&f)[d3q15::Q]) const {
+  WINGLBM_INLINE void apply(V (&f)[d3q15::Q]) const {
     const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
     relax(f, m.three_p, m.u, m.uu15, std::make_integer_sequence<int, d3q15::Q>{});
   }
 
  private:
   template <class V, int... I>
-  void relax(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15,
-             std::integer_sequence<int, I...>) const {
+  WINGLBM_INLINE void relax(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15,
+                            std::integer_sequence<int, I...>) const {
     ((f[I] += omega * (d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I])), ...);
   }
 };

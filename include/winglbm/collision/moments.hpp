@@ -10,6 +10,7 @@
 // by a zero entry is left for the processor; V is a scalar or a SIMD vector of scalars S.
 #pragma once
 
+#include "winglbm/common/inline.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm::moment_basis {
@@ -25,7 +26,7 @@ struct NonConserved {
 
 // M_k . n for the 11 non-conserved rows.
 template <class S, class V>
-inline NonConserved<V> non_conserved(const V (&n)[d3q15::Q]) {
+WINGLBM_INLINE NonConserved<V> non_conserved(const V (&n)[d3q15::Q]) {
   const V axis = (n[1] + n[4]) + (n[2] + n[5]) + (n[3] + n[6]);
   const V diag = ((n[7] + n[8]) + (n[9] + n[10])) + ((n[11] + n[12]) + (n[13] + n[14]));
   // Sums over the diagonals of c_a n and of c_a c_b n, c_x c_y c_z n.
@@ -50,7 +51,7 @@ inline NonConserved<V> non_conserved(const V (&n)[d3q15::Q]) {
 
 // f -= sum_k w_k M_k over the non-conserved rows (M^T w).
 template <class S, class V>
-inline void subtract_rows(V (&f)[d3q15::Q], const NonConserved<V>& w) {
+WINGLBM_INLINE void subtract_rows(V (&f)[d3q15::Q], const NonConserved<V>& w) {
   f[0] -= S(16) * w.epsilon - S(2) * w.e;
   const V axis = w.e + S(4) * w.epsilon;  // e = -1, epsilon = -4 on every axis velocity
   f[1] -= S(2) * w.pxx - S(4) * w.qx - axis;

@@ -12,6 +12,7 @@
 
 #include "winglbm/collision/moments.hpp"
 #include "winglbm/collision/spec.hpp"
+#include "winglbm/common/inline.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
@@ -31,7 +32,7 @@ struct MRT {
         m(T(1 / (t.xyz * moment_basis::norm_m))) {}
 
   template <class V>
-  void apply(V (&f)[d3q15::Q]) const {
+  WINGLBM_INLINE void apply(V (&f)[d3q15::Q]) const {
     const d3q15::KernelMoments<V> k = d3q15::kernel_moments<T>(f);
     V n[d3q15::Q];
     non_equilibrium(f, n, k.three_p, k.u, k.uu15, std::make_integer_sequence<int, d3q15::Q>{});
@@ -52,9 +53,9 @@ struct MRT {
 
  private:
   template <class V, int... I>
-  static void non_equilibrium(const V (&f)[d3q15::Q], V (&n)[d3q15::Q], V three_p,
-                              const d3q15::Velocity<V>& u, V uu15,
-                              std::integer_sequence<int, I...>) {
+  WINGLBM_INLINE static void non_equilibrium(const V (&f)[d3q15::Q], V (&n)[d3q15::Q], V three_p,
+                                             const d3q15::Velocity<V>& u, V uu15,
+                                             std::integer_sequence<int, I...>) {
     ((n[I] = f[I] - d3q15::equilibrium_from<I, T>(three_p, u, uu15)), ...);
   }
 };

@@ -8,6 +8,7 @@
 
 #include <utility>
 
+#include "winglbm/common/inline.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
@@ -23,7 +24,7 @@ struct TRT {
         b(T(0.5 * (1.0 / tau_plus - 1.0 / tau_minus))) {}
 
   template <class V>
-  void apply(V (&f)[d3q15::Q]) const {
+  WINGLBM_INLINE void apply(V (&f)[d3q15::Q]) const {
     const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
     f[0] += omega_plus * (d3q15::equilibrium_from<0, T>(m.three_p, m.u, m.uu15) - f[0]);
     relax_pairs(f, m.three_p, m.u, m.uu15, std::integer_sequence<int, 1, 2, 3, 7, 8, 9, 10>{});
@@ -31,7 +32,8 @@ struct TRT {
 
  private:
   template <int i, class V>
-  void relax_pair(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15) const {
+  WINGLBM_INLINE void relax_pair(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u,
+                                 V uu15) const {
     constexpr int o = d3q15::opposite[i];
     const V ni = f[i] - d3q15::equilibrium_from<i, T>(three_p, u, uu15);
     const V no = f[o] - d3q15::equilibrium_from<o, T>(three_p, u, uu15);
@@ -39,8 +41,8 @@ struct TRT {
     f[o] -= a * no + b * ni;
   }
   template <class V, int... I>
-  void relax_pairs(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15,
-                   std::integer_sequence<int, I...>) const {
+  WINGLBM_INLINE void relax_pairs(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15,
+                                  std::integer_sequence<int, I...>) const {
     (relax_pair<I>(f, three_p, u, uu15), ...);
   }
 };

@@ -5,6 +5,8 @@
 #include <array>
 #include <utility>
 
+#include "winglbm/common/inline.hpp"
+
 namespace winglbm::d3q15 {
 
 inline constexpr int Q = 15;
@@ -36,14 +38,14 @@ struct Velocity {
 
 // u = sum c_i f_i (eq. A.6), grouped as the kernels sum it.
 template <class V>
-inline Velocity<V> velocity(const V (&f)[Q]) {
+WINGLBM_INLINE Velocity<V> velocity(const V (&f)[Q]) {
   return {(f[1] + f[7] + f[9] + f[10] + f[12]) - (f[4] + f[8] + f[11] + f[13] + f[14]),
           (f[2] + f[7] + f[8] + f[10] + f[13]) - (f[5] + f[9] + f[11] + f[12] + f[14]),
           (f[3] + f[7] + f[8] + f[9] + f[14]) - (f[6] + f[10] + f[11] + f[12] + f[13])};
 }
 
 template <int s, class V>
-inline V signed_component(V u) {
+WINGLBM_INLINE V signed_component(V u) {
   if constexpr (s > 0)
     return u;
   else
@@ -52,7 +54,7 @@ inline V signed_component(V u) {
 
 // c_i . u
 template <int i, class V>
-inline V c_dot(const Velocity<V>& u) {
+WINGLBM_INLINE V c_dot(const Velocity<V>& u) {
   if constexpr (cx[i] == 0 && cy[i] == 0 && cz[i] == 0)
     return V{};
   else if constexpr (cy[i] == 0 && cz[i] == 0)
@@ -68,13 +70,13 @@ inline V c_dot(const Velocity<V>& u) {
 
 // He & Luo incompressible equilibrium, eq. (A.4), given 3p, c_i . u and (3/2) u.u.
 template <class S, class V>
-inline V equilibrium_of(S e_i, V three_p, V cu, V uu15) {
+WINGLBM_INLINE V equilibrium_of(S e_i, V three_p, V cu, V uu15) {
   return e_i * (three_p + S(3) * cu + S(4.5) * cu * cu - uu15);
 }
 
 // The same for a velocity i known at compile time.
 template <int i, class S, class V>
-inline V equilibrium_from(V three_p, const Velocity<V>& u, V uu15) {
+WINGLBM_INLINE V equilibrium_from(V three_p, const Velocity<V>& u, V uu15) {
   return equilibrium_of(S(E[i]), three_p, c_dot<i>(u), uu15);
 }
 
@@ -87,7 +89,7 @@ struct KernelMoments {
 };
 
 template <class S, class V>
-inline KernelMoments<V> kernel_moments(const V (&f)[Q]) {
+WINGLBM_INLINE KernelMoments<V> kernel_moments(const V (&f)[Q]) {
   const Velocity<V> u = velocity(f);
   V s = f[0];
 #pragma GCC unroll 15
