@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
       ->add_option("--streaming", bench.streaming,
                    "the population storage: aa (in place, the default of runs) or two_array")
       ->check(CLI::IsMember({"two_array", "aa"}));
+  bench_cmd
+      ->add_option("--collision", bench.collision,
+                   "the collision operator timed: bgk (default), trt or mrt (as a run's "
+                   "lattice.collision, default parameters)")
+      ->check(CLI::IsMember({"bgk", "trt", "mrt"}));
   bench_cmd->add_option("--fine-fraction", bench.fine_fraction,
                         "time the two-level grid: fine block side / cube side (e.g. 0.25); "
                         "MLUPS count coarse + 2 x fine nodes per coarse step");

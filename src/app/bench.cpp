@@ -20,6 +20,7 @@
 
 #include "winglbm/app/calibration.hpp"
 #include "winglbm/app/commands.hpp"
+#include "winglbm/collision/spec.hpp"
 #include "winglbm/ib/multi_direct_forcing.hpp"
 #include "winglbm/io/descriptions.hpp"
 #include "winglbm/lbm/level.hpp"
@@ -33,9 +34,19 @@ d3q15::Moments bench_flow(int x, int y, int z) {
   return d3q15::Moments{1.0 / 3, 0.01 * ((x * 7 + y * 3 + z) % 5) / 5.0, 0.0, 0.0};
 }
 
+// The collision operator of --collision (bgk, trt or mrt, with their default parameters).
+CollisionSpec bench_collision(const BenchOptions& o) {
+  CollisionSpec c;
+  c.kind = o.collision == "mrt"   ? CollisionKind::mrt
+           : o.collision == "trt" ? CollisionKind::trt
+                                  : CollisionKind::bgk;
+  return c;
+}
+
 // A periodic box of `n` nodes at tau = 0.6, split over `size` ranks.
-LevelSpec periodic_box(const Index3& n, int size) {
+LevelSpec periodic_box(const Index3& n, int size, const CollisionSpec& collision = {}) {
   LevelSpec spec;
+  spec.collision = collision;
   spec.nodes = n;
   spec.periodic = {true, true, true};
   spec.tau = 0.6;
@@ -95,7 +106,7 @@ struct Mlups {
 template <class T>
 Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, const Index3& n,
                   const char* what) {
-  LevelSpec spec = periodic_box(n, size);
+  LevelSpec spec = periodic_box(n, size, bench_collision(o));
   spec.streaming = o.streaming == "aa" ? Streaming::aa : Streaming::two_array;
   Level<T> level(world, spec);
   level.set_equilibrium(bench_flow);
@@ -104,9 +115,10 @@ Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, con
   const double seconds = t.best;
   if (rank == 0) {
     std::printf(
-        "bench: %s: %d x %d x %d periodic nodes, %d steps, %d ranks as %d x %d x %d, %s, %s\n",
+        "bench: %s: %d x %d x %d periodic nodes, %d steps, %d ranks as %d x %d x %d, %s, %s, "
+        "%s\n",
         what, n[0], n[1], n[2], o.steps, size, spec.rank_grid[0], spec.rank_grid[1],
-        spec.rank_grid[2], o.precision.c_str(), o.streaming.c_str());
+        spec.rank_grid[2], o.precision.c_str(), o.streaming.c_str(), o.collision.c_str());
     std::printf(
         "bench: %s: best %.3f s, %.1f B moved per update (15 populations read + "
         "written)\n",
@@ -127,7 +139,8 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
       place_block({w, w, w}, {true, true, true},
                   centred_origin({w / 2.0, w / 2.0, w / 2.0}, {d, d, d}), {d, d, d});
   const Streaming streaming = o.streaming == "aa" ? Streaming::aa : Streaming::two_array;
-  TwoLevelSpec spec = make_two_level_spec(block, 0.6, {0, 0, 0}, size);
+  TwoLevelSpec spec =
+      make_two_level_spec(block, 0.6, {0, 0, 0}, size, {0, 0, 0}, bench_collision(o));
   spec.coarse.streaming = spec.fine.streaming = streaming;
   TwoLevelGrid<T> grid(world, spec);
   grid.set_equilibrium(bench_flow);
@@ -135,8 +148,8 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
 
   // One level with the same updates per step (a box of about as many nodes).
   const int m = int(std::lround(std::cbrt(updates)));
-  LevelSpec one =
-      periodic_box({m, m, std::max(4, int(std::lround(updates / (double(m) * m))))}, size);
+  LevelSpec one = periodic_box({m, m, std::max(4, int(std::lround(updates / (double(m) * m))))},
+                               size, bench_collision(o));
   one.streaming = streaming;
   Level<T> level(world, one);
   level.set_equilibrium(bench_flow);
@@ -148,9 +161,10 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
     std::printf(
         "bench: two-level: coarse %d^3 nodes (%d x %d x %d ranks), fine block %d^3 nodes "
         "(%d x %d x %d ranks), %.0f updates per coarse step, %d coarse steps per repeat, %s, "
-        "%s\n",
+        "%s, %s\n",
         c.nodes[0], c.rank_grid[0], c.rank_grid[1], c.rank_grid[2], f.nodes[0], f.rank_grid[0],
-        f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str(), o.streaming.c_str());
+        f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str(), o.streaming.c_str(),
+        o.collision.c_str());
     std::printf("bench: one level: %d x %d x %d periodic nodes (%d x %d x %d ranks)\n",
                 one.nodes[0], one.nodes[1], one.nodes[2], one.rank_grid[0], one.rank_grid[1],
                 one.rank_grid[2]);
@@ -318,14 +332,18 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
   MPI_Comm_size(world, &size);
   if (o.cells < 4 || o.steps < 1 || o.repeats < 1 ||
       (o.precision != "double" && o.precision != "float") || o.fine_fraction < 0 ||
-      o.fine_fraction >= 1 || ((o.fine_fraction > 0 || o.calibrate) && o.cells < 16)) {
+      o.fine_fraction >= 1 || ((o.fine_fraction > 0 || o.calibrate) && o.cells < 16) ||
+      (o.collision != "bgk" && o.collision != "trt" && o.collision != "mrt") ||
+      (o.calibrate && o.collision != "bgk")) {
     if (rank == 0)
       std::fprintf(stderr,
                    "winglbm: error: bench needs --cells >= 4 (>= 16 with --fine-fraction or "
                    "--calibrate; got "
                    "%d), --steps >= 1 (got %d), --repeat >= 1 (got %d), --precision double or "
-                   "float (got %s), --fine-fraction in [0, 1) (got %g)\n",
-                   o.cells, o.steps, o.repeats, o.precision.c_str(), o.fine_fraction);
+                   "float (got %s), --fine-fraction in [0, 1) (got %g), --collision bgk, trt "
+                   "or mrt (got %s; bgk with --calibrate: check's estimates are BGK's)\n",
+                   o.cells, o.steps, o.repeats, o.precision.c_str(), o.fine_fraction,
+                   o.collision.c_str());
     return 2;
   }
   try {

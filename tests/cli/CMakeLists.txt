@@ -52,6 +52,11 @@ winglbm_cli_test(cli_bench_two_level EXPECT_RC 0
 winglbm_cli_test(cli_bench_ib EXPECT_RC 0
                  EXPECT_REGEX "immersed boundary, [0-9]+ points: .* ms per forcing.*ib: .* ms fixed \\+ .* us per point per forcing \\(2 ranks\\)"
                  PROCESSES 2 LABELS unit mpi ARGS bench --cells 24 --ib --steps 2 --repeat 1)
+winglbm_cli_test(cli_bench_mrt EXPECT_RC 0 EXPECT_REGEX "periodic nodes, .*, double, aa, mrt.*mlups=[0-9]"
+                 LABELS unit ARGS bench --cells 16 --steps 2 --repeat 1 --collision mrt)
+winglbm_cli_test(cli_bench_calibrate_bgk_only EXPECT_RC 2
+                 EXPECT_REGEX "--collision bgk, trt or mrt .got trt; bgk with --calibrate"
+                 LABELS unit ARGS bench --cells 16 --calibrate --collision trt)
 winglbm_cli_test(cli_bench_bad_fraction EXPECT_RC 2 EXPECT_REGEX "--fine-fraction in .0, 1. .got 1.5."
                  LABELS unit ARGS bench --cells 32 --fine-fraction 1.5)
 

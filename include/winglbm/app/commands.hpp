@@ -39,8 +39,10 @@ struct BenchOptions {
   // Time the immersed boundary's forcing alone (two spheres of points in the --cells cube):
   // ms per forcing of each, and the fit fixed + per point.
   bool ib = false;
-  std::string streaming =
-      "aa";  // the population storage: aa (in place, the runs' default) or two_array
+  // the population storage: aa (in place, the runs' default) or two_array
+  std::string streaming = "aa";
+  // the collision operator timed: bgk, trt or mrt (as lattice.collision, default parameters)
+  std::string collision = "bgk";
 };
 
 int run_command(const RunOptions& options, MPI_Comm world);
