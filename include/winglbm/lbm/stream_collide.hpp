@@ -11,13 +11,13 @@
 //
 // The production sweep works on whole lines of one vector register (kLineBytes): it relaxes a
 // line of nodes at a time as one SIMD vector and writes each population's destination line with a
-// non-temporal store, so the destination is never read into the cache first (a third less memory
-// traffic: docs/design/kernel.md). Populations that move along x land one lane to the side; a lane
-// shift across two consecutive vectors re-aligns them to the destination lines.
+// non-temporal store where that is faster (AVX-512: the destination is never read into the cache
+// first, a third less memory traffic; store_line and docs/design/kernel.md). Populations that move
+// along x land one lane to the side; a lane shift across two consecutive vectors re-aligns them to
+// the destination lines.
 #pragma once
 
 #include <cstdint>
-#include <cstring>
 
 #if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
 #include <immintrin.h>
@@ -53,7 +53,11 @@ struct Line<float> {
   typedef int index __attribute__((vector_size(kLineBytes)));
 };
 
-// Stores one line without reading it first (non-temporal) where the processor allows.
+// Stores one line of the push sweep: non-temporal (the line is not read into the cache first)
+// with AVX-512, ordinary otherwise. Measured 2026-12-17 (docs/design/kernel.md): on the AVX-512
+// hosts the non-temporal stores saved a third of the traffic; on an AVX2 Zen 2 they halved the
+// push sweep (15 destination streams at once against the few write-combining buffers there:
+// 23.7 against 45.0 MLUPS double on one core), so there it stores ordinarily.
 template <class T>
 inline void store_line(T* p, const typename Line<T>::type& v) {
 #if defined(__AVX512F__)
@@ -61,20 +65,9 @@ inline void store_line(T* p, const typename Line<T>::type& v) {
     _mm512_stream_pd(reinterpret_cast<double*>(p), reinterpret_cast<const __m512d&>(v));
   else
     _mm512_stream_ps(reinterpret_cast<float*>(p), reinterpret_cast<const __m512&>(v));
-#elif defined(__AVX__)
-  // The register by copy, not by reading `v` through an __m256 pointer: with 64-byte lines
-  // GCC 12.2 for an AVX2 Zen 2 (-march=znver2) stored wrong values that way in the push
-  // sweep's shifted lines (test_lbm_stream_collide_aa caught it, 2026-12-17); the copy is free.
-  if constexpr (sizeof(T) == 8) {
-    __m256d r;
-    std::memcpy(&r, &v, sizeof r);
-    _mm256_stream_pd(reinterpret_cast<double*>(p), r);
-  } else {
-    __m256 r;
-    std::memcpy(&r, &v, sizeof r);
-    _mm256_stream_ps(reinterpret_cast<float*>(p), r);
-  }
 #else
+  // A plain vector store. (Not an __m256 read through a pointer to `v`: with 64-byte lines
+  // GCC 12.2 for Zen 2 stored wrong values that way, test_lbm_stream_collide_aa caught it.)
   *reinterpret_cast<typename Line<T>::type*>(p) = v;
 #endif
 }
