@@ -97,7 +97,7 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
   // `lanes` interface nodes at a time, one lane per node.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
-    for (std::size_t a = k + 2 * lanes; a < std::min(nodes, k + 3 * lanes); ++a)
+    for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
       prefetch_populations_write(base, at, fine_offset_[a]);
     Vec f[Q];
     Prolongation::interpolate_time(
@@ -109,7 +109,7 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
     prolongation_.change_lattice<by_moment>(f);
     const std::int64_t* off = fine_offset_.data() + k;
     if constexpr (sizeof(T) == sizeof(double)) {
-      if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // 8 nodes of a row: vectors
+      if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // `lanes` nodes of a row: vectors
         for (int i = 0; i < Q; ++i) __builtin_memcpy(base + off[0] + at.at[i], &f[i], sizeof(Vec));
         continue;
       }

@@ -153,9 +153,9 @@ void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, const PopulationSlot
   const std::int64_t* offsets = stencil_offset.data();
   for (std::size_t k = accumulated; k < to; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, to - k));
-    if (k + 2 * lanes < to)
-      prefetch_lines(base, at, offsets + k + 2 * lanes,
-                     std::min<std::size_t>(lanes, to - k - 2 * lanes));
+    if (k + prefetch_ahead < to)
+      prefetch_lines(base, at, offsets + k + prefetch_ahead,
+                     std::min<std::size_t>(lanes, to - k - prefetch_ahead));
     std::int64_t off[lanes];
     lane_offsets(offsets + k, n, off);
     Vec f[d3q15::Q], eq[d3q15::Q];
@@ -222,7 +222,9 @@ void FineToCoarse<T>::Set::store(Field<T>& coarse, const PopulationSlots& at,
   // `lanes` restricted nodes at a time: their twins' moments and equilibria as vectors.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
-    for (std::size_t a = k + lanes; a < std::min(nodes, k + 2 * lanes); ++a)
+    // half the distance (8 nodes, as measured when the lanes were 8 everywhere)
+    for (std::size_t a = k + prefetch_ahead / 2;
+         a < std::min(nodes, k + prefetch_ahead / 2 + lanes); ++a)
       prefetch_populations_write(base, at, coarse_offset[a]);
     Vec f[Q], veq[Q];
     for (int i = 0; i < Q; ++i)

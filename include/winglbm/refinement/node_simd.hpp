@@ -15,7 +15,14 @@
 
 namespace winglbm::node_simd {
 
+// One vector register of doubles: 8 lanes with AVX-512, 4 otherwise. An 8-double vector on an
+// AVX2 processor is two registers per value, as the sweep's 64-byte lines were there
+// (lbm/stream_collide.hpp, kLineBytes; docs/design/kernel.md).
+#if defined(__AVX512F__)
 inline constexpr int lanes = 8;
+#else
+inline constexpr int lanes = 4;
+#endif
 typedef double Vec __attribute__((vector_size(lanes * sizeof(double))));
 
 // Lane offsets for the nodes offsets[0 .. count) (count <= lanes); unused lanes repeat the
