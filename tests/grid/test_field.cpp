@@ -5,6 +5,7 @@
 // header's comments (structure of arrays, x fastest, rows padded to 64 bytes).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
 
@@ -25,8 +26,12 @@ void check_layout(int components, const Index3& n) {
   EXPECT_LT(f.sy(), n[0] + 2 + per_line);
   EXPECT_EQ(f.sy() % per_line, 0);
   EXPECT_EQ(f.sz(), f.sy() * (n[1] + 2));
-  EXPECT_EQ(f.stride(), f.sz() * (n[2] + 2));
+  // Components lie at least one box apart, padded by less than a 4 KiB page of lines.
+  EXPECT_GE(f.stride(), f.sz() * (n[2] + 2));
+  EXPECT_LT(f.stride(), f.sz() * (n[2] + 2) + 64 * per_line);
+  EXPECT_EQ(f.stride() % per_line, 0);
   EXPECT_EQ(f.bytes(), std::size_t(f.stride()) * components * sizeof(T));
+  EXPECT_EQ(Field<T>::bytes_for(components, n), f.bytes());
 
   // Every element starts at zero, and every (component, node) of the padded box is distinct
   // and inside the allocation.
@@ -68,6 +73,38 @@ TEST(Field, LayoutDouble) {
 TEST(Field, LayoutFloat) {
   check_layout<float>(15, {5, 4, 3});
   check_layout<float>(2, {14, 2, 2});  // n_x + 2 = 16 floats: exactly one line
+}
+
+// The 4K-aliasing guard (the header's padded_stride): boxes whose plain component distance,
+// sz * (nz + 2), is an exact multiple of 4096 bytes (n_x = 254: rows of 256 values, and 8 x 8 or
+// 8 x 16 rows per component) get a stride that keeps every pair of components' same node at least
+// 256 bytes from a multiple of 4 KiB. The reference is that distance computed here by brute force
+// over the pairs; 256 bytes is attainable for 15 components (a stride of 20 lines mod 64 gives it).
+template <class T>
+void check_no_4k_aliasing(const Index3& n) {
+  Field<T> f(15, n);
+  const std::int64_t plain_bytes = f.sz() * (n[2] + 2) * std::int64_t(sizeof(T));
+  ASSERT_EQ(plain_bytes % 4096, 0) << "the case must start from an aliasing distance";
+  const auto a = reinterpret_cast<std::uintptr_t>(f.component(0));
+  for (int c1 = 0; c1 < 15; ++c1)
+    for (int c2 = c1 + 1; c2 < 15; ++c2) {
+      const auto b = reinterpret_cast<std::uintptr_t>(f.component(c2)) -
+                     reinterpret_cast<std::uintptr_t>(f.component(c1));
+      const auto r = b % 4096;
+      EXPECT_GE(std::min(r, 4096 - r), 256u) << "components " << c1 << " and " << c2;
+    }
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(f.component(14)) % 64, a % 64);
+  EXPECT_LT(f.stride() * std::int64_t(sizeof(T)), plain_bytes + 4096);
+}
+
+TEST(Field, ComponentsDoNotAlias4KiB) {
+  check_no_4k_aliasing<double>({254, 6, 6});
+  check_no_4k_aliasing<double>({254, 6, 14});
+  check_no_4k_aliasing<float>({254, 6, 6});
+  // A box whose plain distance is already safe keeps it: rows of 168 doubles (21 lines), 4 x 17
+  // rows, 1428 lines = 20 mod 64, the residue of the 160^3 benchmark box (1280 bytes mod 4096).
+  Field<double> f(15, {160, 2, 15});
+  EXPECT_EQ(f.stride(), f.sz() * 17);
 }
 
 TEST(Field, WritesReachOnlyTheirElement) {

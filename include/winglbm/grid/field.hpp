@@ -4,6 +4,7 @@
 // write its ghost and boundary layers.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -29,7 +30,7 @@ class Field {
   Field(int components, Index3 interior, Uninitialised) : components_(components), n_(interior) {
     sy_ = padded_row(n_[0]);
     sz_ = sy_ * (n_[1] + 2);
-    stride_ = sz_ * (n_[2] + 2);
+    stride_ = padded_stride(sz_ * (n_[2] + 2), components_);
     // On 2 MiB pages when large (grid/large_array.hpp).
     data_ = allocate_large<T>(std::size_t(stride_) * components_);
   }
@@ -42,8 +43,8 @@ class Field {
   std::size_t bytes() const { return std::size_t(stride_) * components_ * sizeof(T); }
   // bytes() of a field not yet allocated (memory estimates).
   static std::size_t bytes_for(int components, const Index3& interior) {
-    return std::size_t(padded_row(interior[0])) * (interior[1] + 2) * (interior[2] + 2) *
-           components * sizeof(T);
+    const std::int64_t plain = padded_row(interior[0]) * (interior[1] + 2) * (interior[2] + 2);
+    return std::size_t(padded_stride(plain, components)) * components * sizeof(T);
   }
 
   // Linear offset of local node (x, y, z) within one component.
@@ -73,6 +74,33 @@ class Field {
   static std::int64_t padded_row(int nx) {
     const std::int64_t per_line = 64 / sizeof(T);
     return ((nx + 2 + per_line - 1) / per_line) * per_line;
+  }
+  // The distance between components: at least the box's sz * (nz + 2), padded by up to 63
+  // lines so that the same node of two components never lies within 4 lines (256 bytes) of a
+  // multiple of 4 KiB from another. The processor matches a load against earlier stores by the
+  // address's low 12 bits first (4K aliasing): a stride of exactly 0 mod 4096 bytes made the
+  // even in-place sweep 2.5 times slower (35.9 against 90 MLUPS, Zen 2, docs/design/kernel.md), and
+  // box sizes that give it are common (nx = 126 or 254 in double with an even ny + 2). With 15
+  // components 4 lines is the most any stride achieves (Dirichlet: some k <= 14 brings k m / 64
+  // within 1/15 of an integer), so `target` is the best the component count allows, at most 4.
+  static std::int64_t padded_stride(std::int64_t plain, int components) {
+    constexpr int lines_per_page = 4096 / 64;
+    const std::int64_t per_line = 64 / sizeof(T);
+    const int base = int((plain / per_line) % lines_per_page);
+    auto closest = [&](int m) {  // lines from the nearest multiple of 4 KiB, over the pairs
+      int d = lines_per_page;
+      for (int k = 1; k < components; ++k) {
+        const int r = (k * m) % lines_per_page;
+        d = std::min(d, std::min(r, lines_per_page - r));
+      }
+      return d;
+    };
+    int target = 0;
+    for (int m = 0; m < lines_per_page; ++m) target = std::max(target, closest(m));
+    target = std::min(target, 4);
+    int pad = 0;
+    while (closest((base + pad) % lines_per_page) < target) ++pad;
+    return plain + pad * per_line;
   }
   int components_ = 0;
   Index3 n_{0, 0, 0};
