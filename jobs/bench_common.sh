@@ -16,3 +16,11 @@ if [ "$(id -u)" -eq 0 ]; then flags+=(--allow-run-as-root); fi
 ceiling() {
   "$roofline" "$1" 2>/dev/null | sed -n "s/.*d3q15_ceiling_MLUPS_$2=\([0-9.]*\).*/\1/p"
 }
+
+# ratio MLUPS CEILING_BEFORE CEILING_AFTER: "ceiling=A..B fraction=lo..hi", the figure against
+# the ceilings measured right before and right after it (a shared host's bandwidth moves).
+ratio() {
+  awk -v m="$1" -v a="$2" -v b="$3" 'BEGIN {
+    hi = (a > b) ? a : b; lo = (a > b) ? b : a
+    printf "ceiling=%.1f..%.1f fraction=%.2f..%.2f", a, b, m / hi, m / lo }'
+}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Issue 15's figures in one run, each against the memory-bandwidth ceiling measured in the same
-# run by ../shared/tools/roofline (taken just before each group), with the machine's load:
+# run by ../shared/tools/roofline, taken right before and right after each figure (on a shared
+# host the two differ: the fraction is printed for both, lowest first), with the machine's load:
 #   1. the kernel (`bench --cells 160`): 1 and 2 ranks, double and float, two_array and aa;
 #   2. the two-level step of the paper's grid (`bench --cells 480 --fine-fraction 0.25`) on 2
 #      ranks against one level of as many updates (bench prints both);
@@ -33,10 +34,9 @@ for precision in double float; do
       for b in "${bins[@]}"; do
         m=$(mpirun "${flags[@]}" -np "$ranks" "$b" bench --cells 160 --steps 20 --repeat 5 \
               --precision "$precision" --streaming "$s" | sed -n 's/^mlups=//p')
-        awk -v p="$precision" -v r="$ranks" -v s="$s" -v m="$m" -v c="$c" -v l="$(load)" \
-          -v b="$(basename "$(dirname "$(dirname "$b")")")" 'BEGIN {
-          printf "kernel %-6s ranks=%d %-9s mlups=%7.1f ceiling=%7.1f fraction=%.2f load=%s (%s)\n",
-                 p, r, s, m, c, m / c, l, b }'
+        c2=$(ceiling "$ranks" "$precision")
+        echo "kernel $precision ranks=$ranks $s mlups=$m $(ratio "$m" "$c" "$c2") load=$(load) ($b)"
+        c=$c2
       done
     done
   done
@@ -49,8 +49,9 @@ for b in "${bins[@]}"; do
   mpirun "${flags[@]}" -np 2 "$b" bench --cells 480 --fine-fraction 0.25 --steps 5 --repeat 3 \
     | tee "$out/two_level.txt" | grep -v '^mlups='
   m=$(sed -n 's/^mlups=//p' "$out/two_level.txt")
-  awk -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
-    printf "two-level ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n", m, c, m / c, l }'
+  c2=$(ceiling 2 double)
+  echo "two-level ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load)"
+  c=$c2
 done
 
 echo "## 3. whole paper-grid flapping run, 1,000 fine steps, 2 ranks, --profile"
@@ -69,9 +70,9 @@ for model in flapping none; do
   grep -E "finished|DIVERGED|error" "$dir.log" | tail -2
   sed -n '/phase  /,/field files:/p' "$dir.log" | grep -v "^ *$"
   m=$(/usr/bin/python3 -c "import json; print(json.load(open('$dir/summary.json'))['mlups'])")
-  awk -v md="$model" -v m="$m" -v c="$c" -v l="$(load)" 'BEGIN {
-    printf "whole run model=%s ranks=2 mlups=%.1f ceiling=%.1f fraction=%.2f load=%s\n",
-           md, m, c, m / c, l }'
+  c2=$(ceiling 2 double)
+  echo "whole run model=$model ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load)"
+  c=$c2
  done
 done
 

@@ -9,7 +9,9 @@
 - jobs/slurm_run.sh with `srun` and `sbatch` replaced on PATH by recorders: a real tiny run
   (a 16^3 Taylor-Green box for 40 steps) completes and is not resubmitted; a run whose
   summary.json says interrupted is resubmitted with WINGLBM_RESUBMIT; with a checkpoint in
-  the output folder the run is started with --restart latest.
+  the output folder the run is started with --restart latest;
+- jobs/bench_common.sh's `ratio`: a figure against the ceilings measured before and after
+  it, checked against the divisions done by hand.
 
     test_job_scripts.py WINGLBM
 """
@@ -195,6 +197,21 @@ class SlurmRun(unittest.TestCase):
         _, calls = self.job(resubmit=False)
         self.assertTrue(calls[1].startswith("sbatch --dependency=singleton "), calls)
         self.assertIn(str(self.config), calls[1])
+
+
+class BenchRatio(unittest.TestCase):
+    def ratio(self, *args):
+        script = f'root={REPO}; source "$root/jobs/bench_common.sh"; ratio {" ".join(args)}'
+        return subprocess.run(["bash", "-c", script], capture_output=True, text=True,
+                              check=True).stdout
+
+    def test_both_ceilings_and_both_fractions(self):
+        # 200 / 250 = 0.80 and 200 / 220 = 0.909: the higher ceiling gives the lower fraction.
+        self.assertEqual(self.ratio("200", "250", "220"), "ceiling=250.0..220.0 fraction=0.80..0.91")
+        self.assertEqual(self.ratio("200", "220", "250"), "ceiling=220.0..250.0 fraction=0.80..0.91")
+
+    def test_one_ceiling_twice(self):
+        self.assertEqual(self.ratio("90", "100", "100"), "ceiling=100.0..100.0 fraction=0.90..0.90")
 
 
 if __name__ == "__main__":
