@@ -7,7 +7,8 @@
 #      ranks against one level of as many updates (bench prints both);
 #   3. the whole paper-grid flapping run (inputs/flapping_re100_base.toml, L = 40, Re_f = 100,
 #      IB, forces every step) for 1,000 fine steps on 2 ranks with --profile, then the same grid
-#      with case.model = "none" (the kinetic-energy history instead of the forces);
+#      with case.model = "none" (the kinetic-energy history instead of the forces); each also
+#      without its final checkpoint's time (the time steps alone, from the profile);
 #   4. the disk: `dd conv=fdatasync` of 1.8 GB beside the run's checkpoint rate.
 # Usage: jobs/bench_issue15.sh [OUT_DIR]      (WINGLBM=binary, STREAMINGS="two_array aa",
 #        WHOLE_STREAMING: the storage of the whole runs, each binary's default if unset; BEFORE=another binary, e.g.
@@ -70,8 +71,14 @@ for model in flapping none; do
   grep -E "finished|DIVERGED|error" "$dir.log" | tail -2
   sed -n '/phase  /,/field files:/p' "$dir.log" | grep -v "^ *$"
   m=$(/usr/bin/python3 -c "import json; print(json.load(open('$dir/summary.json'))['mlups'])")
+  # The same without the output's time (the final checkpoint: at the end of a run there is no
+  # sweep to hide it behind), from the profile in summary.json.
+  ms=$(/usr/bin/python3 -c "import json; s = json.load(open('$dir/summary.json'))
+p = s['profile']; t = p['total_seconds']
+print(s['mlups'] * t / (t - p['phases']['checkpoints'] - p['phases']['field_files']))")
   c2=$(ceiling 2 double)
   echo "whole run model=$model ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load)"
+  echo "whole run model=$model ranks=2, time steps alone: mlups=$ms $(ratio "$ms" "$c" "$c2")"
   c=$c2
  done
 done
