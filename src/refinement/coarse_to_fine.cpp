@@ -64,15 +64,30 @@ void CoarseToFine<T>::post(const Field<T>& coarse, const PopulationSlots& at) {
 
 template <class T>
 void CoarseToFine<T>::complete() {
-  constexpr int Q = d3q15::Q;
+  using namespace node_simd;
   transfer_.wait();
   const T* in = transfer_.received().data();
   double* out = history_[newest_].data();
-  for (std::size_t n = 0; n < fine_offset_.size(); ++n) {
-    double I[Q];
-    Prolongation::interpolate_space(entries_.data() + first_entry_[n],
-                                    entries_.data() + first_entry_[n + 1], in, I);
-    for (int i = 0; i < Q; ++i) out[i * padded_nodes_ + std::int64_t(n)] = I[i];
+  const StencilNode* entries = entries_.data();
+  const std::int64_t* first = first_entry_.data();
+  const std::size_t nodes = fine_offset_.size();
+  // Prolongation::interpolate_space on whole vectors of a node's populations, `lanes` nodes at
+  // a time, then turned into lanes for the component-major history (padded to whole vectors).
+  for (std::size_t k = 0; k < nodes; k += lanes) {
+    const int n = int(std::min<std::size_t>(lanes, nodes - k));
+    Vec I[lanes][node_blocks] = {};
+    for (int l = 0; l < n; ++l)
+      for (std::int64_t e = first[k + l]; e < first[k + l + 1]; ++e) {
+        const T* f = in + entries[e].node * d3q15::Q;
+        const double w = entries[e].weight;
+#pragma GCC unroll 4
+        for (int b = 0; b < node_blocks; ++b) I[l][b] += w * load_node_block(f, b);
+      }
+    Vec c[node_values];
+    to_lanes(I, c);
+#pragma GCC unroll 15
+    for (int i = 0; i < d3q15::Q; ++i)
+      __builtin_memcpy(out + i * padded_nodes_ + std::int64_t(k), &c[i], sizeof(Vec));
   }
 }
 

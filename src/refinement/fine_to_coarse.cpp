@@ -149,8 +149,12 @@ template <class T>
 void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, const PopulationSlots& at,
                                       std::size_t to) {
   using namespace node_simd;
+  static_assert(node_values == neq_values, "f - f^eq of a node as whole vectors");
   const T* base = fine.component(0);
   const std::int64_t* offsets = stencil_offset.data();
+  const std::int64_t* first = first_share.data();
+  const Share* share = shares.data();
+  double* const sums = partial.data();
   for (std::size_t k = accumulated; k < to; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, to - k));
     if (k + prefetch_ahead < to)
@@ -161,16 +165,32 @@ void FineToCoarse<T>::Set::accumulate(const Field<T>& fine, const PopulationSlot
     Vec f[d3q15::Q], eq[d3q15::Q];
     gather(base, at, off, f);
     d3q15::equilibria(d3q15::moments_of<Vec>(f), eq);
-    for (int l = 0; l < n; ++l) {
-      // Lane by lane: f - f^eq of whole vectors would let the compiler fuse the product of
-      // f^eq into the difference, which rounds differently from the stored results.
-      alignas(64) double neq[neq_values];
-      for (int i = 0; i < d3q15::Q; ++i) neq[i] = f[i][l] - eq[i][l];
-      neq[d3q15::Q] = 0;
-      for (std::int64_t s = first_share[k + l]; s < first_share[k + l + 1]; ++s)
-        Restriction::add_filtered(partial.data() + shares[s].partial * neq_values, shares[s].weight,
-                                  neq);
+    // f - f^eq in lanes, then node by node. The empty asm hides how f^eq was computed, so
+    // that the compiler cannot fuse its last product into the difference: each lane rounds
+    // as f[i] - eq[i] of one node does (Set::store, the tests' references).
+    Vec neq[neq_values];
+#pragma GCC unroll 15
+    for (int i = 0; i < d3q15::Q; ++i) {
+      Vec e = eq[i];
+      asm("" : "+v"(e));
+      neq[i] = f[i] - e;
     }
+    neq[d3q15::Q] = Vec{};
+    Vec node[lanes][node_blocks];
+    to_nodes(neq, node);
+    for (int l = 0; l < n; ++l)
+      for (std::int64_t s = first[k + l]; s < first[k + l + 1]; ++s) {
+        // Restriction::add_filtered on whole vectors: sum += w neq
+        double* sum = sums + share[s].partial * neq_values;
+        const double w = share[s].weight;
+#pragma GCC unroll 4
+        for (int b = 0; b < node_blocks; ++b) {
+          Vec v;
+          __builtin_memcpy(&v, sum + b * lanes, sizeof(Vec));
+          v += w * node[l][b];
+          __builtin_memcpy(sum + b * lanes, &v, sizeof(Vec));
+        }
+      }
   }
   accumulated = to;
 }

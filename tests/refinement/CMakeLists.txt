@@ -18,3 +18,4 @@ winglbm_test(test_refinement_block_shift SOURCES test_block_shift.cpp PROCESSES 
 winglbm_test(test_refinement_uniformity SOURCES test_two_level_uniformity.cpp PROCESSES 1 2 4
              LABELS verification mpi)
 winglbm_test(test_refinement_operators SOURCES test_operators.cpp PROCESSES 1 LABELS unit)
+winglbm_test(test_refinement_node_simd SOURCES test_node_simd.cpp PROCESSES 1 LABELS unit)

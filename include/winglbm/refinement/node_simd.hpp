@@ -56,6 +56,90 @@ inline void gather(const T* base, const PopulationSlots& at, const std::int64_t 
   for (int i = 0; i < d3q15::Q; ++i) f[i] = *reinterpret_cast<const Vec*>(tmp[i]);
 }
 
+// The transpose of a lanes x lanes block of values in place (a[i][l] -> a[l][i]), in
+// registers: log2(lanes) rounds of pairwise shuffles. Going through memory instead (lane by lane
+// into an array, then whole vectors) stalls: a vector load of values stored one by one cannot
+// be forwarded from the store buffer.
+inline void transpose(Vec (&a)[lanes]) {
+  typedef long long Mask __attribute__((vector_size(sizeof(Vec))));
+#if defined(__AVX512F__)
+  constexpr int rounds = 3;
+  const Mask lo[rounds] = {
+      {0, 8, 2, 10, 4, 12, 6, 14}, {0, 1, 8, 9, 4, 5, 12, 13}, {0, 1, 2, 3, 8, 9, 10, 11}};
+  const Mask hi[rounds] = {
+      {1, 9, 3, 11, 5, 13, 7, 15}, {2, 3, 10, 11, 6, 7, 14, 15}, {4, 5, 6, 7, 12, 13, 14, 15}};
+#else
+  constexpr int rounds = 2;
+  const Mask lo[rounds] = {{0, 4, 2, 6}, {0, 1, 4, 5}};
+  const Mask hi[rounds] = {{1, 5, 3, 7}, {2, 3, 6, 7}};
+#endif
+  // Round r exchanges h x h sub-blocks (h = 2^r) between rows i and i + h.
+#pragma GCC unroll 3
+  for (int r = 0; r < rounds; ++r) {
+    const int h = 1 << r;
+#pragma GCC unroll 8
+    for (int i = 0; i < lanes; ++i) {
+      if (i & h) continue;
+      const Vec x = a[i], y = a[i + h];
+      a[i] = __builtin_shuffle(x, y, lo[r]);
+      a[i + h] = __builtin_shuffle(x, y, hi[r]);
+    }
+  }
+}
+
+// Values per node as whole vectors: the 15 populations and a zero.
+inline constexpr int node_values = 16;
+inline constexpr int node_blocks = node_values / lanes;
+
+// From lanes to nodes: c[i][l] (value i of node l) into nodes[l][b], the values b * lanes ...
+// b * lanes + lanes - 1 of node l.
+inline void to_nodes(const Vec (&c)[node_values], Vec (&nodes)[lanes][node_blocks]) {
+#pragma GCC unroll 4
+  for (int b = 0; b < node_blocks; ++b) {
+    Vec a[lanes];
+#pragma GCC unroll 8
+    for (int l = 0; l < lanes; ++l) a[l] = c[b * lanes + l];
+    transpose(a);
+#pragma GCC unroll 8
+    for (int l = 0; l < lanes; ++l) nodes[l][b] = a[l];
+  }
+}
+
+// And back: nodes[l][b] into c[i][l].
+inline void to_lanes(const Vec (&nodes)[lanes][node_blocks], Vec (&c)[node_values]) {
+#pragma GCC unroll 4
+  for (int b = 0; b < node_blocks; ++b) {
+    Vec a[lanes];
+#pragma GCC unroll 8
+    for (int l = 0; l < lanes; ++l) a[l] = nodes[l][b];
+    transpose(a);
+#pragma GCC unroll 8
+    for (int l = 0; l < lanes; ++l) c[b * lanes + l] = a[l];
+  }
+}
+
+// Values b * lanes ... of the 15 at `values` (one node's populations, node-major storage) as
+// doubles, a zero after the 15th. The last block is loaded ending at the 15th value and
+// shifted, so that nothing past the node's values is read.
+template <class T>
+inline Vec load_node_block(const T* values, int b) {
+  constexpr int Q = d3q15::Q;
+  typedef T Raw __attribute__((vector_size(lanes * sizeof(T))));
+  const int start = b * lanes;
+  const bool last = start + lanes > Q;
+  Raw raw;
+  __builtin_memcpy(&raw, values + (last ? Q - lanes : start), sizeof(Raw));
+  const Vec v = __builtin_convertvector(raw, Vec);
+  if (!last) return v;
+  typedef long long Mask __attribute__((vector_size(sizeof(Vec))));
+#if defined(__AVX512F__)
+  const Mask shift{1, 2, 3, 4, 5, 6, 7, 8};
+#else
+  const Mask shift{1, 2, 3, 4};
+#endif
+  return __builtin_shuffle(v, Vec{}, shift);  // lanes 1 .. lanes - 1, then a zero
+}
+
 // Asks for the lines of the nodes offsets[0 .. count) of a field (grid/prefetch.hpp), each
 // line once: nodes next to each other in a row share their lines.
 template <class T>
