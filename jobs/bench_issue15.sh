@@ -70,11 +70,13 @@ for model in flapping none; do
     "${extra[@]}" --profile > "$dir.log" 2>&1 || true
   grep -E "finished|DIVERGED|error" "$dir.log" | tail -2
   sed -n '/phase  /,/field files:/p' "$dir.log" | grep -v "^ *$"
-  # The run's rate, and the same without the output's time (the final checkpoint: at the end of
-  # a run there is no sweep to hide it behind), from the profile in summary.json.
+  # The run's rate over its whole profiled time, the final checkpoint included (at the end of a
+  # run there is no sweep to hide it behind), and the same without the output's time. summary's
+  # mlups is the time loop's rate (over wall_seconds, which ends before the final checkpoint):
+  # times wall_seconds it gives the updates.
   read -r m ms < <(/usr/bin/python3 -c "import json; s = json.load(open('$dir/summary.json'))
-p = s['profile']; t = p['total_seconds']
-print(s['mlups'], s['mlups'] * t / (t - p['phases']['checkpoints'] - p['phases']['field_files']))")
+p = s['profile']; t = p['total_seconds']; u = s['mlups'] * s['wall_seconds']
+print(u / t, u / (t - p['phases']['checkpoints'] - p['phases']['field_files']))")
   c2=$(ceiling 2 double)
   echo "whole run model=$model ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load)"
   echo "whole run model=$model ranks=2, time steps alone: mlups=$ms $(ratio "$ms" "$c" "$c2")"

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "winglbm/io/direct_write.hpp"
+
 namespace winglbm::h5 {
 
 namespace {
@@ -107,6 +109,9 @@ Handle transfer_collective() {
 Handle file_access(MPI_Comm comm) {
   Handle p(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   check_status(H5Pset_fapl_mpio(p, comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  // Large datasets start on a block boundary: their ranges can then be written past the page
+  // cache (write_rows).
+  H5Pset_alignment(p, 1 << 20, kDirectAlignment);
   return p;
 }
 
@@ -341,12 +346,74 @@ template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, c
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const double*);
 template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const std::uint8_t*);
 
+namespace {
+
+// Whether `mine` holds on every rank of the file's communicator (collective).
+bool all_ranks_agree(hid_t loc, bool mine) {
+  Handle file(H5Iget_file_id(loc), H5Fclose);
+  Handle fapl(H5Fget_access_plist(file), H5Pclose);
+  MPI_Comm comm = MPI_COMM_NULL;
+  MPI_Info info = MPI_INFO_NULL;
+  if (H5Pget_fapl_mpio(fapl, &comm, &info) < 0) return false;  // not a parallel file
+  int all = mine ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &all, 1, MPI_INT, MPI_MIN, comm);
+  MPI_Comm_free(&comm);
+  if (info != MPI_INFO_NULL) MPI_Info_free(&info);
+  return all == 1;
+}
+
+// Where a rank's box spans the whole x and y extent (the ranks split z only, as on a few local
+// ranks), its part of each component is one contiguous range of the dataset: then the dataset
+// is allocated at creation, with no fill (the ranges cover it), and each rank writes its
+// ranges itself at the dataset's file offset, past the page cache (direct_write.hpp); the file
+// is the same HDF5 file as with the collective write.
+template <class T>
+bool write_rows_direct(hid_t parent, const std::string& name, const NodeLayout& layout,
+                       hid_t dataset, const std::function<void(int, int, int, T*)>& row) {
+  const haddr_t base = H5Dget_offset(dataset);
+  if (base == HADDR_UNDEF) return false;
+  const std::string file = file_name(parent);
+  if (injected_write_failure(file))
+    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  const std::uint64_t plane = std::uint64_t(layout.global[0]) * layout.global[1] * sizeof(T);
+  const std::size_t bytes = std::size_t(layout.box.cells()) * sizeof(T);
+  DirectBuffer buffer(bytes);  // one component at a time
+  for (int c = 0; c < layout.components; ++c) {
+    const std::uint64_t offset =
+        base + (std::uint64_t(c) * layout.global[2] + std::uint64_t(layout.box.lo[2])) * plane;
+    char* data = buffer.for_offset(offset);
+    for_each_row(layout, c, reinterpret_cast<T*>(data), row);
+    if (const int e = write_range(file, data, bytes, offset))
+      write_failed(file, name, std::strerror(e));
+  }
+  return true;
+}
+
+}  // namespace
+
 template <class T>
 void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
                 const std::function<void(int, int, int, T*)>& row) {
   std::vector<hsize_t> dims, start, count;
   shape(layout, dims, start, count);  // components first
   Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  // Decided alike on every rank (the dataset's creation is collective).
+  const bool slabs =
+      all_ranks_agree(parent, direct_io_wanted() &&
+                                  (layout.box.empty() || (layout.box.size(0) == layout.global[0] &&
+                                                          layout.box.size(1) == layout.global[1])));
+  if (slabs) {
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_layout(dcpl, H5D_CONTIGUOUS);
+    H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
+    H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER);
+    Handle dataset(check(H5Dcreate2(parent, name.c_str(), native_type<T>(), file_space, H5P_DEFAULT,
+                                    dcpl, H5P_DEFAULT),
+                         "cannot create dataset " + name),
+                   H5Dclose);
+    if (write_rows_direct(parent, name, layout, dataset, row)) return;
+    throw std::runtime_error("HDF5: dataset " + name + " has no storage allocated");
+  }
   Handle dataset = create_dataset(parent, name, native_type<T>(), file_space);
   std::vector<T> buffer(std::size_t(layout.box.cells()));
   count[0] = 1;  // one component at a time
