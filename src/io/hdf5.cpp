@@ -3,6 +3,7 @@
 #include <hdf5_hl.h>
 #include <sys/statvfs.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -329,23 +330,6 @@ std::string read_attribute_string(hid_t loc, const std::string& name) {
   return s;
 }
 
-template <class S>
-void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
-                        const S* data) {
-  std::vector<hsize_t> dims, start, count;
-  shape(layout, dims, start, count);
-  const std::size_t n = std::size_t(layout.box.cells()) * layout.components;
-  Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle dataset = create_dataset(parent, name, native_type<S>(), file_space);
-  Handle mem_space = select_box(file_space, layout, start, count);
-  write_checked(parent, name, dataset, native_type<S>(), mem_space, file_space, data,
-                sizeof(S) * n);
-}
-
-template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const float*);
-template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const double*);
-template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const std::uint8_t*);
-
 namespace {
 
 // Whether `mine` holds on every rank of the file's communicator (collective).
@@ -362,16 +346,70 @@ bool all_ranks_agree(hid_t loc, bool mine) {
   return all == 1;
 }
 
+// Whether this rank's part of a dataset of `layout` is one contiguous range of the file per
+// component (components first) or in all (components last): its box spans the whole x and y
+// extent (the ranks split z only, as on a few local ranks). Decided alike on every rank (the
+// dataset's creation is collective).
+bool slab_ranges(hid_t parent, const NodeLayout& layout) {
+  return all_ranks_agree(parent, direct_io_wanted() && (layout.box.empty() ||
+                                                        (layout.box.size(0) == layout.global[0] &&
+                                                         layout.box.size(1) == layout.global[1])));
+}
+
+// A dataset whose storage is allocated at its creation and never filled: its ranges are then
+// written in full, past HDF5, at its file offset (write_rows_direct, write_range_direct).
+Handle create_allocated_dataset(hid_t parent, const std::string& name, hid_t type,
+                                hid_t file_space) {
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_layout(dcpl, H5D_CONTIGUOUS);
+  H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
+  H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER);
+  Handle dataset(
+      check(H5Dcreate2(parent, name.c_str(), type, file_space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+            "cannot create dataset " + name),
+      H5Dclose);
+  if (H5Dget_offset(dataset) == HADDR_UNDEF)
+    throw std::runtime_error("HDF5: dataset " + name + " has no storage allocated");
+  return dataset;
+}
+
+// data[0 .. bytes) at `offset` of dataset `name`'s file, through a staging buffer of at most
+// 32 MiB congruent to the file offset (write_range's direct middle needs it), its pieces
+// starting on block boundaries past the first; on failure write_failed().
+void write_range_direct(hid_t parent, const std::string& name, const char* data, std::size_t bytes,
+                        std::uint64_t offset) {
+  const std::string file = file_name(parent);
+  if (injected_write_failure(file))
+    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  if (bytes == 0) return;
+  if (reinterpret_cast<std::uintptr_t>(data) % kDirectAlignment == offset % kDirectAlignment) {
+    if (const int e = write_range(file, data, bytes, offset))
+      write_failed(file, name, std::strerror(e));
+    return;
+  }
+  constexpr std::size_t piece = std::size_t(32) << 20;  // a multiple of kDirectAlignment
+  DirectBuffer buffer(std::min(bytes, piece));
+  std::size_t done = 0;
+  while (done < bytes) {
+    const std::uint64_t at = offset + done;
+    // up to the next multiple of `piece` in the file: later pieces start aligned
+    const std::size_t n = std::min<std::size_t>(bytes - done, piece - std::size_t(at % piece));
+    char* staged = buffer.for_offset(at);
+    std::memcpy(staged, data + done, n);
+    if (const int e = write_range(file, staged, n, at)) write_failed(file, name, std::strerror(e));
+    done += n;
+  }
+}
+
 // Where a rank's box spans the whole x and y extent (the ranks split z only, as on a few local
 // ranks), its part of each component is one contiguous range of the dataset: then the dataset
 // is allocated at creation, with no fill (the ranges cover it), and each rank writes its
 // ranges itself at the dataset's file offset, past the page cache (direct_write.hpp); the file
 // is the same HDF5 file as with the collective write.
 template <class T>
-bool write_rows_direct(hid_t parent, const std::string& name, const NodeLayout& layout,
+void write_rows_direct(hid_t parent, const std::string& name, const NodeLayout& layout,
                        hid_t dataset, const std::function<void(int, int, int, T*)>& row) {
   const haddr_t base = H5Dget_offset(dataset);
-  if (base == HADDR_UNDEF) return false;
   const std::string file = file_name(parent);
   if (injected_write_failure(file))
     write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
@@ -386,10 +424,35 @@ bool write_rows_direct(hid_t parent, const std::string& name, const NodeLayout& 
     if (const int e = write_range(file, data, bytes, offset))
       write_failed(file, name, std::strerror(e));
   }
-  return true;
 }
 
 }  // namespace
+
+template <class S>
+void write_nodes_buffer(hid_t parent, const std::string& name, const NodeLayout& layout,
+                        const S* data) {
+  std::vector<hsize_t> dims, start, count;
+  shape(layout, dims, start, count);
+  const std::size_t n = std::size_t(layout.box.cells()) * layout.components;
+  Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  if (!layout.components_first && slab_ranges(parent, layout)) {
+    // Components last: this rank's part is one range, in the buffer's order.
+    Handle dataset = create_allocated_dataset(parent, name, native_type<S>(), file_space);
+    const std::uint64_t plane =
+        std::uint64_t(layout.global[0]) * layout.global[1] * layout.components * sizeof(S);
+    write_range_direct(parent, name, reinterpret_cast<const char*>(data), sizeof(S) * n,
+                       H5Dget_offset(dataset) + std::uint64_t(layout.box.lo[2]) * plane);
+    return;
+  }
+  Handle dataset = create_dataset(parent, name, native_type<S>(), file_space);
+  Handle mem_space = select_box(file_space, layout, start, count);
+  write_checked(parent, name, dataset, native_type<S>(), mem_space, file_space, data,
+                sizeof(S) * n);
+}
+
+template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const float*);
+template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const double*);
+template void write_nodes_buffer(hid_t, const std::string&, const NodeLayout&, const std::uint8_t*);
 
 template <class T>
 void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
@@ -397,22 +460,10 @@ void write_rows(hid_t parent, const std::string& name, const NodeLayout& layout,
   std::vector<hsize_t> dims, start, count;
   shape(layout, dims, start, count);  // components first
   Handle file_space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
-  // Decided alike on every rank (the dataset's creation is collective).
-  const bool slabs =
-      all_ranks_agree(parent, direct_io_wanted() &&
-                                  (layout.box.empty() || (layout.box.size(0) == layout.global[0] &&
-                                                          layout.box.size(1) == layout.global[1])));
-  if (slabs) {
-    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    H5Pset_layout(dcpl, H5D_CONTIGUOUS);
-    H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
-    H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER);
-    Handle dataset(check(H5Dcreate2(parent, name.c_str(), native_type<T>(), file_space, H5P_DEFAULT,
-                                    dcpl, H5P_DEFAULT),
-                         "cannot create dataset " + name),
-                   H5Dclose);
-    if (write_rows_direct(parent, name, layout, dataset, row)) return;
-    throw std::runtime_error("HDF5: dataset " + name + " has no storage allocated");
+  if (slab_ranges(parent, layout)) {
+    Handle dataset = create_allocated_dataset(parent, name, native_type<T>(), file_space);
+    write_rows_direct(parent, name, layout, dataset, row);
+    return;
   }
   Handle dataset = create_dataset(parent, name, native_type<T>(), file_space);
   std::vector<T> buffer(std::size_t(layout.box.cells()));
