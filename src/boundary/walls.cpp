@@ -1,5 +1,6 @@
 #include "winglbm/boundary/walls.hpp"
 
+#include "winglbm/common/simd.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
 namespace winglbm {
@@ -43,23 +44,76 @@ Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout, const WallFace
     }
     if (node.count > 0) nodes_.push_back(node);
   });
+  // Runs of `lanes` consecutive nodes of a row with the same refills (a face's nodes, not its
+  // edges): apply() treats each as one vector of nodes.
+  auto alike = [&](const Node& a, const Node& b) {
+    if (b.index != a.index + 1 || b.count != a.count) return false;
+    for (int p = 0; p < 2; ++p)
+      for (int k = 0; k < a.count; ++k) {
+        const Refill &ra = refills_[p][std::size_t(a.first + k)],
+                     &rb = refills_[p][std::size_t(b.first + k)];
+        if (ra.to != rb.to || ra.from != rb.from) return false;
+      }
+    return true;
+  };
+  run_start_.assign(nodes_.size(), 0);
+  constexpr std::size_t lanes = simd::lanes;
+  for (std::size_t k = 0; k + lanes <= nodes_.size();) {
+    std::size_t l = 1;
+    while (l < lanes && alike(nodes_[k + l - 1], nodes_[k + l])) ++l;
+    if (l == lanes) {
+      run_start_[k] = 1;
+      k += lanes;
+    } else {
+      k += l;
+    }
+  }
 }
 
 template <class T>
 void Walls<T>::apply(Field<T>& f, Parity parity) const {
   using namespace d3q15;
+  using simd::lanes;
+  using simd::Vec;
+  typedef T Values __attribute__((vector_size(lanes * sizeof(T))));  // lanes nodes' T values
   const PopulationSlots slots = PopulationSlots::of(f, parity);
   const std::vector<Refill>& refills = refills_[int(parity)];
   T* base = f.component(0);
-  for (const Node& node : nodes_) {
+  for (std::size_t k = 0; k < nodes_.size();) {
+    const Node& node = nodes_[k];
     T* p = base + node.index;
-    for (int k = node.first; k < node.first + node.count; ++k)
-      p[refills[k].to] = p[refills[k].from];  // eq. (A.19)
+    if (run_start_[k]) {
+      // `lanes` nodes of a row at once: no node's refills read another's slots (each reads and
+      // writes its own populations' slots, or the ghost slot of one it pushed out), so this is
+      // the node-by-node loop below, lane by lane.
+      for (int r = node.first; r < node.first + node.count; ++r)
+        __builtin_memcpy(p + refills[r].to, p + refills[r].from, sizeof(Values));  // eq. (A.19)
+      Values fi[Q];
+      Vec fv[Q];
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i) {
+        __builtin_memcpy(&fi[i], p + slots.at[i], sizeof(Values));
+        fv[i] = __builtin_convertvector(fi[i], Vec);
+      }
+      const MomentsOf<Vec> m = moments_of<Vec>(fv);
+      const Vec gx = -m.ux, gy = -m.uy, gz = -m.uz;  // g = -u* Sh/dt, then eq. (A.9)
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i) {
+        const Vec df = 3.0 * E[i] * (cx[i] * gx + cy[i] * gy + cz[i] * gz);  // as add_force
+        fi[i] += __builtin_convertvector(df, Values);
+        __builtin_memcpy(p + slots.at[i], &fi[i], sizeof(Values));
+      }
+      k += lanes;
+      continue;
+    }
+    for (int r = node.first; r < node.first + node.count; ++r)
+      p[refills[r].to] = p[refills[r].from];  // eq. (A.19)
     T fi[Q];
     for (int i = 0; i < Q; ++i) fi[i] = p[slots.at[i]];
     const Moments m = moments(fi);
     add_force(fi, -m.ux, -m.uy, -m.uz);  // g = -u* Sh/dt, then eq. (A.9)
     for (int i = 0; i < Q; ++i) p[slots.at[i]] = fi[i];
+    ++k;
   }
 }
 

@@ -114,3 +114,16 @@ TEST(Walls, OnlyTheMarkedFaces) {
   w[2][0] = true;
   check_walls({8, 6, 7}, {false, false, false}, w);
 }
+
+TEST(Walls, RowsLongerThanAVectorOfNodes) {
+  // Rows of more than simd::lanes wall nodes alike: apply() takes them a vector at a time
+  // (the boxes above are too short for that), with the face edges and corners between.
+  WallFaces w{};
+  w[1] = {true, true};
+  w[2] = {true, true};
+  check_walls({21, 13, 11}, {true, false, false}, w);
+  const std::array<bool, 3> closed{false, false, false};
+  WallFaces all{};
+  for (auto& a : all) a = {true, true};
+  check_walls({19, 10, 12}, closed, all);
+}

@@ -56,6 +56,7 @@ class Walls {
     int first, count;  // range in refills_
   };
   std::vector<Node> nodes_;
+  std::vector<char> run_start_;     // per node: the first of a run of simd::lanes alike
   std::vector<Refill> refills_[2];  // [Parity]
   Box fluid_box_;
 };

@@ -10,20 +10,15 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "winglbm/common/simd.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lattice/population_slots.hpp"
 
 namespace winglbm::node_simd {
 
-// One vector register of doubles: 8 lanes with AVX-512, 4 otherwise. An 8-double vector on an
-// AVX2 processor is two registers per value, as the sweep's 64-byte lines were there
-// (lbm/stream_collide.hpp, kLineBytes; docs/design/kernel.md).
-#if defined(__AVX512F__)
-inline constexpr int lanes = 8;
-#else
-inline constexpr int lanes = 4;
-#endif
-typedef double Vec __attribute__((vector_size(lanes * sizeof(double))));
+// One vector register of doubles (common/simd.hpp).
+using simd::lanes;
+using simd::Vec;
 
 // Lane offsets for the nodes offsets[0 .. count) (count <= lanes); unused lanes repeat the
 // last node, so that they read valid memory; they are not stored.
