@@ -9,7 +9,8 @@
 #      IB, forces every step) for 1,000 fine steps on 2 ranks with --profile, then the same grid
 #      with case.model = "none" (the kinetic-energy history instead of the forces); each also
 #      without its final checkpoint's time (the time steps alone, from the profile);
-#   4. the disk: `dd conv=fdatasync` of 1.8 GB beside the run's checkpoint rate.
+#   4. the disk: `dd conv=fdatasync` of 1.8 GB, buffered and direct, beside the run's
+#      checkpoint rate.
 # Usage: jobs/bench_issue15.sh [OUT_DIR]      (WINGLBM=binary, STREAMINGS="two_array aa",
 #        WHOLE_STREAMING: the storage of the whole runs, each binary's default if unset; BEFORE=another binary, e.g.
 #        an older commit's build: every figure is then measured for it too, right before, with
@@ -84,7 +85,9 @@ print(u / t, u / (t - p['phases']['checkpoints'] - p['phases']['field_files']))"
  done
 done
 
-echo "## 4. disk"
+echo "## 4. disk: through the page cache, and past it (O_DIRECT, as the checkpoints write)"
 dd if=/dev/zero of="$out/dd.bin" bs=16M count=112 conv=fdatasync 2>&1 | tail -1
+rm -f "$out/dd.bin"
+dd if=/dev/zero of="$out/dd.bin" bs=16M count=112 oflag=direct conv=fdatasync 2>&1 | tail -1
 rm -f "$out/dd.bin"
 echo "load at end $(load)"

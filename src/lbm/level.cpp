@@ -110,11 +110,19 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         // last of each block after it; not timed apart, so in the sweep's phase); pushed,
         // plane by plane (copy_x_planes) up to plane `ready` - 1, once the planes on
         // either side are swept too.
+        // In place, pushed (the odd sweep), likewise row by row: the values a row pushed out of
+        // the x ends, right after it (PopulationHalo::copy_x_pushed_row).
         const bool x_planes = halo_.has_x_self();
-        const bool x_rows = x_planes && move == PopulationHalo<T>::Move::pull;
+        const bool pulled = move == PopulationHalo<T>::Move::pull;
+        const bool x_rows = x_planes && (pulled || in_place);
         int pending_y = -1, pending_z = -1;  // the last row swept, its copies not made
         const auto copy_pending_row = [&] {
-          if (pending_y >= 0) halo_.copy_x_row(f_, pending_y, pending_z);
+          if (pending_y >= 0) {
+            if (pulled)
+              halo_.copy_x_row(f_, pending_y, pending_z);
+            else
+              halo_.copy_x_pushed_row(f_, pending_y, pending_z);
+          }
           pending_y = -1;
         };
         auto before_row_copying = [&](int y, int z) {
@@ -125,8 +133,12 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         };
         // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
         auto sweep = [&](const RowBlock& rows) {
-          if (x_rows) {  // a pull: the even in-place sweep
+          if (x_rows && pulled) {  // the even in-place sweep
             collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying);
+            copy_pending_row();
+          } else if (x_rows) {  // the odd in-place sweep
+            stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines,
+                                         before_row_copying);
             copy_pending_row();
           } else if (in_place && even)
             collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row);

@@ -203,6 +203,26 @@ void PopulationHalo<T>::copy_x_row(Field<T>& f, int y, int z) const {
 }
 
 template <class T>
+void PopulationHalo<T>::copy_x_pushed_row(Field<T>& f, int y, int z) const {
+  if (!in_move_ || !x_by_planes_ || move_ != Move::push)
+    throw std::logic_error("PopulationHalo::copy_x_pushed_row outside a push copying x by planes");
+  for (const Link& l : links_) {
+    if (!l.x_self) continue;
+    // A push: the ghost node (x = n or -1) of row (y + c_y, z + c_z) that row (y, z) pushed
+    // population i into, to the owned node at that row's other end, as copy_self, where the
+    // slab holds it (beyond the box in y or z another link carries it).
+    for (std::size_t s = 0; s < l.send.size(); ++s) {
+      const int i = l.send[s].population;
+      const Box& from = l.send[s].box;
+      const int yy = y + d3q15::cy[i], zz = z + d3q15::cz[i];
+      if (yy < from.lo[1] || yy >= from.hi[1] || zz < from.lo[2] || zz >= from.hi[2]) continue;
+      T* data = f.component(i);
+      data[f.index(l.recv[s].box.lo[0], yy, zz)] = data[f.index(from.lo[0], yy, zz)];
+    }
+  }
+}
+
+template <class T>
 void PopulationHalo<T>::finish(Field<T>& f) {
   if (!in_move_) throw std::logic_error("PopulationHalo::finish before begin");
   const bool pull = move_ == Move::pull;

@@ -4,7 +4,8 @@
 // update is independent of the order and no slot has two writers, so every population must be
 // bitwise equal after each step, on every rank grid of 1 to 4 ranks (across x splits nothing
 // overlaps; on one rank, or with ranks along x only, a periodic x's self-copies follow the
-// sweep row by row after a pull and plane by plane after a push instead of a pass after it),
+// sweep row by row after a pull and after an in-place push, plane by plane after a two-array
+// push, instead of a pass after it),
 // with walls, edges and periodic faces, body force, both streamings (the push and the pull
 // halo), double and float. The fine level's after_plane hook must still see the
 // planes once each, in order.
