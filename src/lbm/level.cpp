@@ -111,18 +111,13 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         // plane by plane (copy_x_planes) up to plane `ready` - 1, once the planes on
         // either side are swept too.
         // In place, pushed (the odd sweep), likewise row by row: the values a row pushed out of
-        // the x ends, right after it (PopulationHalo::copy_x_pushed_row).
+        // the x ends, right after it (PopulationHalo::copy_x_row).
         const bool x_planes = halo_.has_x_self();
         const bool pulled = move == PopulationHalo<T>::Move::pull;
         const bool x_rows = x_planes && (pulled || in_place);
         int pending_y = -1, pending_z = -1;  // the last row swept, its copies not made
         const auto copy_pending_row = [&] {
-          if (pending_y >= 0) {
-            if (pulled)
-              halo_.copy_x_row(f_, pending_y, pending_z);
-            else
-              halo_.copy_x_pushed_row(f_, pending_y, pending_z);
-          }
+          if (pending_y >= 0) halo_.copy_x_row(f_, pending_y, pending_z);
           pending_y = -1;
         };
         auto before_row_copying = [&](int y, int z) {

@@ -186,38 +186,29 @@ void PopulationHalo<T>::copy_x_planes(Field<T>& f, int z_lo, int z_hi) const {
 
 template <class T>
 void PopulationHalo<T>::copy_x_row(Field<T>& f, int y, int z) const {
-  if (!in_move_ || !x_by_planes_ || move_ != Move::pull)
-    throw std::logic_error("PopulationHalo::copy_x_row outside a pull copying x by planes");
+  if (!in_move_ || !x_by_planes_)
+    throw std::logic_error("PopulationHalo::copy_x_row outside a move copying x by planes");
+  const bool pull = move_ == Move::pull;
   for (const Link& l : links_) {
     if (!l.x_self) continue;
-    // A pull: from the owned slab (x = 0 or n - 1) to the ghost slab at the row's other end,
-    // as copy_self, for the slabs whose (y, z) range holds this row.
-    for (std::size_t s = 0; s < l.send.size(); ++s) {
-      const Box& from = l.recv[s].box;
-      if (y < from.lo[1] || y >= from.hi[1] || z < from.lo[2] || z >= from.hi[2]) continue;
-      T* data = f.component(l.send[s].population);
-      const Box& to = l.send[s].box;
-      data[f.index(to.lo[0], y, z)] = data[f.index(from.lo[0], y, z)];
-    }
-  }
-}
-
-template <class T>
-void PopulationHalo<T>::copy_x_pushed_row(Field<T>& f, int y, int z) const {
-  if (!in_move_ || !x_by_planes_ || move_ != Move::push)
-    throw std::logic_error("PopulationHalo::copy_x_pushed_row outside a push copying x by planes");
-  for (const Link& l : links_) {
-    if (!l.x_self) continue;
-    // A push: the ghost node (x = n or -1) of row (y + c_y, z + c_z) that row (y, z) pushed
-    // population i into, to the owned node at that row's other end, as copy_self, where the
-    // slab holds it (beyond the box in y or z another link carries it).
+    // As copy_self, for the nodes of the slabs that row (y, z)'s sweep made. A pull: from the
+    // owned slab (x = 0 or n - 1) to the ghost slab at the row's other end. A push: from the
+    // ghost node (x = n or -1) of row (y + c_y, z + c_z) that this row pushed population i into
+    // to the owned node at that row's other end, where the slab holds it (beyond the box in y or
+    // z another link carries it).
     for (std::size_t s = 0; s < l.send.size(); ++s) {
       const int i = l.send[s].population;
-      const Box& from = l.send[s].box;
-      const int yy = y + d3q15::cy[i], zz = z + d3q15::cz[i];
-      if (yy < from.lo[1] || yy >= from.hi[1] || zz < from.lo[2] || zz >= from.hi[2]) continue;
+      const Box& ghost = l.send[s].box;
+      const Box& owned = l.recv[s].box;
+      const int yy = pull ? y : y + d3q15::cy[i], zz = pull ? z : z + d3q15::cz[i];
+      if (yy < ghost.lo[1] || yy >= ghost.hi[1] || zz < ghost.lo[2] || zz >= ghost.hi[2]) continue;
       T* data = f.component(i);
-      data[f.index(l.recv[s].box.lo[0], yy, zz)] = data[f.index(from.lo[0], yy, zz)];
+      const std::int64_t at_ghost = f.index(ghost.lo[0], yy, zz),
+                         at_owned = f.index(owned.lo[0], yy, zz);
+      if (pull)
+        data[at_ghost] = data[at_owned];
+      else
+        data[at_owned] = data[at_ghost];
     }
   }
 }

@@ -57,9 +57,8 @@ class PopulationHalo {
   // instead of its planes' copy_x_planes. After an in-place push (the odd sweep,
   // stream_collide_aa.hpp) the values a row pushed out of the x ends land in the ghost ends of
   // the rows beside it, and their owned slots at the other ends are written by that same row's
-  // ghost lanes and by nothing else: copy_x_pushed_row copies them right after the row's sweep
+  // ghost lanes and by nothing else: copy_x_row copies them too right after the row's sweep
   // (each row once, instead of copy_x_planes).
-  void copy_x_pushed_row(Field<T>& f, int y, int z) const;
   bool has_x_self() const { return has_x_self_; }
   void begin_copying_x_by_planes() { x_by_planes_ = true; }
   void copy_x_planes(Field<T>& f, int z_lo, int z_hi) const;
