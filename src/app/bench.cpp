@@ -171,12 +171,9 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
   }
   auto two_level = [&] { grid.step(); };
   // The same two levels stepped without their coupling (coarse step + two fine steps): the
-  // cost of the interface alone, free of the kernel's dependence on box shapes.
-  auto uncoupled = [&] {
-    grid.coarse_for_update().step();
-    grid.fine().step();
-    grid.fine().step();
-  };
+  // cost of the interface alone, free of the kernel's dependence on box shapes. (Stepped
+  // through coarse_for_update() it paid a restriction of every covered node each step.)
+  auto uncoupled = [&] { grid.step_uncoupled(); };
   auto uniform = [&] { level.step(); };
   for (int s = 0; s < o.warmup; ++s) {
     two_level();

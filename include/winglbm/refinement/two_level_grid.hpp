@@ -78,6 +78,15 @@ class TwoLevelGrid {
   // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
   // steps the coarse nodes under the block lag behind the fine level until coarse() is read.
   void step(const std::function<void(int)>& after_fine_substep = {});
+  // For benchmarks: the coarse step and the two fine steps of step() alone, with no interface
+  // work (no restriction, no interface layer: the levels then hold no solution of the coupled
+  // problem), so that step()'s time against this one is the interface's.
+  void step_uncoupled() {
+    coarse_.step();
+    fine_.step();
+    fine_.step();
+    coarse_stale_ = true;
+  }
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
   void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
   // Each level's halo exchange adds its time to these (nullptr: none, the default).
