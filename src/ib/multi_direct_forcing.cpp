@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "winglbm/grid/prefetch.hpp"
 #include "winglbm/ib/peskin_delta.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
@@ -141,6 +142,9 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
   node_u_star_.assign(3 * node_index_.size(), 0.0);
   const T* base = f.component(0);
   for (std::size_t j = 0; j < node_index_.size(); ++j) {
+    // The touched nodes lie scattered through the field: their lines asked for ahead.
+    if (j + prefetch_ahead < node_index_.size() && node_index_[j + prefetch_ahead] != phantom)
+      prefetch_populations_read(base, slots, node_index_[j + prefetch_ahead]);
     if (node_index_[j] == phantom) continue;
     T fi[d3q15::Q];
     for (int i = 0; i < d3q15::Q; ++i) fi[i] = base[slots.at[i] + node_index_[j]];
@@ -254,6 +258,8 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
   Eigen::Vector3d local_g(0, 0, 0);
   T* base = f.component(0);
   for (std::size_t m = 0; m < nodes; ++m) {
+    if (m + prefetch_ahead < nodes && node_index_[m + prefetch_ahead] != phantom)
+      prefetch_populations_write(base, slots, node_index_[m + prefetch_ahead]);
     if (node_index_[m] == phantom) continue;
     T fi[d3q15::Q];
     T* p = base + node_index_[m];
