@@ -1,14 +1,10 @@
 #include "winglbm/io/direct_write.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
-#include <new>
-
-#include "winglbm/grid/large_array.hpp"
 
 namespace winglbm {
 
@@ -54,18 +50,9 @@ bool direct_io_wanted() {
   return wanted;
 }
 
-DirectBuffer::DirectBuffer(std::size_t capacity) : capacity_(capacity) {
-  constexpr std::size_t huge_page = std::size_t(2) << 20;
-  const std::size_t bytes = capacity + kDirectAlignment;
-  const std::size_t align =
-      bytes >= 2 * huge_page && huge_pages_wanted() ? huge_page : kDirectAlignment;
-  const std::size_t size = (bytes + align - 1) / align * align;
-  storage_.reset(static_cast<char*>(std::aligned_alloc(align, size)));
-  if (!storage_) throw std::bad_alloc();
-  if (align == huge_page) madvise(storage_.get(), size, MADV_HUGEPAGE);  // a hint: no error
-}
-
-void DirectBuffer::Free::operator()(char* p) const { std::free(p); }
+DirectBuffer::DirectBuffer(std::size_t capacity)
+    : storage_(allocate_large<char>(capacity + kDirectAlignment, kDirectAlignment)),
+      capacity_(capacity) {}
 
 int write_range(const std::string& path, const char* data, std::size_t bytes, std::uint64_t offset,
                 bool* direct) {

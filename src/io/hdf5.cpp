@@ -101,6 +101,12 @@ std::string file_name(hid_t loc) {
   std::abort();
 }
 
+// The test hook's failure (injected_write_failure), as a full disk would fail the write.
+void fail_if_injected(const std::string& file, const std::string& dataset) {
+  if (injected_write_failure(file))
+    write_failed(file, dataset, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+}
+
 Handle transfer_collective() {
   Handle p(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
   H5Pset_dxpl_mpio(p, H5FD_MPIO_COLLECTIVE);
@@ -134,8 +140,7 @@ void write_checked(hid_t parent, const std::string& name, hid_t dataset, hid_t m
                    hid_t mem_space, hid_t file_space, const void* data, double bytes) {
   Handle xfer = transfer_collective();
   const std::string file = file_name(parent);
-  if (injected_write_failure(file))
-    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  fail_if_injected(file, name);
   herr_t status = -1;
   errno = 0;
   H5E_BEGIN_TRY { status = H5Dwrite(dataset, mem_type, mem_space, file_space, xfer, data); }
@@ -379,8 +384,7 @@ Handle create_allocated_dataset(hid_t parent, const std::string& name, hid_t typ
 void write_range_direct(hid_t parent, const std::string& name, const char* data, std::size_t bytes,
                         std::uint64_t offset) {
   const std::string file = file_name(parent);
-  if (injected_write_failure(file))
-    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  fail_if_injected(file, name);
   if (bytes == 0) return;
   if (reinterpret_cast<std::uintptr_t>(data) % kDirectAlignment == offset % kDirectAlignment) {
     if (const int e = write_range(file, data, bytes, offset))
@@ -411,8 +415,7 @@ void write_rows_direct(hid_t parent, const std::string& name, const NodeLayout& 
                        hid_t dataset, const std::function<void(int, int, int, T*)>& row) {
   const haddr_t base = H5Dget_offset(dataset);
   const std::string file = file_name(parent);
-  if (injected_write_failure(file))
-    write_failed(file, name, std::string(std::strerror(ENOSPC)) + " (WINGLBM_TEST_FAIL_WRITE)");
+  fail_if_injected(file, name);
   const std::uint64_t plane = std::uint64_t(layout.global[0]) * layout.global[1] * sizeof(T);
   const std::size_t bytes = std::size_t(layout.box.cells()) * sizeof(T);
   DirectBuffer buffer(bytes);  // one component at a time

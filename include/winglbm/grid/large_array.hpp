@@ -31,12 +31,13 @@ inline bool huge_pages_wanted() {
   return wanted;
 }
 
-// `count` values of T, uninitialised (T trivial).
+// `count` values of T, uninitialised (T trivial), aligned to at least `alignment` bytes (a
+// power of two up to 2 MiB; io/direct_write.hpp asks for a disk block).
 template <class T>
-LargeArray<T> allocate_large(std::size_t count) {
+LargeArray<T> allocate_large(std::size_t count, std::size_t alignment = 64) {
   constexpr std::size_t huge_page = std::size_t(2) << 20;
   const std::size_t bytes = count * sizeof(T);
-  const std::size_t align = bytes >= 2 * huge_page && huge_pages_wanted() ? huge_page : 64;
+  const std::size_t align = bytes >= 2 * huge_page && huge_pages_wanted() ? huge_page : alignment;
   const std::size_t size = (bytes + align - 1) / align * align;
   LargeArray<T> data(static_cast<T*>(std::aligned_alloc(align, size > 0 ? size : align)));
   if (!data) throw std::bad_alloc();

@@ -18,8 +18,9 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <string>
+
+#include "winglbm/grid/large_array.hpp"
 
 namespace winglbm {
 
@@ -29,8 +30,7 @@ bool direct_io_wanted();
 
 // A reusable buffer for up to `capacity` bytes at a time: for data to be written at file
 // offset `offset`, place it at for_offset(offset), congruent to the offset modulo
-// kDirectAlignment. A large one lies on transparent huge pages (grid/large_array.hpp): its first
-// touch then costs 512 times fewer page faults.
+// kDirectAlignment. A large one lies on transparent huge pages (grid/large_array.hpp).
 class DirectBuffer {
  public:
   explicit DirectBuffer(std::size_t capacity);
@@ -40,10 +40,7 @@ class DirectBuffer {
   std::size_t capacity() const { return capacity_; }
 
  private:
-  struct Free {
-    void operator()(char* p) const;
-  };
-  std::unique_ptr<char, Free> storage_;
+  LargeArray<char> storage_;
   std::size_t capacity_ = 0;
 };
 
