@@ -242,8 +242,7 @@ void FineToCoarse<T>::Set::store(Field<T>& coarse, const PopulationSlots& at,
   // `lanes` restricted nodes at a time: their twins' moments and equilibria as vectors.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
-    // 16 nodes ahead: 8 (half) gave 0.84-0.86 ms per coarse step on the AVX-512 host, 16 and
-    // 32 0.73-0.77 (1 rank, `bench --cells 400 --fine-fraction 0.25`, docs/performance.md)
+    // the coarse nodes' lines, prefetch_ahead nodes ahead (docs/design/kernel.md)
     for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
       prefetch_populations_write(base, at, coarse_offset[a]);
     Vec f[Q], veq[Q];

@@ -1,11 +1,10 @@
 // Writing a large contiguous range of a file past the page cache (O_DIRECT), for the
 // checkpoints' populations (hdf5.cpp's write_rows).
 //
-// Why: a buffered write first puts every 4 KiB page of the file in the page cache, and on the
-// virtual machines this project runs on each fresh page costs the guest a fault in the host
-// (the kernel's init_pages_in_batches in a profile): `dd conv=fdatasync` of 1.8 GB reaches
-// 455 MB/s there, `dd oflag=direct` 3.0-3.8 GB/s (docs/performance.md). A direct write moves
-// the data from the caller's (already touched) buffer to the disk with no page of its own.
+// Why: a buffered write first puts every 4 KiB page of the file in the page cache, where each
+// fresh page can cost more than the disk's own write (docs/design/architecture.md, "Output past
+// the page cache"). A direct write moves the data from the caller's (already touched) buffer to
+// the disk with no page of its own.
 //
 // How: O_DIRECT needs the file offset, the length and the memory address aligned to the
 // device's block; the middle of the range, from the first to the last multiple of
