@@ -59,7 +59,7 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
 }
 
 template <class T>
-void Level<T>::step(const std::function<void(int)>& after_plane) {
+void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap) {
   // The kinetic energy of the state at t, if asked for, row by row as the sweep comes to it.
   const bool measure = energy_requested_;
   if (measure) energy_.start(f_.interior(), std::move(energy_weights_));
@@ -76,6 +76,7 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
   const bool in_place = spec_.streaming == Streaming::aa;
   if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
   const bool even = parity_ == Parity::canonical;
+  if (in_place && !even && tap) throw std::logic_error("a row tap in the odd in-place sweep");
   // In place, the even sweep's halo pulls the neighbours' post-collision values that the odd
   // sweep reads; the others push what left the box.
   const auto move =
@@ -94,13 +95,13 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         if (!interior) {  // every row, then the exchange
           constexpr SweepKernel lines = SweepKernel::lines;
           if (in_place && even)  // eq. (A.8), the collision half
-            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row);
+            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap);
           else if (in_place)  // eq. (A.8)
             stream_collide_in_place(f_, collision, lines, NoPlaneHook{}, before_row);
           else if (after_plane)  // eq. (A.8)
-            stream_collide(f_, f_next_, collision, lines, after_plane, before_row);
+            stream_collide(f_, f_next_, collision, lines, after_plane, before_row, tap);
           else
-            stream_collide(f_, f_next_, collision, lines, NoPlaneHook{}, before_row);
+            stream_collide(f_, f_next_, collision, lines, NoPlaneHook{}, before_row, tap);
           halo([&] { in_place&& even ? halo_.pull(f_) : halo_.exchange(streamed); });
           return;
         }
@@ -129,18 +130,18 @@ void Level<T>::step(const std::function<void(int)>& after_plane) {
         // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
         auto sweep = [&](const RowBlock& rows) {
           if (x_rows && pulled) {  // the even in-place sweep
-            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying);
+            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying, tap);
             copy_pending_row();
           } else if (x_rows) {  // the odd in-place sweep
             stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines,
                                          before_row_copying);
             copy_pending_row();
           } else if (in_place && even)
-            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row);
+            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row, tap);
           else if (in_place)
             stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines, before_row);
           else
-            stream_collide_rows(f_, f_next_, collision, rows, SweepKernel::lines, before_row);
+            stream_collide_rows(f_, f_next_, collision, rows, SweepKernel::lines, before_row, tap);
         };
         // 1. The receives, then the rows that feed the messages (interior_rows): the planes
         //    below and above the interior's, and the rows beside it in each of its planes.

@@ -126,6 +126,38 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   }
   if (!set.stencil_offset.empty()) set.first_share.push_back(std::int64_t(set.shares.size()));
   set.partial.assign(std::size_t(partials) * neq_values, 0.0);
+  // The row tap's plan: each stencil node's row and x (Field offsets ascend with z, y, x).
+  const Field<T>& layout = levels.fine_layout;
+  const Index3 n = layout.interior();
+  const std::int64_t origin = layout.index(0, 0, 0);
+  set.ny = n[1];
+  const std::size_t rows = std::size_t(n[1]) * std::size_t(n[2]);
+  set.row_first.assign(rows + 1, 0);
+  constexpr int line_nodes = RowTap<T>::lanes;
+  const int row_lines = int(layout.sy() / line_nodes);
+  tap_.ny = n[1];
+  tap_.head.assign(rows, 0);
+  tap_.tail.assign(rows, INT32_MAX);
+  for (std::int64_t off : set.stencil_offset) {
+    const std::int64_t local = off - origin;
+    const int z = int(local / layout.sz()), y = int(local % layout.sz() / layout.sy()),
+              x = int(local % layout.sy());
+    const std::size_t r = std::size_t(y) + std::size_t(n[1]) * std::size_t(z);
+    ++set.row_first[r + 1];
+    set.stencil_x.push_back(x);
+    // Lines in the row's first half from its start, the others to its end (tapping a few
+    // lines more costs only their stores into the tap's buffer).
+    const int line = (x + 1) / line_nodes;
+    if (2 * line < row_lines)
+      tap_.head[r] = std::max(tap_.head[r], line + 1);
+    else
+      tap_.tail[r] = std::min(tap_.tail[r], line);
+  }
+  for (std::size_t r = 0; r < rows; ++r) set.row_first[r + 1] += set.row_first[r];
+  tap_.buffer.assign(std::size_t(row_lines) * d3q15::Q, typename RowTap<T>::Line{});
+  tap_.done = [this](int y, int z, const typename RowTap<T>::Line* tapped) {
+    border_.accumulate_row(y, z, tapped);
+  };
   std::vector<std::int64_t> recv(size);
   for (int r = 0; r < size; ++r) recv[r] = std::int64_t(asks[r].size());
   set.partial_transfer = PopulationTransfer<T>(comm, 303, std::move(send), recv, neq_values);
@@ -139,10 +171,86 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
 }
 
 template <class T>
-void FineToCoarse<T>::Set::start() {
+void FineToCoarse<T>::Set::start(bool tapped) {
   transfer.begin_parts();
   partial_transfer.begin_parts();
-  accumulated = 0;
+  accumulated = tapped ? stencil_offset.size() : 0;
+}
+
+template <class T>
+RowTap<T>* FineToCoarse<T>::start_border_tapped() {
+  if (tap_.head.empty()) return nullptr;  // no filter
+  border_.start(true);
+  return &tap_;
+}
+
+// A node's 15 values at v[i * step] (and a zero) as whole vectors, built in registers (a vector
+// load of values just stored one by one would wait for the store buffer).
+template <class T, std::size_t... E>
+inline node_simd::Vec vector_of(const T* v, std::int64_t step, int b, std::index_sequence<E...>) {
+  return node_simd::Vec{(int(b * node_simd::lanes + E) < d3q15::Q
+                             ? double(v[(b * node_simd::lanes + E) * step])
+                             : 0.0)...};
+}
+template <class T>
+inline void node_from_lane(const T* v, std::int64_t step,
+                           node_simd::Vec (&node)[node_simd::node_blocks]) {
+  for (int b = 0; b < node_simd::node_blocks; ++b)
+    node[b] = vector_of(v, step, b, std::make_index_sequence<node_simd::lanes>{});
+}
+// Groups of fewer stencil nodes than this take node_from_lane, the others the transpose.
+constexpr int sparse_group = 4;
+
+// Restriction::add_filtered with the sweep's f^eq - f: sum -= w (f^eq - f), on whole vectors.
+// The row's stencil nodes come group by group of `lanes` consecutive nodes (one vector of
+// doubles of the tap's buffer per population), turned into nodes in registers (to_nodes).
+template <class T>
+void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped) {
+  using namespace node_simd;
+  constexpr int line_nodes = RowTap<T>::lanes;
+  static_assert(line_nodes % lanes == 0, "a tap line holds whole groups");
+  typedef T Group __attribute__((vector_size(lanes * sizeof(T))));
+  const std::size_t r = std::size_t(y) + std::size_t(ny) * std::size_t(z);
+  double* const sums = partial.data();
+  const std::int32_t end = row_first[r + 1];
+  for (std::int32_t k = row_first[r]; k < end;) {
+    const int group = (stencil_x[std::size_t(k)] + 1) / lanes;  // nodes x + 1 in [g L, g L + L)
+    const T* first =
+        reinterpret_cast<const T*>(tapped + std::size_t(group * lanes / line_nodes) * d3q15::Q) +
+        (group * lanes) % line_nodes;
+    std::int32_t last = k;  // the group's stencil nodes: [k, last)
+    while (last < end && (stencil_x[std::size_t(last)] + 1) / lanes == group) ++last;
+    Vec node[lanes][node_blocks];
+    if (last - k >= sparse_group) {  // all lanes at once, transposed in registers
+      Vec d[node_values];
+      for (int i = 0; i < d3q15::Q; ++i) {
+        Group g;
+        __builtin_memcpy(&g, first + std::size_t(i) * line_nodes, sizeof g);
+        d[i] = __builtin_convertvector(g, Vec);
+      }
+      d[d3q15::Q] = Vec{};
+      to_nodes(d, node);
+    } else {  // a few nodes (near an x face): each one's values straight into registers
+      for (std::int32_t j = k; j < last; ++j) {
+        const int l = (stencil_x[std::size_t(j)] + 1) % lanes;
+        node_from_lane(first + l, line_nodes, node[l]);
+      }
+    }
+    for (; k < last; ++k) {
+      const int l = (stencil_x[std::size_t(k)] + 1) % lanes;
+      for (std::int64_t s = first_share[std::size_t(k)]; s < first_share[std::size_t(k) + 1]; ++s) {
+        double* sum = sums + shares[std::size_t(s)].partial * neq_values;
+        const double w = shares[std::size_t(s)].weight;
+#pragma GCC unroll 4
+        for (int b = 0; b < node_blocks; ++b) {
+          Vec v;
+          __builtin_memcpy(&v, sum + b * lanes, sizeof(Vec));
+          v -= w * node[l][b];
+          __builtin_memcpy(sum + b * lanes, &v, sizeof(Vec));
+        }
+      }
+    }
+  }
 }
 
 template <class T>
@@ -277,6 +385,7 @@ std::size_t FineToCoarse<T>::Set::bytes() const {
          coarse_offset.size() * 2 * sizeof(std::int64_t) +
          (first_entry.size() + partial_at.size() + stencil_offset.size() + first_share.size()) *
              sizeof(std::int64_t) +
+         (row_first.size() + stencil_x.size()) * sizeof(std::int32_t) +
          shares.size() * sizeof(Share) + partial.size() * sizeof(double);
 }
 
@@ -289,15 +398,19 @@ std::int64_t FineToCoarse<T>::filtered_nodes() const {
 }
 
 // Per restricted coarse node one received fine node (and its offset), sent and received; per
-// border node the 27 filter shares of its stencil's ~12 fine nodes (offset and share range
+// border node the 27 filter shares of its stencil's ~12 fine nodes (offset, share range and x
 // each), its partial sum accumulated in double and sent and received, 16 values each (padded
-// for SIMD).
+// for SIMD); per fine row of the rank (about 4 per coarse row of restricted nodes) the row
+// tap's three numbers.
 template <class T>
 std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& coarse) {
   const std::int64_t restricted = block.restricted_nodes_in(coarse);
   const std::int64_t border = restricted - block.restricted_nodes_in(coarse, true);
+  const std::int64_t row_nodes = std::max(1, block.extent[0] / 2 - 1);
+  const std::int64_t fine_rows = 4 * restricted / row_nodes;
   return std::size_t(restricted) * (15 * sizeof(T) + 8) * 2 +
-         std::size_t(border) * (27 * sizeof(Share) + 12 * 16 + 16 * 8 + 16 * sizeof(T) * 2);
+         std::size_t(border) * (27 * sizeof(Share) + 12 * 20 + 16 * 8 + 16 * sizeof(T) * 2) +
+         std::size_t(fine_rows) * 3 * sizeof(std::int32_t);
 }
 
 template class FineToCoarse<double>;

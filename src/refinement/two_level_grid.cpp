@@ -98,17 +98,26 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   //    place: all of them before the sweep).
   if (fine_.parity() != Parity::canonical)
     throw std::logic_error("TwoLevelGrid::step: the fine level is not canonical");
-  f2c_->start_border();
+  //    With an operator that has a row tap (BGK), the filter's f - f^eq is the sweep's own
+  //    (the same moments), added to the partial sums row by row as it relaxes them; then only
+  //    the twins' populations are packed.
   const Field<T>& state = fine_.populations();  // the state at t until the sweep ends
   const PopulationSlots at = fine_.slots();
+  RowTap<T>* tap = fine_.collision_taps() ? f2c_->start_border_tapped() : nullptr;
+  if (!tap) f2c_->start_border();
+  auto pack_until = [&](std::int64_t limit) {
+    if (tap)
+      f2c_->pack_twins_until(state, at, limit);
+    else
+      f2c_->pack_border_until(state, at, limit);
+  };
   if (fine_.spec().streaming == Streaming::aa) {
-    f2c_->pack_border_until(state, at, INT64_MAX);
-    fine_.step();
+    pack_until(INT64_MAX);
+    fine_.step({}, tap);
   } else {
     const int planes = state.interior()[2];
-    fine_.step([&](int z) {
-      f2c_->pack_border_until(state, at, z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX);
-    });
+    fine_.step([&](int z) { pack_until(z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX); },
+               tap);
   }
   lap(P::fine_step_1);
   // 2. Fine-to-coarse restriction at t of the coarse nodes under the block that stream out of

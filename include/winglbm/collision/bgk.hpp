@@ -18,11 +18,22 @@ struct BGK {
 
   explicit BGK(double tau) : omega(T(1.0 / tau)) {}
 
+  // The sweep can hand out f^eq - f of the nodes it relaxes (lbm/row_tap.hpp).
+  static constexpr bool taps_non_equilibrium = true;
+
   // V is T, or a SIMD vector of T (the sweep relaxes several nodes at once).
   template <class V>
   WINGLBM_INLINE void apply(V (&f)[d3q15::Q]) const {
     const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
     relax(f, m.three_p, m.u, m.uu15, std::make_integer_sequence<int, d3q15::Q>{});
+  }
+  // The same relaxation, bitwise (the same expression for f_i), and f_i^eq - f_i of the state
+  // before it in `eq_minus_f`.
+  template <class V>
+  WINGLBM_INLINE void apply(V (&f)[d3q15::Q], V (&eq_minus_f)[d3q15::Q]) const {
+    const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
+    relax_tapped(f, eq_minus_f, m.three_p, m.u, m.uu15,
+                 std::make_integer_sequence<int, d3q15::Q>{});
   }
 
  private:
@@ -30,6 +41,12 @@ struct BGK {
   WINGLBM_INLINE void relax(V (&f)[d3q15::Q], V three_p, const d3q15::Velocity<V>& u, V uu15,
                             std::integer_sequence<int, I...>) const {
     ((f[I] += omega * (d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I])), ...);
+  }
+  template <class V, int... I>
+  WINGLBM_INLINE void relax_tapped(V (&f)[d3q15::Q], V (&d)[d3q15::Q], V three_p,
+                                   const d3q15::Velocity<V>& u, V uu15,
+                                   std::integer_sequence<int, I...>) const {
+    ((d[I] = d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I], f[I] += omega * d[I]), ...);
   }
 };
 

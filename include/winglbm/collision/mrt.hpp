@@ -31,6 +31,8 @@ struct MRT {
         p(T(1 / (t.shear * moment_basis::norm_pxy))),
         m(T(1 / (t.xyz * moment_basis::norm_m))) {}
 
+  static constexpr bool taps_non_equilibrium = false;  // (lbm/row_tap.hpp)
+
   template <class V>
   WINGLBM_INLINE void apply(V (&f)[d3q15::Q]) const {
     const d3q15::KernelMoments<V> k = d3q15::kernel_moments<T>(f);

@@ -23,6 +23,8 @@ struct TRT {
         a(T(0.5 * (1.0 / tau_plus + 1.0 / tau_minus))),
         b(T(0.5 * (1.0 / tau_plus - 1.0 / tau_minus))) {}
 
+  static constexpr bool taps_non_equilibrium = false;  // (lbm/row_tap.hpp)
+
   template <class V>
   WINGLBM_INLINE void apply(V (&f)[d3q15::Q]) const {
     const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);

@@ -14,6 +14,7 @@
 #include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/lbm/row_energy.hpp"
 #include "winglbm/lbm/row_health.hpp"
+#include "winglbm/lbm/row_tap.hpp"
 #include "winglbm/lbm/streaming.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 #include "winglbm/parallel/population_halo.hpp"
@@ -66,8 +67,11 @@ class Level {
   // the wall's exact position follows from Lambda, not from tau). `after_plane(z)`, if given, runs
   // during the sweep once every plane <= z of the state at the start of the step has been read
   // (stream_collide.hpp), for each z in order; with in-place streaming there is no such moment,
-  // and it is refused.
-  void step(const std::function<void(int)>& after_plane = {});
+  // and it is refused. `tap`, if given (lbm/row_tap.hpp), gets f^eq - f of the state at the
+  // start of the step of its rows' tapped lines as the sweep relaxes them, rows in the sweep's
+  // order (the halo's rows first), with an operator that has a tap (BGK; others ignore it);
+  // in place, only from the canonical state (refused otherwise).
+  void step(const std::function<void(int)>& after_plane = {}, RowTap<T>* tap = nullptr);
   // With a clock set, step() adds the seconds of its halo exchange to it (run --profile): with
   // the overlap, the seconds spent in the halo's calls, not those of the sweep between them.
   void set_halo_timer(double* seconds) { halo_timer_ = seconds; }
@@ -75,6 +79,11 @@ class Level {
   // messages first and the rest while they fly (level.cpp); off, it sweeps every row before
   // the exchange, as a level with no neighbour rank does. The populations are bitwise the same.
   void set_overlap(bool on) { overlap_ = on; }
+  // Whether step()'s operator hands a row tap f^eq - f (lbm/row_tap.hpp; BGK).
+  bool collision_taps() const {
+    return std::visit([](const auto& c) { return std::decay_t<decltype(c)>::taps_non_equilibrium; },
+                      collision_);
+  }
 
   // Sets f = f^eq(p, u) with (p, u) given at global node coordinates.
   void set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state);

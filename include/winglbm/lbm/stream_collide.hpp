@@ -17,41 +17,22 @@
 // the destination lines.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
+#include "winglbm/common/inline.hpp"
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/lbm/line.hpp"
+#include "winglbm/lbm/row_tap.hpp"
 
 namespace winglbm {
 
 namespace detail {
-
-// A line is one vector register: 64 bytes with AVX-512, 32 otherwise. On an AVX2 host a
-// 64-byte line is two registers per population, 30 for a node's 15 against the 16 registers
-// there are, and the sweep spilled (docs/design/kernel.md). The field's rows are padded to
-// 64 bytes (grid/field.hpp), whole lines either way.
-#if defined(__AVX512F__)
-inline constexpr int kLineBytes = 64;
-#else
-inline constexpr int kLineBytes = 32;
-#endif
-
-template <class T>
-struct Line;  // one line of T as a SIMD vector (GCC/Clang vector extension)
-template <>
-struct Line<double> {
-  typedef double type __attribute__((vector_size(kLineBytes)));
-  typedef long long index __attribute__((vector_size(kLineBytes)));
-};
-template <>
-struct Line<float> {
-  typedef float type __attribute__((vector_size(kLineBytes)));
-  typedef int index __attribute__((vector_size(kLineBytes)));
-};
 
 // Stores one line of the push sweep: non-temporal (the line is not read into the cache first)
 // with AVX-512, ordinary otherwise. Measured 2026-12-17 (docs/design/kernel.md): on the AVX-512
@@ -87,24 +68,36 @@ inline typename Line<T>::index lane_shift_mask() {
   return m;
 }
 
-// One row: `in` and `out` point at the row's ghost node x = -1, which starts a line
-// (grid/field.hpp pads rows to whole lines); `row_shift[i]` is the y/z part of c_i's offset.
-template <class T, class Collision>
-inline void stream_collide_row_lines(const T* __restrict in, T* __restrict out, std::int64_t stride,
-                                     const std::int64_t (&row_shift)[d3q15::Q], int lines,
-                                     const Collision& collision) {
+// Lines [j0, j1) of one row: `in` and `out` point at the row's ghost node x = -1, which
+// starts a line (grid/field.hpp pads rows to whole lines); `row_shift[i]` is the y/z part of
+// c_i's offset; `prev` carries the last line's populations from one range to the next (zero
+// before line 0). Tapped (lbm/row_tap.hpp): each line's f^eq - f also in tap[j Q + i], the
+// populations bitwise the same.
+template <bool tapped, class T, class Collision>
+WINGLBM_INLINE void stream_collide_lines(const T* __restrict in, T* __restrict out,
+                                         std::int64_t stride,
+                                         const std::int64_t (&row_shift)[d3q15::Q], int j0, int j1,
+                                         const Collision& collision,
+                                         typename Line<T>::type (&prev)[d3q15::Q],
+                                         typename Line<T>::type* tap = nullptr) {
   using namespace d3q15;
   using V = typename Line<T>::type;
   constexpr int lanes = kLineBytes / sizeof(T);
   const auto right = lane_shift_mask<T, +1>();
   const auto left = lane_shift_mask<T, -1>();
-  V prev[Q] = {};
-  for (int j = 0; j < lines; ++j) {
+  for (int j = j0; j < j1; ++j) {
     const std::int64_t at = std::int64_t(j) * lanes;
     V f[Q];
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const V*>(in + i * stride + at);
-    collision.apply(f);
+    if constexpr (tapped) {
+      V d[Q];
+      collision.apply(f, d);
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i) tap[std::int64_t(j) * Q + i] = d[i];
+    } else {
+      collision.apply(f);
+    }
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) {
       T* dst = out + i * stride + row_shift[i];
@@ -118,12 +111,47 @@ inline void stream_collide_row_lines(const T* __restrict in, T* __restrict out, 
       prev[i] = f[i];
     }
   }
-  // The last line of the populations moving to -x: its final lane lies beyond the row.
+}
+
+// The last line of the populations moving to -x, after a row's last line `prev`: its final
+// lane lies beyond the row.
+template <class T>
+WINGLBM_INLINE void store_last_left_lines(T* __restrict out, std::int64_t stride,
+                                          const std::int64_t (&row_shift)[d3q15::Q], int lines,
+                                          const typename Line<T>::type (&prev)[d3q15::Q]) {
+  using namespace d3q15;
+  using V = typename Line<T>::type;
+  constexpr int lanes = kLineBytes / sizeof(T);
+  const auto left = lane_shift_mask<T, -1>();
 #pragma GCC unroll 15
   for (int i = 0; i < Q; ++i)
     if (cx[i] < 0)
       store_line<T>(out + i * stride + row_shift[i] + std::int64_t(lines - 1) * lanes,
                     __builtin_shuffle(prev[i], V{}, left));
+}
+
+// One row, untapped.
+template <class T, class Collision>
+inline void stream_collide_row_lines(const T* __restrict in, T* __restrict out, std::int64_t stride,
+                                     const std::int64_t (&row_shift)[d3q15::Q], int lines,
+                                     const Collision& collision) {
+  typename Line<T>::type prev[d3q15::Q] = {};
+  stream_collide_lines<false>(in, out, stride, row_shift, 0, lines, collision, prev);
+  store_last_left_lines(out, stride, row_shift, lines, prev);
+}
+
+// The same row tapped on lines [0, head) and [tail, lines) (head <= tail).
+template <class T, class Collision>
+inline void stream_collide_row_lines_tapped(const T* __restrict in, T* __restrict out,
+                                            std::int64_t stride,
+                                            const std::int64_t (&row_shift)[d3q15::Q], int lines,
+                                            const Collision& collision, int head, int tail,
+                                            typename Line<T>::type* tap) {
+  typename Line<T>::type prev[d3q15::Q] = {};
+  stream_collide_lines<true>(in, out, stride, row_shift, 0, head, collision, prev, tap);
+  stream_collide_lines<false>(in, out, stride, row_shift, head, tail, collision, prev);
+  stream_collide_lines<true>(in, out, stride, row_shift, tail, lines, collision, prev, tap);
+  store_last_left_lines(out, stride, row_shift, lines, prev);
 }
 
 // The plain node-by-node form of the same sweep: the reference the line kernel is tested
@@ -141,6 +169,23 @@ inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::i
     collision.apply(f);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) out[i * stride + x + shift[i]] = f[i];
+  }
+}
+
+// The same with every node's f^eq - f in the tap's buffer (lbm/row_tap.hpp, RowTap::at).
+template <class T, class Collision>
+inline void stream_collide_row_tapped(const T* __restrict in, T* __restrict out,
+                                      std::int64_t stride, const std::int64_t (&shift)[d3q15::Q],
+                                      int n, const Collision& collision, RowTap<T>& tap) {
+  using namespace d3q15;
+  for (int x = 0; x < n; ++x) {
+    T f[Q], d[Q];
+    for (int i = 0; i < Q; ++i) f[i] = in[i * stride + x];
+    collision.apply(f, d);
+    for (int i = 0; i < Q; ++i) {
+      out[i * stride + x + shift[i]] = f[i];
+      tap.buffer[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes] = d[i];
+    }
   }
 }
 
@@ -181,7 +226,7 @@ namespace detail {
 template <class T, class Collision, class PlaneHook, class RowHook>
 void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& collision_params,
                           const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane,
-                          RowHook&& before_row) {
+                          RowHook&& before_row, RowTap<T>* tap) {
   using namespace d3q15;
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
@@ -194,9 +239,32 @@ void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& c
     row_shift[i] = cy[i] * src.sy() + cz[i] * src.sz();
     shift[i] = cx[i] + row_shift[i];
   }
+  const int row_lines = int(src.sy() / lanes);
+  if (!Collision::taps_non_equilibrium) tap = nullptr;
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       before_row(y, z);
+      if constexpr (Collision::taps_non_equilibrium) {
+        if (tap) {
+          const std::size_t r = std::size_t(y) + std::size_t(tap->ny) * std::size_t(z);
+          const int head = std::min(tap->head[r], row_lines);
+          const int tail = std::max(head, std::min(tap->tail[r], row_lines));
+          if (head > 0 || tail < row_lines) {
+            if (kernel == SweepKernel::lines && whole_lines) {
+              const std::int64_t row = src.index(-1, y, z);
+              stream_collide_row_lines_tapped(src.component(0) + row, dst.component(0) + row,
+                                              stride, row_shift, row_lines, collision, head, tail,
+                                              tap->buffer.data());
+            } else {
+              const std::int64_t row = src.index(0, y, z);
+              stream_collide_row_tapped(src.component(0) + row, dst.component(0) + row, stride,
+                                        shift, n[0], collision, *tap);
+            }
+            tap->done(y, z, tap->buffer.data());
+            continue;
+          }
+        }
+      }
       if (kernel == SweepKernel::lines && whole_lines) {
         const std::int64_t row = src.index(-1, y, z);
         stream_collide_row_lines(src.component(0) + row, dst.component(0) + row, stride, row_shift,
@@ -217,13 +285,14 @@ void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& c
 // (src is never written): work that reads those nodes finds their lines still in the cache
 // (the restriction packs the fine nodes it needs this way, two_level_grid.cpp). `before_row(y,
 // z)` runs just before the sweep reads row (y, z): work that reads the row brings it into the
-// cache for the kernel (the kinetic energy, lbm/row_energy.hpp).
+// cache for the kernel (the kinetic energy, lbm/row_energy.hpp). `tap`: lbm/row_tap.hpp
+// (ignored by an operator without one).
 template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collision,
                     SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {},
-                    RowHook&& before_row = {}) {
+                    RowHook&& before_row = {}, RowTap<T>* tap = nullptr) {
   detail::stream_collide_block(src, dst, collision, RowBlock::all(src), kernel, after_plane,
-                               before_row);
+                               before_row, tap);
   complete_sweep_stores();
 }
 
@@ -231,8 +300,8 @@ void stream_collide(const Field<T>& src, Field<T>& dst, const Collision& collisi
 template <class T, class Collision, class RowHook = NoRowHook>
 void stream_collide_rows(const Field<T>& src, Field<T>& dst, const Collision& collision,
                          const RowBlock& rows, SweepKernel kernel = SweepKernel::lines,
-                         RowHook&& before_row = {}) {
-  detail::stream_collide_block(src, dst, collision, rows, kernel, NoPlaneHook{}, before_row);
+                         RowHook&& before_row = {}, RowTap<T>* tap = nullptr) {
+  detail::stream_collide_block(src, dst, collision, rows, kernel, NoPlaneHook{}, before_row, tap);
 }
 
 }  // namespace winglbm

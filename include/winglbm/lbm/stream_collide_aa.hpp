@@ -19,9 +19,11 @@
 // padding are relaxed too; what they write lands only in slots of ghost or padding nodes.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/row_tap.hpp"
 #include "winglbm/lbm/stream_collide.hpp"
 
 namespace winglbm {
@@ -79,6 +81,30 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
   }
 }
 
+// Lines [j0, j1) of a row as relax_in_place_row_lines does, bitwise, with each line's
+// f^eq - f (before relaxing) in tap[j Q + i] (lbm/row_tap.hpp).
+template <class T, class Collision>
+inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int j0, int j1,
+                                            const Collision& collision,
+                                            typename Line<T>::type* tap) {
+  using namespace d3q15;
+  using U = typename UnalignedLine<T>::type;
+  using V = typename Line<T>::type;
+  constexpr int lanes = kLineBytes / sizeof(T);
+  for (int j = j0; j < j1; ++j) {
+    T* p = row + std::int64_t(j) * lanes;
+    V f[Q], d[Q];
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    collision.apply(f, d);
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) {
+      *reinterpret_cast<U*>(p + at.store[i]) = f[i];
+      tap[std::int64_t(j) * Q + i] = d[i];
+    }
+  }
+}
+
 // The node-by-node form: the reference of the line form, and the fallback.
 template <class T, class Collision>
 inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Collision& collision) {
@@ -93,22 +119,62 @@ inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Coll
   }
 }
 
-// The sweep over the rows of `rows`, after_plane(z) after each of its planes.
+// The node form with every node's f^eq - f in the tap's buffer (RowTap::at).
+template <class T, class Collision>
+inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
+                                      const Collision& collision, RowTap<T>& tap) {
+  using namespace d3q15;
+  constexpr int lanes = RowTap<T>::lanes;
+  for (int x = 0; x < n; ++x) {
+    T f[Q], d[Q];
+    for (int i = 0; i < Q; ++i) f[i] = row[at.load[i] + x];
+    collision.apply(f, d);
+    for (int i = 0; i < Q; ++i) {
+      row[at.store[i] + x] = f[i];
+      tap.buffer[RowTap<T>::at(x, i)][(x + 1) % lanes] = d[i];
+    }
+  }
+}
+
+// The sweep over the rows of `rows`, after_plane(z) after each of its planes; with a tap
+// (and an operator that has one), the tapped lines' f^eq - f handed to tap->done row by row.
 template <class T, class Collision, class PlaneHook, class RowHook>
 void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
                     const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane,
-                    RowHook&& before_row) {
+                    RowHook&& before_row, RowTap<T>* tap = nullptr) {
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = f.interior();
   constexpr int lanes = kLineBytes / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
+  const int row_lines = int(f.sy() / lanes);
+  if (!Collision::taps_non_equilibrium) tap = nullptr;
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       before_row(y, z);  // a node's slots are its own until its row is relaxed
+      int head = 0, tail = row_lines;
+      if (tap) {
+        const std::size_t r = std::size_t(y) + std::size_t(tap->ny) * std::size_t(z);
+        head = std::min(tap->head[r], row_lines);
+        tail = std::max(head, std::min(tap->tail[r], row_lines));
+      }
+      if constexpr (Collision::taps_non_equilibrium) {
+        if (head > 0 || tail < row_lines) {
+          if (lines) {
+            T* row = f.component(0) + f.index(-1, y, z);
+            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data());
+            relax_in_place_row_lines(row + std::int64_t(head) * lanes, at, tail - head, collision);
+            relax_in_place_row_lines_tapped(row, at, tail, row_lines, collision,
+                                            tap->buffer.data());
+          } else {
+            relax_in_place_row_tapped(f.component(0) + f.index(0, y, z), at, n[0], collision, *tap);
+          }
+          tap->done(y, z, tap->buffer.data());
+          continue;
+        }
+      }
       if (lines)
-        relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, int(f.sy() / lanes),
-                                 collision);
+        relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, row_lines, collision);
       else
         relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
     }
@@ -120,11 +186,13 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
 
 // The even sweep: canonical -> swapped. `after_plane(z)` and `before_row(y, z)` as in
 // stream_collide.
+// `tap`: lbm/row_tap.hpp (ignored by an operator without one).
 template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
-                  PlaneHook&& after_plane = {}, RowHook&& before_row = {}) {
+                  PlaneHook&& after_plane = {}, RowHook&& before_row = {},
+                  RowTap<T>* tap = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, RowBlock::all(f), kernel,
-                         after_plane, before_row);
+                         after_plane, before_row, tap);
 }
 
 // The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
@@ -139,9 +207,10 @@ void stream_collide_in_place(Field<T>& f, const Collision& collision,
 // The same sweeps over the rows of `rows` only (RowBlock, stream_collide.hpp).
 template <class T, class Collision, class RowHook = NoRowHook>
 void collide_swap_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
-                       SweepKernel kernel = SweepKernel::lines, RowHook&& before_row = {}) {
+                       SweepKernel kernel = SweepKernel::lines, RowHook&& before_row = {},
+                       RowTap<T>* tap = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, rows, kernel, NoPlaneHook{},
-                         before_row);
+                         before_row, tap);
 }
 template <class T, class Collision, class RowHook = NoRowHook>
 void stream_collide_in_place_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,

@@ -21,7 +21,11 @@
 // messages. The filter is summed where the fine nodes live: for each border node, every fine
 // rank that owns part of its stencil adds up w f_neq over its part as the fine sweep passes
 // those nodes (one 16-value partial sum per border node and rank; on one rank the whole
-// filter) and sends the partial sums; the coarse owner adds them in rank order.
+// filter) and sends the partial sums; the coarse owner adds them in rank order. With BGK on
+// the fine level, f_neq of the stencil nodes is the first fine sweep's own (its collision's
+// f^eq - f, handed out row by row by a row tap, lbm/row_tap.hpp), added in the sweep's row
+// order; with the other operators it is computed here from the populations, in Field order.
+// Either order is fixed by the decomposition, so a run repeats bitwise.
 #pragma once
 
 #include <mpi.h>
@@ -30,6 +34,7 @@
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/lbm/row_tap.hpp"
 #include "winglbm/parallel/population_transfer.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
 #include "winglbm/refinement/restriction.hpp"
@@ -41,6 +46,8 @@ class FineToCoarse {
  public:
   FineToCoarse(const InterfaceLevels<T>& levels, const Restriction& restriction,
                RestrictionFilter filter = RestrictionFilter::full_weighting);
+  FineToCoarse(const FineToCoarse&) = delete;  // the row tap calls back into this object
+  FineToCoarse& operator=(const FineToCoarse&) = delete;
 
   // Collective: this rank's border-layer coarse nodes from the fine level (every step).
   // `fine_at`, `coarse_at` (here and below): where each level's populations lie now
@@ -54,9 +61,19 @@ class FineToCoarse {
   // at Field offsets below `limit`, as the sweep passes them; finish_border (collective) packs
   // the rest, exchanges and restricts. `fine` must not change in between, unless everything
   // was packed already (limit INT64_MAX): then finish_border reads nothing of it.
-  void start_border() { border_.start(); }
+  void start_border() { border_.start(false); }
   void pack_border_until(const Field<T>& fine, const PopulationSlots& fine_at, std::int64_t limit) {
     border_.pack_until(fine, fine_at, limit);
+  }
+  // The same with the filter's f - f^eq taken from the sweep itself: start_border_tapped()
+  // returns the row tap (lbm/row_tap.hpp) to hand to the first fine sweep, whose operator must
+  // have one (BGK), and whose rows then add their stencil nodes' terms to the partial sums as
+  // it relaxes them (in its order: each partial sum's order of terms is the sweep's, fixed by
+  // the decomposition); pack_twins_until packs only the twins' populations, as
+  // pack_border_until does. nullptr when there is no filter (then pack_border_until as above).
+  RowTap<T>* start_border_tapped();
+  void pack_twins_until(const Field<T>& fine, const PopulationSlots& fine_at, std::int64_t limit) {
+    border_.transfer.pack_until(fine, limit, PopulationTransfer<T>::populations(fine_at));
   }
   void finish_border(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
                      const PopulationSlots& coarse_at) {
@@ -72,7 +89,11 @@ class FineToCoarse {
   std::int64_t interior_nodes() const { return interior_.nodes(); }
   std::int64_t restricted_nodes() const { return border_nodes() + interior_nodes(); }
   std::int64_t filtered_nodes() const;
-  std::size_t bytes() const { return border_.bytes() + interior_.bytes(); }
+  std::size_t bytes() const {
+    return border_.bytes() + interior_.bytes() +
+           (tap_.head.size() + tap_.tail.size()) * sizeof(std::int32_t) +
+           tap_.buffer.size() * sizeof(typename RowTap<T>::Line);
+  }
   // About bytes() of the rank whose coarse box is `coarse`, before the plan exists.
   static std::size_t bytes_for(const BlockGeometry& block, const Box& coarse);
 
@@ -98,7 +119,12 @@ class FineToCoarse {
     std::vector<Share> shares;
     std::vector<double> partial;  // 16 values per partial sum, accumulated while packing
     std::size_t accumulated = 0;  // stencil nodes added since start()
-    void start();
+    // The row tap's plan: the stencil nodes of local fine row r = y + ny z are
+    // [row_first[r], row_first[r + 1]); stencil_x: each one's x.
+    std::vector<std::int32_t> row_first, stencil_x;
+    int ny = 0;
+    void start(bool tapped);  // tapped: the stencil nodes' terms come from accumulate_row
+    void accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped);
     // stencil nodes up to `to`
     void accumulate(const Field<T>& fine, const PopulationSlots& at, std::size_t to);
     void pack_until(const Field<T>& fine, const PopulationSlots& at, std::int64_t limit);
@@ -108,7 +134,7 @@ class FineToCoarse {
     void store(Field<T>& coarse, const PopulationSlots& at, const Restriction& restriction) const;
     void apply(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
                const PopulationSlots& coarse_at, const Restriction& restriction) {
-      start();
+      start(false);
       finish(fine, fine_at, coarse, coarse_at, restriction);
     }
     std::int64_t nodes() const { return std::int64_t(coarse_offset.size()); }
@@ -116,6 +142,7 @@ class FineToCoarse {
   };
   Restriction restriction_;
   Set border_, interior_;
+  RowTap<T> tap_;  // the border set's (start_border_tapped)
 };
 
 }  // namespace winglbm

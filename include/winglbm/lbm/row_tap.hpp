@@ -1,0 +1,38 @@
+// Row taps: f^eq - f of chosen lines of chosen rows, handed out by the sweep's collision as it
+// relaxes them (operators with Collision::taps_non_equilibrium: BGK), so that a consumer of the
+// non-equilibrium part of the state at the start of a step (the restriction's filter,
+// refinement/fine_to_coarse.hpp) needs neither a pass of its own over those nodes nor their
+// moments and equilibria again. The relaxed populations are bitwise those of the untapped sweep.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/lbm/line.hpp"
+
+namespace winglbm {
+
+template <class T>
+struct RowTap {
+  using Line = typename detail::Line<T>::type;
+  static constexpr int lanes = detail::kLineBytes / int(sizeof(T));  // nodes per line
+
+  // Per local row r = y + ny z of the level's box, the tapped lines: [0, head[r]) and
+  // [tail[r], lines of a row); line j holds the nodes x = j lanes - 1 .. (j + 1) lanes - 2
+  // (grid/field.hpp: a row's lines start at its ghost node x = -1). Untapped: head 0, tail
+  // INT32_MAX (or the row's line count).
+  std::vector<std::int32_t> head, tail;
+  int ny = 0;
+  // One row's tapped values: f_i^eq - f_i of node x in lane (x + 1) % lanes of
+  // buffer[((x + 1) / lanes) Q + i].
+  std::vector<Line> buffer;
+  // Called after the sweep has relaxed row (y, z), if it has tapped lines, with buffer filled.
+  std::function<void(int y, int z, const Line* buffer)> done;
+
+  // Buffer element of node x, population i.
+  static std::size_t at(int x, int i) { return std::size_t((x + 1) / lanes) * d3q15::Q + i; }
+};
+
+}  // namespace winglbm
