@@ -28,12 +28,12 @@ struct BGK {
     relax(f, m.three_p, m.u, m.uu15, std::make_integer_sequence<int, d3q15::Q>{});
   }
   // The same relaxation, bitwise (the same expression for f_i), and f_i^eq - f_i of the state
-  // before it in `eq_minus_f`.
+  // before it stored to eq_minus_f[i] as each is computed (no array of them held in registers).
   template <class V>
-  WINGLBM_INLINE void apply(V (&f)[d3q15::Q], V (&eq_minus_f)[d3q15::Q]) const {
+  WINGLBM_INLINE void apply(V (&f)[d3q15::Q], V* __restrict eq_minus_f) const {
     const d3q15::KernelMoments<V> m = d3q15::kernel_moments<T>(f);
-    relax_tapped(f, eq_minus_f, m.three_p, m.u, m.uu15,
-                 std::make_integer_sequence<int, d3q15::Q>{});
+    relax_storing(f, eq_minus_f, m.three_p, m.u, m.uu15,
+                  std::make_integer_sequence<int, d3q15::Q>{});
   }
 
  private:
@@ -43,10 +43,17 @@ struct BGK {
     ((f[I] += omega * (d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I])), ...);
   }
   template <class V, int... I>
-  WINGLBM_INLINE void relax_tapped(V (&f)[d3q15::Q], V (&d)[d3q15::Q], V three_p,
-                                   const d3q15::Velocity<V>& u, V uu15,
-                                   std::integer_sequence<int, I...>) const {
-    ((d[I] = d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I], f[I] += omega * d[I]), ...);
+  WINGLBM_INLINE void relax_storing(V (&f)[d3q15::Q], V* __restrict out, V three_p,
+                                    const d3q15::Velocity<V>& u, V uu15,
+                                    std::integer_sequence<int, I...>) const {
+    (store_relaxed<I>(f, out, three_p, u, uu15), ...);
+  }
+  template <int I, class V>
+  WINGLBM_INLINE void store_relaxed(V (&f)[d3q15::Q], V* __restrict out, V three_p,
+                                    const d3q15::Velocity<V>& u, V uu15) const {
+    const V d = d3q15::equilibrium_from<I, T>(three_p, u, uu15) - f[I];
+    out[I] = d;
+    f[I] += omega * d;
   }
 };
 

@@ -91,10 +91,7 @@ WINGLBM_INLINE void stream_collide_lines(const T* __restrict in, T* __restrict o
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const V*>(in + i * stride + at);
     if constexpr (tapped) {
-      V d[Q];
-      collision.apply(f, d);
-#pragma GCC unroll 15
-      for (int i = 0; i < Q; ++i) tap[std::int64_t(j) * Q + i] = d[i];
+      collision.apply(f, tap + std::int64_t(j) * Q);
     } else {
       collision.apply(f);
     }

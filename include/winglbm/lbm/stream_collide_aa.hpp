@@ -86,22 +86,19 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
 template <class T, class Collision>
 inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int j0, int j1,
                                             const Collision& collision,
-                                            typename Line<T>::type* tap) {
+                                            typename Line<T>::type* __restrict tap) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
   constexpr int lanes = kLineBytes / sizeof(T);
   for (int j = j0; j < j1; ++j) {
     T* p = row + std::int64_t(j) * lanes;
-    V f[Q], d[Q];
+    V f[Q];
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
-    collision.apply(f, d);
+    collision.apply(f, tap + std::int64_t(j) * Q);
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) {
-      *reinterpret_cast<U*>(p + at.store[i]) = f[i];
-      tap[std::int64_t(j) * Q + i] = d[i];
-    }
+    for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
   }
 }
 
