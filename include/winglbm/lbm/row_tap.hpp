@@ -5,6 +5,7 @@
 // moments and equilibria again. The relaxed populations are bitwise those of the untapped sweep.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -33,6 +34,14 @@ struct RowTap {
 
   // Buffer element of node x, population i.
   static std::size_t at(int x, int i) { return std::size_t((x + 1) / lanes) * d3q15::Q + i; }
+  // Row (y, z)'s tapped lines of its `lines`, clipped: [0, first_head) and [first_tail, lines).
+  // Whether it has any.
+  bool lines_of(int y, int z, int lines, int& first_head, int& first_tail) const {
+    const std::size_t r = std::size_t(y) + std::size_t(ny) * std::size_t(z);
+    first_head = std::min(head[r], lines);
+    first_tail = std::max(first_head, std::min(tail[r], lines));
+    return first_head > 0 || first_tail < lines;
+  }
 };
 
 }  // namespace winglbm

@@ -17,7 +17,6 @@
 // the destination lines.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 
 #if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__)
@@ -237,29 +236,24 @@ void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& c
     shift[i] = cx[i] + row_shift[i];
   }
   const int row_lines = int(src.sy() / lanes);
-  if (!Collision::taps_non_equilibrium) tap = nullptr;
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       before_row(y, z);
       if constexpr (Collision::taps_non_equilibrium) {
-        if (tap) {
-          const std::size_t r = std::size_t(y) + std::size_t(tap->ny) * std::size_t(z);
-          const int head = std::min(tap->head[r], row_lines);
-          const int tail = std::max(head, std::min(tap->tail[r], row_lines));
-          if (head > 0 || tail < row_lines) {
-            if (kernel == SweepKernel::lines && whole_lines) {
-              const std::int64_t row = src.index(-1, y, z);
-              stream_collide_row_lines_tapped(src.component(0) + row, dst.component(0) + row,
-                                              stride, row_shift, row_lines, collision, head, tail,
-                                              tap->buffer.data());
-            } else {
-              const std::int64_t row = src.index(0, y, z);
-              stream_collide_row_tapped(src.component(0) + row, dst.component(0) + row, stride,
-                                        shift, n[0], collision, *tap);
-            }
-            tap->done(y, z, tap->buffer.data());
-            continue;
+        int head = 0, tail = row_lines;
+        if (tap && tap->lines_of(y, z, row_lines, head, tail)) {
+          if (kernel == SweepKernel::lines && whole_lines) {
+            const std::int64_t row = src.index(-1, y, z);
+            stream_collide_row_lines_tapped(src.component(0) + row, dst.component(0) + row, stride,
+                                            row_shift, row_lines, collision, head, tail,
+                                            tap->buffer.data());
+          } else {
+            const std::int64_t row = src.index(0, y, z);
+            stream_collide_row_tapped(src.component(0) + row, dst.component(0) + row, stride, shift,
+                                      n[0], collision, *tap);
           }
+          tap->done(y, z, tap->buffer.data());
+          continue;
         }
       }
       if (kernel == SweepKernel::lines && whole_lines) {

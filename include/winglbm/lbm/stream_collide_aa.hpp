@@ -19,7 +19,6 @@
 // padding are relaxed too; what they write lands only in slots of ghost or padding nodes.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 
 #include "winglbm/lattice/population_slots.hpp"
@@ -145,18 +144,12 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
   constexpr int lanes = kLineBytes / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   const int row_lines = int(f.sy() / lanes);
-  if (!Collision::taps_non_equilibrium) tap = nullptr;
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       before_row(y, z);  // a node's slots are its own until its row is relaxed
-      int head = 0, tail = row_lines;
-      if (tap) {
-        const std::size_t r = std::size_t(y) + std::size_t(tap->ny) * std::size_t(z);
-        head = std::min(tap->head[r], row_lines);
-        tail = std::max(head, std::min(tap->tail[r], row_lines));
-      }
       if constexpr (Collision::taps_non_equilibrium) {
-        if (head > 0 || tail < row_lines) {
+        int head = 0, tail = row_lines;
+        if (tap && tap->lines_of(y, z, row_lines, head, tail)) {
           if (lines) {
             T* row = f.component(0) + f.index(-1, y, z);
             relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data());
