@@ -184,23 +184,6 @@ RowTap<T>* FineToCoarse<T>::start_border_tapped() {
   return &tap_;
 }
 
-// A node's 15 values at v[i * step] (and a zero) as whole vectors, built in registers (a vector
-// load of values just stored one by one would wait for the store buffer).
-template <class T, std::size_t... E>
-inline node_simd::Vec vector_of(const T* v, std::int64_t step, int b, std::index_sequence<E...>) {
-  return node_simd::Vec{(int(b * node_simd::lanes + E) < d3q15::Q
-                             ? double(v[(b * node_simd::lanes + E) * step])
-                             : 0.0)...};
-}
-template <class T>
-inline void node_from_lane(const T* v, std::int64_t step,
-                           node_simd::Vec (&node)[node_simd::node_blocks]) {
-  for (int b = 0; b < node_simd::node_blocks; ++b)
-    node[b] = vector_of(v, step, b, std::make_index_sequence<node_simd::lanes>{});
-}
-// Groups of fewer stencil nodes than this take node_from_lane, the others the transpose.
-constexpr int sparse_group = 4;
-
 // Restriction::add_filtered with the sweep's f^eq - f: sum -= w (f^eq - f), on whole vectors.
 // The row's stencil nodes come group by group of `lanes` consecutive nodes (one vector of
 // doubles of the tap's buffer per population), turned into nodes in registers (to_nodes).
@@ -220,22 +203,14 @@ void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>
         (group * lanes) % line_nodes;
     std::int32_t last = k;  // the group's stencil nodes: [k, last)
     while (last < end && (stencil_x[std::size_t(last)] + 1) / lanes == group) ++last;
-    Vec node[lanes][node_blocks];
-    if (last - k >= sparse_group) {  // all lanes at once, transposed in registers
-      Vec d[node_values];
-      for (int i = 0; i < d3q15::Q; ++i) {
-        Group g;
-        __builtin_memcpy(&g, first + std::size_t(i) * line_nodes, sizeof g);
-        d[i] = __builtin_convertvector(g, Vec);
-      }
-      d[d3q15::Q] = Vec{};
-      to_nodes(d, node);
-    } else {  // a few nodes (near an x face): each one's values straight into registers
-      for (std::int32_t j = k; j < last; ++j) {
-        const int l = (stencil_x[std::size_t(j)] + 1) % lanes;
-        node_from_lane(first + l, line_nodes, node[l]);
-      }
+    Vec d[node_values], node[lanes][node_blocks];
+    for (int i = 0; i < d3q15::Q; ++i) {
+      Group g;
+      __builtin_memcpy(&g, first + std::size_t(i) * line_nodes, sizeof g);
+      d[i] = __builtin_convertvector(g, Vec);
     }
+    d[d3q15::Q] = Vec{};
+    to_nodes(d, node);
     for (; k < last; ++k) {
       const int l = (stencil_x[std::size_t(k)] + 1) % lanes;
       for (std::int64_t s = first_share[std::size_t(k)]; s < first_share[std::size_t(k) + 1]; ++s) {
