@@ -72,7 +72,7 @@ void CoarseToFine<T>::complete() {
   const std::int64_t* first = first_entry_.data();
   const std::size_t nodes = fine_offset_.size();
   // Prolongation::interpolate_space on whole vectors of a node's populations, `lanes` nodes at
-  // a time, then turned into lanes for the component-major history (padded to whole vectors).
+  // a time, then turned into lanes for the history (a group's Q vectors together).
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     Vec I[lanes][node_blocks] = {};
@@ -87,7 +87,7 @@ void CoarseToFine<T>::complete() {
     to_lanes(I, c);
 #pragma GCC unroll 15
     for (int i = 0; i < d3q15::Q; ++i)
-      __builtin_memcpy(out + i * padded_nodes_ + std::int64_t(k), &c[i], sizeof(Vec));
+      __builtin_memcpy(out + history_index(std::int64_t(k), i), &c[i], sizeof(Vec));
   }
 }
 
@@ -108,7 +108,6 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
                               history_[newest_].data()};
   T* base = fine.component(0);
   const std::size_t nodes = fine_offset_.size();
-  const std::int64_t np = padded_nodes_;
   // `lanes` interface nodes at a time, one lane per node.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
@@ -118,7 +117,8 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
     Prolongation::interpolate_time(
         w,
         [&](int t, Vec(&v)[Q]) {
-          for (int i = 0; i < Q; ++i) __builtin_memcpy(&v[i], history[t] + i * np + k, sizeof(Vec));
+          const double* group = history[t] + history_index(std::int64_t(k), 0);
+          for (int i = 0; i < Q; ++i) __builtin_memcpy(&v[i], group + i * lanes, sizeof(Vec));
         },
         f);
     prolongation_.change_lattice<by_moment>(f);

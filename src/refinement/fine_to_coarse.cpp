@@ -1,6 +1,7 @@
 #include "winglbm/refinement/fine_to_coarse.hpp"
 
 #include <algorithm>
+#include <map>
 #include <utility>
 
 #include "winglbm/grid/prefetch.hpp"
@@ -101,6 +102,24 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
     double weight;
   };
   std::vector<Contribution> contributions;
+  // The row tap's runs, keyed by (local row, twin x) in ascending order, with their targets.
+  const Field<T>& layout = levels.fine_layout;
+  const Index3 n = layout.interior();
+  const std::int64_t origin = layout.index(0, 0, 0);
+  struct Local {
+    int x;
+    std::size_t row;
+  };
+  auto local_of = [&](std::int64_t offset) {  // Field offsets ascend with z, y, x
+    const std::int64_t local = offset - origin;
+    const int z = int(local / layout.sz()), y = int(local % layout.sz() / layout.sy());
+    return Local{int(local % layout.sy()), std::size_t(y) + std::size_t(n[1]) * std::size_t(z)};
+  };
+  struct RunDraft {
+    typename Set::XRun run;
+    std::vector<Share> targets;
+  };
+  std::map<std::pair<std::size_t, int>, RunDraft> drafts;
   std::int64_t partials = 0;
   for (int r = 0; r < size; ++r)
     for (std::int64_t g : asked[r]) {
@@ -109,6 +128,28 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
         if (owner(e.node) == rank)
           contributions.push_back(
               {local_offset(e.node, fine, levels.fine_layout, nf), partials, e.weight});
+      const std::array<AxisStencil, 3> axes = full_weighting_axes(block, q);
+      for (int kz = 0; kz < axes[2].count; ++kz)
+        for (int ky = 0; ky < axes[1].count; ++ky) {
+          typename Set::XRun run{};
+          std::size_t row = 0;
+          for (int kx = 0; kx < axes[0].count; ++kx) {
+            const std::int64_t node =
+                linear_index({axes[0].node[std::size_t(kx)], axes[1].node[std::size_t(ky)],
+                              axes[2].node[std::size_t(kz)]},
+                             nf);
+            if (owner(node) != rank) continue;
+            const Local at = local_of(local_offset(node, fine, layout, nf));
+            row = at.row;
+            run.x[run.count] = at.x;
+            run.weight[run.count++] = axes[0].weight[std::size_t(kx)];
+          }
+          if (run.count == 0) continue;
+          RunDraft& d = drafts[{row, q[0]}];  // the same x part for every twin of this x
+          d.run = run;
+          d.targets.push_back(
+              {partials, axes[1].weight[std::size_t(ky)] * axes[2].weight[std::size_t(kz)]});
+        }
       send[r].push_back(partials++);
     }
   // Node by node in Field order: each partial sum adds its stencil nodes in the order of
@@ -126,34 +167,33 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   }
   if (!set.stencil_offset.empty()) set.first_share.push_back(std::int64_t(set.shares.size()));
   set.partial.assign(std::size_t(partials) * neq_values, 0.0);
-  // The row tap's plan: each stencil node's row and x (Field offsets ascend with z, y, x).
-  const Field<T>& layout = levels.fine_layout;
-  const Index3 n = layout.interior();
-  const std::int64_t origin = layout.index(0, 0, 0);
+  // The row tap's plan: the runs row by row, and the lines each row taps.
   set.ny = n[1];
   const std::size_t rows = std::size_t(n[1]) * std::size_t(n[2]);
-  set.row_first.assign(rows + 1, 0);
+  set.row_run.assign(rows + 1, 0);
   constexpr int line_nodes = RowTap<T>::lanes;
   const int row_lines = int(layout.sy() / line_nodes);
   tap_.ny = n[1];
   tap_.head.assign(rows, 0);
   tap_.tail.assign(rows, INT32_MAX);
-  for (std::int64_t off : set.stencil_offset) {
-    const std::int64_t local = off - origin;
-    const int z = int(local / layout.sz()), y = int(local % layout.sz() / layout.sy()),
-              x = int(local % layout.sy());
-    const std::size_t r = std::size_t(y) + std::size_t(n[1]) * std::size_t(z);
-    ++set.row_first[r + 1];
-    set.stencil_x.push_back(x);
-    // Lines in the row's first half from its start, the others to its end (tapping a few
-    // lines more costs only their stores into the tap's buffer).
-    const int line = (x + 1) / line_nodes;
-    if (2 * line < row_lines)
-      tap_.head[r] = std::max(tap_.head[r], line + 1);
-    else
-      tap_.tail[r] = std::min(tap_.tail[r], line);
+  for (auto& [key, d] : drafts) {
+    const std::size_t r = key.first;
+    ++set.row_run[r + 1];
+    d.run.first_target = std::int32_t(set.targets.size());
+    set.runs.push_back(d.run);
+    set.targets.insert(set.targets.end(), d.targets.begin(), d.targets.end());
+    for (int j = 0; j < d.run.count; ++j) {
+      // Lines in the row's first half from its start, the others to its end (tapping a few
+      // lines more costs only their stores into the tap's buffer).
+      const int line = (d.run.x[j] + 1) / line_nodes;
+      if (2 * line < row_lines)
+        tap_.head[r] = std::max(tap_.head[r], line + 1);
+      else
+        tap_.tail[r] = std::min(tap_.tail[r], line);
+    }
   }
-  for (std::size_t r = 0; r < rows; ++r) set.row_first[r + 1] += set.row_first[r];
+  set.runs.push_back({{}, {}, 0, std::int32_t(set.targets.size())});
+  for (std::size_t r = 0; r < rows; ++r) set.row_run[r + 1] += set.row_run[r];
   tap_.buffer.assign(std::size_t(row_lines) * d3q15::Q, typename RowTap<T>::Line{});
   tap_.done = [this](int y, int z, const typename RowTap<T>::Line* tapped) {
     border_.accumulate_row(y, z, tapped);
@@ -184,9 +224,12 @@ RowTap<T>* FineToCoarse<T>::start_border_tapped() {
   return &tap_;
 }
 
-// Restriction::add_filtered with the sweep's f^eq - f: sum -= w (f^eq - f), on whole vectors.
-// The row's stencil nodes come group by group of `lanes` consecutive nodes (one vector of
-// doubles of the tap's buffer per population), turned into nodes in registers (to_nodes).
+// The filter of the row's stencils with the sweep's f^eq - f, axis by axis: each run's
+// sum_x w_x (f - f^eq), then added to its targets' partial sums with the row's weight
+// w_y w_z, on whole vectors of a node's values. The run's nodes come from groups of `lanes`
+// consecutive nodes of the tap's buffer turned into nodes (to_nodes) in a small ring of two
+// groups, so that a run across two groups has both and each group is turned once per row
+// (the runs ascend in x; one that wraps on a periodic axis turns a group again).
 template <class T>
 void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped) {
   using namespace node_simd;
@@ -195,34 +238,42 @@ void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>
   typedef T Group __attribute__((vector_size(lanes * sizeof(T))));
   const std::size_t r = std::size_t(y) + std::size_t(ny) * std::size_t(z);
   double* const sums = partial.data();
-  const std::int32_t end = row_first[r + 1];
-  for (std::int32_t k = row_first[r]; k < end;) {
-    const int group = (stencil_x[std::size_t(k)] + 1) / lanes;  // nodes x + 1 in [g L, g L + L)
-    const T* first =
-        reinterpret_cast<const T*>(tapped + std::size_t(group * lanes / line_nodes) * d3q15::Q) +
-        (group * lanes) % line_nodes;
-    std::int32_t last = k;  // the group's stencil nodes: [k, last)
-    while (last < end && (stencil_x[std::size_t(last)] + 1) / lanes == group) ++last;
-    Vec d[node_values], node[lanes][node_blocks];
-    for (int i = 0; i < d3q15::Q; ++i) {
-      Group g;
-      __builtin_memcpy(&g, first + std::size_t(i) * line_nodes, sizeof g);
-      d[i] = __builtin_convertvector(g, Vec);
-    }
-    d[d3q15::Q] = Vec{};
-    to_nodes(d, node);
-    for (; k < last; ++k) {
-      const int l = (stencil_x[std::size_t(k)] + 1) % lanes;
-      for (std::int64_t s = first_share[std::size_t(k)]; s < first_share[std::size_t(k) + 1]; ++s) {
-        double* sum = sums + shares[std::size_t(s)].partial * neq_values;
-        const double w = shares[std::size_t(s)].weight;
-#pragma GCC unroll 4
-        for (int b = 0; b < node_blocks; ++b) {
-          Vec v;
-          __builtin_memcpy(&v, sum + b * lanes, sizeof(Vec));
-          v -= w * node[l][b];
-          __builtin_memcpy(sum + b * lanes, &v, sizeof(Vec));
+  Vec ring[2][lanes][node_blocks];  // group g in ring[g % 2]
+  int held[2] = {-1, -1};
+  for (std::int32_t k = row_run[r]; k < row_run[r + 1]; ++k) {
+    const XRun& run = runs[std::size_t(k)];
+    Vec s[node_blocks] = {};
+    for (int j = 0; j < run.count; ++j) {
+      const int x1 = run.x[j] + 1, group = x1 / lanes;  // nodes x + 1 in [group lanes, + lanes)
+      Vec(&nodes)[lanes][node_blocks] = ring[group & 1];
+      if (held[group & 1] != group) {
+        held[group & 1] = group;
+        const T* first = reinterpret_cast<const T*>(
+                             tapped + std::size_t(group * lanes / line_nodes) * d3q15::Q) +
+                         (group * lanes) % line_nodes;
+        Vec d[node_values];
+        for (int i = 0; i < d3q15::Q; ++i) {
+          Group g;
+          __builtin_memcpy(&g, first + std::size_t(i) * line_nodes, sizeof g);
+          d[i] = __builtin_convertvector(g, Vec);
         }
+        d[d3q15::Q] = Vec{};
+        to_nodes(d, nodes);
+      }
+      const double w = run.weight[j];
+#pragma GCC unroll 4
+      for (int b = 0; b < node_blocks; ++b) s[b] -= w * nodes[x1 % lanes][b];  // f - f^eq
+    }
+    const std::int32_t end = runs[std::size_t(k) + 1].first_target;
+    for (std::int32_t t = run.first_target; t < end; ++t) {
+      double* sum = sums + targets[std::size_t(t)].partial * neq_values;
+      const double w = targets[std::size_t(t)].weight;
+#pragma GCC unroll 4
+      for (int b = 0; b < node_blocks; ++b) {
+        Vec v;
+        __builtin_memcpy(&v, sum + b * lanes, sizeof(Vec));
+        v += w * s[b];
+        __builtin_memcpy(sum + b * lanes, &v, sizeof(Vec));
       }
     }
   }
@@ -360,8 +411,9 @@ std::size_t FineToCoarse<T>::Set::bytes() const {
          coarse_offset.size() * 2 * sizeof(std::int64_t) +
          (first_entry.size() + partial_at.size() + stencil_offset.size() + first_share.size()) *
              sizeof(std::int64_t) +
-         (row_first.size() + stencil_x.size()) * sizeof(std::int32_t) +
-         shares.size() * sizeof(Share) + partial.size() * sizeof(double);
+         row_run.size() * sizeof(std::int32_t) + runs.size() * sizeof(XRun) +
+         targets.size() * sizeof(Share) + shares.size() * sizeof(Share) +
+         partial.size() * sizeof(double);
 }
 
 template <class T>
@@ -373,10 +425,10 @@ std::int64_t FineToCoarse<T>::filtered_nodes() const {
 }
 
 // Per restricted coarse node one received fine node (and its offset), sent and received; per
-// border node the 27 filter shares of its stencil's ~12 fine nodes (offset, share range and x
-// each), its partial sum accumulated in double and sent and received, 16 values each (padded
-// for SIMD); per fine row of the rank (about 4 per coarse row of restricted nodes) the row
-// tap's three numbers.
+// border node the 27 filter shares of its stencil's ~12 fine nodes (offset and share range
+// each), the row tap's 9 targets and ~5.3 x-runs (counted as 6), its partial sum accumulated in
+// double and sent and received, 16 values each (padded for SIMD); per fine row of the rank
+// (about 4 per coarse row of restricted nodes) the row tap's three numbers.
 template <class T>
 std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& coarse) {
   const std::int64_t restricted = block.restricted_nodes_in(coarse);
@@ -384,7 +436,8 @@ std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& co
   const std::int64_t row_nodes = std::max(1, block.extent[0] / 2 - 1);
   const std::int64_t fine_rows = 4 * restricted / row_nodes;
   return std::size_t(restricted) * (15 * sizeof(T) + 8) * 2 +
-         std::size_t(border) * (27 * sizeof(Share) + 12 * 20 + 16 * 8 + 16 * sizeof(T) * 2) +
+         std::size_t(border) * ((27 + 9) * sizeof(Share) + 6 * sizeof(typename Set::XRun) +
+                                12 * 16 + 16 * 8 + 16 * sizeof(T) * 2) +
          std::size_t(fine_rows) * 3 * sizeof(std::int32_t);
 }
 

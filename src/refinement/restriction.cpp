@@ -27,4 +27,27 @@ std::vector<StencilNode> full_weighting_stencil(const BlockGeometry& block, cons
   return stencil;
 }
 
+std::array<AxisStencil, 3> full_weighting_axes(const BlockGeometry& block, const Index3& q) {
+  const Index3 nf = block.fine_nodes();
+  const double w1[3] = {0.25, 0.5, 0.25};
+  std::array<AxisStencil, 3> axes;
+  for (int a = 0; a < 3; ++a) {
+    AxisStencil& s = axes[a];
+    const bool periodic = block.faces[a][0] == FaceKind::periodic;
+    double total = 0;
+    for (int d = -1; d <= 1; ++d) {
+      int m = q[a] + d;
+      if (periodic)
+        m = (m + nf[a]) % nf[a];
+      else if (m < 0 || m >= nf[a])
+        continue;
+      s.node[std::size_t(s.count)] = m;
+      s.weight[std::size_t(s.count++)] = w1[d + 1];
+      total += w1[d + 1];
+    }
+    for (int k = 0; k < s.count; ++k) s.weight[std::size_t(k)] /= total;
+  }
+  return axes;
+}
+
 }  // namespace winglbm

@@ -23,8 +23,10 @@
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/parallel/population_transfer.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
+#include "winglbm/refinement/node_simd.hpp"
 #include "winglbm/refinement/prolongation.hpp"
 
 namespace winglbm {
@@ -51,7 +53,7 @@ class CoarseToFine {
   std::int64_t interface_nodes() const { return std::int64_t(fine_offset_.size()); }
   const std::vector<Index3>& interface_node_positions() const { return fine_node_; }  // fine q
   // Spatially interpolated population i of interface node n at the newest coarse time.
-  double latest(std::int64_t n, int i) const { return history_[newest_][i * padded_nodes_ + n]; }
+  double latest(std::int64_t n, int i) const { return history_[newest_][history_index(n, i)]; }
   // The global linear coarse index of each node in the receive buffer, and the buffer
   // positions (node index) and weights of each interface node's stencil.
   const std::vector<std::int64_t>& received_coarse_nodes() const { return received_node_; }
@@ -71,9 +73,16 @@ class CoarseToFine {
   std::vector<std::int64_t> first_entry_;  // stencil of node n: [first_entry_[n], [n + 1])
   std::vector<StencilNode> entries_;       // node: position in the receive buffer, in nodes
   std::vector<std::int64_t> received_node_;
-  // I at t - 2, t, t + 2 (ring), component-major: population i of node n at
-  // [i * padded_nodes_ + n], each component padded (with zeros) to whole SIMD vectors of nodes
-  // so that the fill loads 8 nodes' values as one vector.
+  // I at t - 2, t, t + 2 (ring), in groups of `lanes` nodes (node_simd::lanes): the Q vectors
+  // of group g (population i of its nodes at [(g Q + i) lanes, + lanes)) lie together, padded
+  // with zeros to whole groups, so that the fill loads a group's 15 vectors from one stretch of
+  // memory per time level. (Component-major, population i of all nodes together, made the
+  // fill read 15 streams per level; the prefetchers lost them and the loads from the history
+  // were half the fill: 2026-12-24, docs/design/refinement.md.)
+  static std::int64_t history_index(std::int64_t n, int i) {
+    constexpr std::int64_t lanes = node_simd::lanes;
+    return (n / lanes * d3q15::Q + i) * lanes + n % lanes;
+  }
   std::array<std::vector<double>, 3> history_;
   std::int64_t padded_nodes_ = 0;
   int newest_ = 2, current_ = 1, oldest_ = 0;

@@ -119,9 +119,21 @@ class FineToCoarse {
     std::vector<Share> shares;
     std::vector<double> partial;  // 16 values per partial sum, accumulated while packing
     std::size_t accumulated = 0;  // stencil nodes added since start()
-    // The row tap's plan: the stencil nodes of local fine row r = y + ny z are
-    // [row_first[r], row_first[r + 1]); stencil_x: each one's x.
-    std::vector<std::int32_t> row_first, stencil_x;
+    // The row tap's plan, the filter summed axis by axis (full_weighting_axes): local fine row
+    // r = y + ny z has the x-runs [row_run[r], row_run[r + 1]). A run is the x part of the
+    // stencils of one twin x in that row (its up to 3 nodes with their x weights), summed once
+    // and added to each of its targets: the partial sums of the coarse nodes whose stencils
+    // hold the row, with the row's weight w_y w_z. 9 additions to partial sums per border node
+    // where the row tap's plan is dense, against the 27 of `shares`.
+    struct XRun {
+      std::int32_t x[3];
+      double weight[3];
+      std::int32_t count;
+      std::int32_t first_target;  // [first_target, the next run's), in `targets`
+    };
+    std::vector<std::int32_t> row_run;
+    std::vector<XRun> runs;  // the last one an end marker (no nodes)
+    std::vector<Share> targets;
     int ny = 0;
     void start(bool tapped);  // tapped: the stencil nodes' terms come from accumulate_row
     void accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped);

@@ -16,12 +16,14 @@
 // docs/design/refinement.md has the measurements and the forms that were dropped).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "winglbm/collision/spec.hpp"
 #include "winglbm/grid/box.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/refinement/block_geometry.hpp"
+#include "winglbm/refinement/lagrange.hpp"
 #include "winglbm/refinement/prolongation.hpp"
 #include "winglbm/refinement/rescale.hpp"
 
@@ -39,6 +41,14 @@ Index3 twin_of(const BlockGeometry& block, const Index3& c);
 // and weights, in an order fixed by the geometry (z, y, x ascending), renormalised over the
 // neighbours inside the fine level.
 std::vector<StencilNode> full_weighting_stencil(const BlockGeometry& block, const Index3& q);
+
+// The same stencil axis by axis (AxisStencil of lagrange.hpp, up to 3 of its 4 entries): along
+// each axis the fine indices q[a] - 1, q[a], q[a] + 1 (wrapped on a periodic axis, dropped
+// beyond a wall) with 1/4, 1/2, 1/4 renormalised to sum 1. full_weighting_stencil's weights
+// are their products (renormalising the product by its total is renormalising each factor),
+// up to rounding, so a sum over the stencil can be taken axis by axis: 3 + 3 + 3 terms instead
+// of 27 (FineToCoarse's row tap).
+std::array<AxisStencil, 3> full_weighting_axes(const BlockGeometry& block, const Index3& q);
 
 struct Restriction {
   NonEquilibriumRescale rescale;
