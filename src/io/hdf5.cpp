@@ -101,6 +101,16 @@ std::string file_name(hid_t loc) {
   std::abort();
 }
 
+// The cause of a failed write_range. The file can only be missing because another rank's
+// write failed first and write_failed removed it: strerror's "No such file or directory"
+// would hide that rank's message, the real cause.
+std::string write_error(int e) {
+  if (e == ENOENT)
+    return "another rank's write failed first and removed the file (that rank's message gives "
+           "the cause)";
+  return std::strerror(e);
+}
+
 // The test hook's failure (injected_write_failure), as a full disk would fail the write.
 void fail_if_injected(const std::string& file, const std::string& dataset) {
   if (injected_write_failure(file))
@@ -388,7 +398,7 @@ void write_range_direct(hid_t parent, const std::string& name, const char* data,
   if (bytes == 0) return;
   if (reinterpret_cast<std::uintptr_t>(data) % kDirectAlignment == offset % kDirectAlignment) {
     if (const int e = write_range(file, data, bytes, offset))
-      write_failed(file, name, std::strerror(e));
+      write_failed(file, name, write_error(e));
     return;
   }
   constexpr std::size_t piece = std::size_t(32) << 20;  // a multiple of kDirectAlignment
@@ -400,7 +410,7 @@ void write_range_direct(hid_t parent, const std::string& name, const char* data,
     const std::size_t n = std::min<std::size_t>(bytes - done, piece - std::size_t(at % piece));
     char* staged = buffer.for_offset(at);
     std::memcpy(staged, data + done, n);
-    if (const int e = write_range(file, staged, n, at)) write_failed(file, name, std::strerror(e));
+    if (const int e = write_range(file, staged, n, at)) write_failed(file, name, write_error(e));
     done += n;
   }
 }
@@ -425,7 +435,7 @@ void write_rows_direct(hid_t parent, const std::string& name, const NodeLayout& 
     char* data = buffer.for_offset(offset);
     for_each_row(layout, c, reinterpret_cast<T*>(data), row);
     if (const int e = write_range(file, data, bytes, offset))
-      write_failed(file, name, std::strerror(e));
+      write_failed(file, name, write_error(e));
   }
 }
 

@@ -138,6 +138,8 @@ full_checkpoint | full_fields)
     --set time.periods=0.66666667 "${extra[@]}"
   grep -q "winglbm: error: cannot write .*$name.*No space left on device" log ||
     fail "no message naming $name and the error"
+  # the other rank finds the partial file removed: it must not blame a missing file
+  ! grep -q "No such file or directory" log || fail "a rank reports a missing file, not the cause"
   ls -R full
   [ -z "$(find full -name '*_200.h5*' -o -name 'fields_*.h5')" ] || fail "a partial file is left"
   [ "$(md5sum full/checkpoints/checkpoint_100.h5)" = "$sum" ] || fail "checkpoint_100 changed"
@@ -157,6 +159,7 @@ full_tmpfs)
     --set output.checkpoint_every_steps=100
   grep -q "winglbm: error: cannot write .*checkpoint_200.h5.tmp.*No space left on device" log ||
     fail "no message naming checkpoint_200.h5.tmp and the error"
+  ! grep -q "No such file or directory" log || fail "a rank reports a missing file, not the cause"
   ls disk/run/checkpoints/
   [ "$(ls disk/run/checkpoints/)" = checkpoint_100.h5 ] || fail "not only checkpoint_100.h5 left"
   wait_released disk/run
