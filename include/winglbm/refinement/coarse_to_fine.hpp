@@ -77,8 +77,8 @@ class CoarseToFine {
   // of group g (population i of its nodes at [(g Q + i) lanes, + lanes)) lie together, padded
   // with zeros to whole groups, so that the fill loads a group's 15 vectors from one stretch of
   // memory per time level. (Component-major, population i of all nodes together, made the
-  // fill read 15 streams per level; the prefetchers lost them and the loads from the history
-  // were half the fill: 2026-12-24, docs/design/refinement.md.)
+  // fill read 15 streams per level and its samples sat on those loads; grouped, the first
+  // fill takes ~8 % less: docs/design/refinement.md.)
   static std::int64_t history_index(std::int64_t n, int i) {
     constexpr std::int64_t lanes = node_simd::lanes;
     return (n / lanes * d3q15::Q + i) * lanes + n % lanes;

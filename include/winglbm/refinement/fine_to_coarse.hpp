@@ -23,8 +23,10 @@
 // those nodes (one 16-value partial sum per border node and rank; on one rank the whole
 // filter) and sends the partial sums; the coarse owner adds them in rank order. With BGK on
 // the fine level, f_neq of the stencil nodes is the first fine sweep's own (its collision's
-// f^eq - f, handed out row by row by a row tap, lbm/row_tap.hpp), added in the sweep's row
-// order; with the other operators it is computed here from the populations, in Field order.
+// f^eq - f, handed out row by row by a row tap, lbm/row_tap.hpp), and the filter is summed
+// axis by axis (full_weighting_axes: each row's x part once per twin x, then added with the
+// row's weight), in the sweep's row order; with the other operators f_neq is computed here
+// from the populations and the 27 terms are added in Field order.
 // Either order is fixed by the decomposition, so a run repeats bitwise.
 #pragma once
 
