@@ -260,11 +260,14 @@ TEST(InterfacePlan, EveryCoveredCoarseNodeIsRestrictedOnceFromItsTwin) {
 // populations and sums the 27 stencil terms in Field order. The two are the same filter, so
 // the border layers they restrict must agree to round-off (1e-14 against values of 1/36 to
 // 2/9 whose filtered non-equilibrium part is ~1e-3: a wrong or missing term is >= 1e-6), for
-// every block above and one covering a periodic x axis (its x stencils wrap across the seam),
-// on every split of the ranks running, in place and with two arrays.
+// every block above, one covering a periodic x axis (its x stencils wrap across the seam) and
+// one clipped by an x wall (x weights renormalised), on every split of the ranks running, in
+// place and with two arrays.
 TEST(InterfacePlan, RowTapFilterIsTheFilterOfThePopulations) {
   std::vector<Case> all(std::begin(cases), std::end(cases));
   all.push_back({"covering x", {16, 16, 16}, {true, true, true}, {0, 4, 2}, {16, 8, 10}, true});
+  all.push_back(
+      {"clipped by an x wall", {16, 16, 16}, {false, true, true}, {-2, 4, 2}, {10, 8, 10}, false});
   const int size = world_size();
   for (const Case& c : all)
     for (Streaming streaming : {Streaming::aa, Streaming::two_array}) {
@@ -278,6 +281,9 @@ TEST(InterfacePlan, RowTapFilterIsTheFilterOfThePopulations) {
                                    ", ranks " + std::to_string(px) + " x " + std::to_string(py) +
                                    " x " + std::to_string(grid[2]);
           const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
+          if (!c.periodic[0]) {
+            EXPECT_EQ(b.faces[0][0], FaceKind::wall) << name;  // the x stencils cut by the wall
+          }
           TwoLevelSpec spec;
           try {
             spec = make_two_level_spec(b, 0.8, {0, 0, 0}, size, grid);
