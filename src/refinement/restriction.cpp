@@ -10,9 +10,12 @@ Index3 twin_of(const BlockGeometry& block, const Index3& c) {
   return q;
 }
 
+namespace {
+constexpr double w1[3] = {0.25, 0.5, 0.25};  // full weighting along one axis
+}  // namespace
+
 std::vector<StencilNode> full_weighting_stencil(const BlockGeometry& block, const Index3& q) {
   const Index3 nf = block.fine_nodes();
-  const double w1[3] = {0.25, 0.5, 0.25};
   std::array<bool, 3> periodic;
   for (int a = 0; a < 3; ++a) periodic[a] = block.faces[a][0] == FaceKind::periodic;
   std::vector<StencilNode> stencil;
@@ -29,7 +32,6 @@ std::vector<StencilNode> full_weighting_stencil(const BlockGeometry& block, cons
 
 std::array<AxisStencil, 3> full_weighting_axes(const BlockGeometry& block, const Index3& q) {
   const Index3 nf = block.fine_nodes();
-  const double w1[3] = {0.25, 0.5, 0.25};
   std::array<AxisStencil, 3> axes;
   for (int a = 0; a < 3; ++a) {
     AxisStencil& s = axes[a];
