@@ -1,7 +1,6 @@
 #include "winglbm/refinement/fine_to_coarse.hpp"
 
 #include <algorithm>
-#include <map>
 #include <utility>
 
 #include "winglbm/grid/prefetch.hpp"
@@ -102,7 +101,7 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
     double weight;
   };
   std::vector<Contribution> contributions;
-  // The row tap's runs, keyed by (local row, twin x) in ascending order, with their targets.
+  // The row tap's runs: each (local row, twin x) with its targets.
   const Field<T>& layout = levels.fine_layout;
   const Index3 n = layout.interior();
   const std::int64_t origin = layout.index(0, 0, 0);
@@ -115,11 +114,13 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
     const int z = int(local / layout.sz()), y = int(local % layout.sz() / layout.sy());
     return Local{int(local % layout.sy()), std::size_t(y) + std::size_t(n[1]) * std::size_t(z)};
   };
-  struct RunDraft {
+  struct RunTarget {  // one target of the run of (row, twin x)
+    std::size_t row;
+    int twin_x;
     typename Set::XRun run;
-    std::vector<Share> targets;
+    Share target;
   };
-  std::map<std::pair<std::size_t, int>, RunDraft> drafts;
+  std::vector<RunTarget> run_targets;
   std::int64_t partials = 0;
   for (int r = 0; r < size; ++r)
     for (std::int64_t g : asked[r]) {
@@ -145,10 +146,11 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
             run.weight[run.count++] = axes[0].weight[std::size_t(kx)];
           }
           if (run.count == 0) continue;
-          RunDraft& d = drafts[{row, q[0]}];  // the same x part for every twin of this x
-          d.run = run;
-          d.targets.push_back(
-              {partials, axes[1].weight[std::size_t(ky)] * axes[2].weight[std::size_t(kz)]});
+          run_targets.push_back(
+              {row,
+               q[0],
+               run,
+               {partials, axes[1].weight[std::size_t(ky)] * axes[2].weight[std::size_t(kz)]}});
         }
       send[r].push_back(partials++);
     }
@@ -176,16 +178,25 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   tap_.ny = n[1];
   tap_.head.assign(rows, 0);
   tap_.tail.assign(rows, INT32_MAX);
-  for (auto& [key, d] : drafts) {
-    const std::size_t r = key.first;
+  // Runs in (row, twin x) order, each with its targets in the order they were met: every
+  // twin of one x has the same x part in a row.
+  std::stable_sort(run_targets.begin(), run_targets.end(),
+                   [](const RunTarget& a, const RunTarget& b) {
+                     return a.row != b.row ? a.row < b.row : a.twin_x < b.twin_x;
+                   });
+  for (std::size_t k = 0; k < run_targets.size(); ++k) {
+    const RunTarget& e = run_targets[k];
+    set.targets.push_back(e.target);
+    if (k > 0 && run_targets[k - 1].row == e.row && run_targets[k - 1].twin_x == e.twin_x)
+      continue;  // another target of the same run
+    const std::size_t r = e.row;
     ++set.row_run[r + 1];
-    d.run.first_target = std::int32_t(set.targets.size());
-    set.runs.push_back(d.run);
-    set.targets.insert(set.targets.end(), d.targets.begin(), d.targets.end());
-    for (int j = 0; j < d.run.count; ++j) {
+    set.runs.push_back(e.run);
+    set.runs.back().first_target = std::int32_t(set.targets.size() - 1);
+    for (int j = 0; j < e.run.count; ++j) {
       // Lines in the row's first half from its start, the others to its end (tapping a few
       // lines more costs only their stores into the tap's buffer).
-      const int line = (d.run.x[j] + 1) / line_nodes;
+      const int line = (e.run.x[j] + 1) / line_nodes;
       if (2 * line < row_lines)
         tap_.head[r] = std::max(tap_.head[r], line + 1);
       else
