@@ -127,8 +127,7 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
       const Index3 q = twin_of(block, from_linear_index(g, nc));
       for (const StencilNode& e : full_weighting_stencil(block, q))
         if (owner(e.node) == rank)
-          contributions.push_back(
-              {local_offset(e.node, fine, levels.fine_layout, nf), partials, e.weight});
+          contributions.push_back({local_offset(e.node, fine, layout, nf), partials, e.weight});
       const std::array<AxisStencil, 3> axes = full_weighting_axes(block, q);
       for (int kz = 0; kz < axes[2].count; ++kz)
         for (int ky = 0; ky < axes[1].count; ++ky) {

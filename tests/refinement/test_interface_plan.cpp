@@ -269,68 +269,66 @@ TEST(InterfacePlan, RowTapFilterIsTheFilterOfThePopulations) {
   all.push_back(
       {"clipped by an x wall", {16, 16, 16}, {false, true, true}, {-2, 4, 2}, {10, 8, 10}, false});
   const int size = world_size();
-  for (const Case& c : all)
+  for (const Case& c : all) {
+    const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
+    if (!c.periodic[0]) {
+      EXPECT_EQ(b.faces[0][0], FaceKind::wall) << c.name;  // the x stencils cut by the wall
+    }
     for (Streaming streaming : {Streaming::aa, Streaming::two_array}) {
       int grids = 0;  // the splits that fit this block
-      for (int px = 1; px <= size; ++px)
-        for (int py = 1; py <= size / px; ++py) {
-          if (size % (px * py)) continue;
-          const Index3 grid{px, py, size / (px * py)};
-          const std::string name = std::string(c.name) +
-                                   (streaming == Streaming::aa ? ", aa" : ", two arrays") +
-                                   ", ranks " + std::to_string(px) + " x " + std::to_string(py) +
-                                   " x " + std::to_string(grid[2]);
-          const BlockGeometry b = place_block(c.domain, c.periodic, c.lo, c.extent);
-          if (!c.periodic[0]) {
-            EXPECT_EQ(b.faces[0][0], FaceKind::wall) << name;  // the x stencils cut by the wall
-          }
-          TwoLevelSpec spec;
-          try {
-            spec = make_two_level_spec(b, 0.8, {0, 0, 0}, size, grid);
-          } catch (const ConfigError&) {
-            continue;  // a split with fewer than 2 nodes per rank along an axis
-          }
-          ++grids;
-          spec.fine.streaming = streaming;
-          Level<double> packed(MPI_COMM_WORLD, spec.coarse), tapped(MPI_COMM_WORLD, spec.coarse);
-          Level<double> fine(MPI_COMM_WORLD, spec.fine);
-          FineToCoarse<double> f2c({MPI_COMM_WORLD, b, packed.decomposition(), fine.decomposition(),
-                                    packed.populations(), fine.populations()},
-                                   Restriction({}, spec.tau_fine, spec.tau_coarse));
-          // A flow with a non-equilibrium part that varies along every axis, in every population.
-          const Decomposition& fd = fine.decomposition();
-          fine.set_equilibrium([&](int x, int y, int z) {
-            return d3q15::Moments{1.0 / 3, 0.02 + 1e-3 * x, -1e-3 * y, 2e-3 * z};
-          });
-          for_each_node(Box{{0, 0, 0}, fine.populations().interior()}, [&](int x, int y, int z) {
-            const Index3 q{fd.box.lo[0] + x, fd.box.lo[1] + y, fd.box.lo[2] + z};
-            for (int i = 0; i < d3q15::Q; ++i)
-              fine.populations()(i, x, y, z) += 1e-3 * std::sin(0.7 * q[0] + 0.3 * i) *
-                                                std::cos(0.5 * q[1] - 0.4 * q[2] + 0.1 * i);
-          });
-          packed.populations().fill(-1.0);
-          tapped.populations().fill(-1.0);
-          f2c.restrict_to(fine.populations(), fine.slots(), packed.populations(), packed.slots());
-          const PopulationSlots at = fine.slots();
-          RowTap<double>* tap = f2c.start_border_tapped();
-          ASSERT_NE(tap, nullptr) << name;
-          f2c.pack_twins_until(fine.populations(), at, INT64_MAX);
-          fine.step({}, tap);
-          f2c.finish_border(fine.populations(), at, tapped.populations(), tapped.slots());
-          double max_diff = 0;
-          std::int64_t restricted = 0;
-          for_each_node(Box{{0, 0, 0}, packed.populations().interior()}, [&](int x, int y, int z) {
-            restricted += packed.populations()(0, x, y, z) != -1.0;
-            for (int i = 0; i < d3q15::Q; ++i)
-              max_diff = std::max(max_diff, std::abs(packed.populations()(i, x, y, z) -
-                                                     tapped.populations()(i, x, y, z)));
-          });
-          double worst = 0;
-          MPI_Allreduce(&max_diff, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-          EXPECT_EQ(sum_over_ranks(restricted), sum_over_ranks(f2c.border_nodes())) << name;
-          EXPECT_GT(sum_over_ranks(f2c.border_nodes()), 0) << name;
-          EXPECT_LE(worst, 1e-14) << name;
+      for (const Index3& grid : test::rank_grids(size)) {
+        const std::string name = std::string(c.name) +
+                                 (streaming == Streaming::aa ? ", aa" : ", two arrays") +
+                                 ", ranks " + std::to_string(grid[0]) + " x " +
+                                 std::to_string(grid[1]) + " x " + std::to_string(grid[2]);
+        TwoLevelSpec spec;
+        try {
+          spec = make_two_level_spec(b, 0.8, {0, 0, 0}, size, grid);
+        } catch (const ConfigError&) {
+          continue;  // a split with fewer than 2 nodes per rank along an axis
         }
+        ++grids;
+        spec.fine.streaming = streaming;
+        Level<double> packed(MPI_COMM_WORLD, spec.coarse), tapped(MPI_COMM_WORLD, spec.coarse);
+        Level<double> fine(MPI_COMM_WORLD, spec.fine);
+        FineToCoarse<double> f2c({MPI_COMM_WORLD, b, packed.decomposition(), fine.decomposition(),
+                                  packed.populations(), fine.populations()},
+                                 Restriction({}, spec.tau_fine, spec.tau_coarse));
+        // A flow with a non-equilibrium part that varies along every axis, in every population.
+        const Decomposition& fd = fine.decomposition();
+        fine.set_equilibrium([&](int x, int y, int z) {
+          return d3q15::Moments{1.0 / 3, 0.02 + 1e-3 * x, -1e-3 * y, 2e-3 * z};
+        });
+        for_each_node(Box{{0, 0, 0}, fine.populations().interior()}, [&](int x, int y, int z) {
+          const Index3 q{fd.box.lo[0] + x, fd.box.lo[1] + y, fd.box.lo[2] + z};
+          for (int i = 0; i < d3q15::Q; ++i)
+            fine.populations()(i, x, y, z) +=
+                1e-3 * std::sin(0.7 * q[0] + 0.3 * i) * std::cos(0.5 * q[1] - 0.4 * q[2] + 0.1 * i);
+        });
+        packed.populations().fill(-1.0);
+        tapped.populations().fill(-1.0);
+        f2c.restrict_to(fine.populations(), fine.slots(), packed.populations(), packed.slots());
+        const PopulationSlots at = fine.slots();
+        RowTap<double>* tap = f2c.start_border_tapped();
+        ASSERT_NE(tap, nullptr) << name;
+        f2c.pack_twins_until(fine.populations(), at, INT64_MAX);
+        fine.step({}, tap);
+        f2c.finish_border(fine.populations(), at, tapped.populations(), tapped.slots());
+        double max_diff = 0;
+        std::int64_t restricted = 0;
+        for_each_node(Box{{0, 0, 0}, packed.populations().interior()}, [&](int x, int y, int z) {
+          restricted += packed.populations()(0, x, y, z) != -1.0;
+          for (int i = 0; i < d3q15::Q; ++i)
+            max_diff = std::max(max_diff, std::abs(packed.populations()(i, x, y, z) -
+                                                   tapped.populations()(i, x, y, z)));
+        });
+        double worst = 0;
+        MPI_Allreduce(&max_diff, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        EXPECT_EQ(sum_over_ranks(restricted), sum_over_ranks(f2c.border_nodes())) << name;
+        EXPECT_GT(sum_over_ranks(f2c.border_nodes()), 0) << name;
+        EXPECT_LE(worst, 1e-14) << name;
+      }
       EXPECT_GT(grids, 0) << c.name;
     }
+  }
 }
