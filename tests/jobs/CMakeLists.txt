@@ -18,3 +18,8 @@ foreach(script ${job_scripts})
   add_test(NAME jobs_syntax_${name} COMMAND bash -n ${script})
   set_tests_properties(jobs_syntax_${name} PROPERTIES LABELS unit)
 endforeach()
+
+# jobs/line_layout.cpp is a measurement that jobs/bench_line_layout.sh builds and runs on its
+# own; built here too, so that it keeps compiling with the project's flags.
+add_executable(jobs_line_layout ${PROJECT_SOURCE_DIR}/jobs/line_layout.cpp)
+target_link_libraries(jobs_line_layout PRIVATE winglbm_flags)
