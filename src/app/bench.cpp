@@ -206,17 +206,26 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
   }
   const double mlups = updates * o.steps / best_two / 1e6;
   const double reference = one_updates * o.steps / best_one / 1e6;
+  // The phases' least and most over the ranks (the fastest repeat is the same on every rank:
+  // timed() broadcasts rank 0's time). A rank that waits for a slower one (another core, more
+  // nodes) spends the wait in the phase that synchronises next (the coarse-to-fine exchange
+  // after the coarse step, the restriction after the first fine step), so rank 0's figure
+  // alone can overstate what a phase costs; the least over the ranks is nearer its own work.
+  using P = TwoLevelProfile;
+  double least[P::count], most[P::count];
+  MPI_Reduce(best_profile.seconds, least, P::count, MPI_DOUBLE, MPI_MIN, 0, world);
+  MPI_Reduce(best_profile.seconds, most, P::count, MPI_DOUBLE, MPI_MAX, 0, world);
   if (rank == 0) {
     // Where the fastest two-level repeat spent its time (rank 0), against its three sweeps.
-    using P = TwoLevelProfile;
     const double* t = best_profile.seconds;
     const double sweeps = t[P::coarse_step] + t[P::fine_step_1] + t[P::fine_step_2];
     std::printf(
-        "bench: two-level phases (rank 0, fastest repeat, ms per coarse step, %% of the "
-        "three sweeps):\n");
+        "bench: two-level phases (fastest repeat, ms per coarse step; rank 0 and %% of its "
+        "three sweeps; least and most over the ranks):\n");
     for (int k = 0; k < P::count; ++k)
-      std::printf("bench:   %-26s %9.3f ms %6.1f %%\n", P::names[k], 1e3 * t[k] / o.steps,
-                  100.0 * t[k] / sweeps);
+      std::printf("bench:   %-26s %9.3f ms %6.1f %%   %9.3f %9.3f\n", P::names[k],
+                  1e3 * t[k] / o.steps, 100.0 * t[k] / sweeps, 1e3 * least[k] / o.steps,
+                  1e3 * most[k] / o.steps);
     std::printf(
         "bench: two-level best %.3f s, uncoupled levels best %.3f s, one level best "
         "%.3f s (%d steps)\n",

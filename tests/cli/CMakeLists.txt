@@ -41,12 +41,13 @@ winglbm_cli_test(cli_run_two_level EXPECT_RC 0 EXPECT_REGEX "finished after 160 
                  ARGS run ${tg} --set grid.fine_L=2 --set time.periods=0.1 --out tg_two_level)
 
 # `winglbm bench` (speed is judged by running it, not here): it runs, on one level and on two,
-# and prints what the overhead lines and the phase table promise; bad options are refused.
+# and prints what the overhead lines and the phase table (with its least and most over the
+# ranks) promise; bad options are refused.
 # (No "[" in these regexes: CMake does not split a list inside square brackets.)
 winglbm_cli_test(cli_bench_level EXPECT_RC 0 EXPECT_REGEX "level: best .*mlups=[0-9]"
                  LABELS unit ARGS bench --cells 16 --steps 2 --repeat 1)
 winglbm_cli_test(cli_bench_two_level EXPECT_RC 0
-                 EXPECT_REGEX "repeat 2: two-level.*fine->coarse restriction.*coupling \\(interface\\) overhead: .* median of the repeats.*multi-block overhead .* median of the repeats"
+                 EXPECT_REGEX "repeat 2: two-level.*least and most over the ranks.*fine->coarse restriction +[0-9.]+ ms +[0-9.]+ % +[0-9.]+ +[0-9.]+.*coupling \\(interface\\) overhead: .* median of the repeats.*multi-block overhead .* median of the repeats"
                  PROCESSES 2 LABELS unit mpi
                  ARGS bench --cells 32 --fine-fraction 0.25 --steps 2 --repeat 2)
 winglbm_cli_test(cli_bench_ib EXPECT_RC 0
