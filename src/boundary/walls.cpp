@@ -1,5 +1,9 @@
 #include "winglbm/boundary/walls.hpp"
 
+#include <algorithm>
+#include <map>
+#include <vector>
+
 #include "winglbm/common/simd.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 
@@ -22,39 +26,48 @@ Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout, const WallFace
   }
   const PopulationSlots canonical = PopulationSlots::of(layout, Parity::canonical);
   const PopulationSlots swapped = PopulationSlots::of(layout, Parity::swapped);
+  // A node's refills are offsets from its index, the same for every node of a face (or of an
+  // edge, a corner): stored once per kind, in patterns_, not per node.
+  std::map<std::vector<std::int64_t>, int> pattern_of;  // refills of both parities -> pattern
+  std::vector<std::int64_t> key;
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const Index3 g{dec.box.lo[0] + x, dec.box.lo[1] + y, dec.box.lo[2] + z};
-    Node node{layout.index(x, y, z), int(refills_[0].size()), 0};
+    Refill mine[2][Q];
+    int count = 0;
     for (int i = 1; i < Q; ++i) {
       const Index3 source{g[0] - cx[i], g[1] - cy[i], g[2] - cz[i]};
       if (inside(source)) continue;
       const Index3 partner_source{g[0] + cx[i], g[1] + cy[i], g[2] + cz[i]};
       const int o = opposite[i];
       if (inside(partner_source)) {  // f_i = f_opp(i) of this node, eq. (A.19)
-        refills_[int(Parity::canonical)].push_back({canonical.at[i], canonical.at[o]});
-        refills_[int(Parity::swapped)].push_back({swapped.at[i], swapped.at[o]});
+        mine[int(Parity::canonical)][count] = {canonical.at[i], canonical.at[o]};
+        mine[int(Parity::swapped)][count] = {swapped.at[i], swapped.at[o]};
       } else {
         // Edge or corner pair: the partner g_opp(i) this node pushed out, found at x - c_i
         // after a push, in its own slot i after an in-place even sweep.
         const std::int64_t pushed_out = PopulationSlots::offset_of(layout, o);
-        refills_[int(Parity::canonical)].push_back({canonical.at[i], canonical.at[o] + pushed_out});
-        refills_[int(Parity::swapped)].push_back({swapped.at[i], i * layout.stride()});
+        mine[int(Parity::canonical)][count] = {canonical.at[i], canonical.at[o] + pushed_out};
+        mine[int(Parity::swapped)][count] = {swapped.at[i], i * layout.stride()};
       }
-      ++node.count;
+      ++count;
     }
-    if (node.count > 0) nodes_.push_back(node);
+    if (count == 0) return;
+    key.clear();
+    for (int p = 0; p < 2; ++p)
+      for (int k = 0; k < count; ++k) key.insert(key.end(), {mine[p][k].to, mine[p][k].from});
+    auto [it, is_new] = pattern_of.try_emplace(key, int(patterns_.size()));
+    if (is_new) {
+      Pattern pattern;
+      pattern.count = count;
+      for (int p = 0; p < 2; ++p) std::copy(mine[p], mine[p] + count, pattern.refills[p]);
+      patterns_.push_back(pattern);
+    }
+    nodes_.push_back({layout.index(x, y, z), it->second});
   });
   // Runs of `lanes` consecutive nodes of a row with the same refills (a face's nodes, not its
   // edges): apply() treats each as one vector of nodes.
   auto alike = [&](const Node& a, const Node& b) {
-    if (b.index != a.index + 1 || b.count != a.count) return false;
-    for (int p = 0; p < 2; ++p)
-      for (int k = 0; k < a.count; ++k) {
-        const Refill &ra = refills_[p][std::size_t(a.first + k)],
-                     &rb = refills_[p][std::size_t(b.first + k)];
-        if (ra.to != rb.to || ra.from != rb.from) return false;
-      }
-    return true;
+    return b.index == a.index + 1 && b.pattern == a.pattern;
   };
   run_start_.assign(nodes_.size(), 0);
   constexpr std::size_t lanes = simd::lanes;
@@ -77,16 +90,18 @@ void Walls<T>::apply(Field<T>& f, Parity parity) const {
   using simd::Vec;
   typedef T Values __attribute__((vector_size(lanes * sizeof(T))));  // lanes nodes' T values
   const PopulationSlots slots = PopulationSlots::of(f, parity);
-  const std::vector<Refill>& refills = refills_[int(parity)];
+  const int side = int(parity);
   T* base = f.component(0);
   for (std::size_t k = 0; k < nodes_.size();) {
     const Node& node = nodes_[k];
     T* p = base + node.index;
+    const Pattern& pattern = patterns_[std::size_t(node.pattern)];
+    const Refill* refills = pattern.refills[side];
     if (run_start_[k]) {
       // `lanes` nodes of a row at once: no node's refills read another's slots (each reads and
       // writes its own populations' slots, or the ghost slot of one it pushed out), so this is
       // the node-by-node loop below, lane by lane.
-      for (int r = node.first; r < node.first + node.count; ++r)
+      for (int r = 0; r < pattern.count; ++r)
         __builtin_memcpy(p + refills[r].to, p + refills[r].from, sizeof(Values));  // eq. (A.19)
       Values fi[Q];
       Vec fv[Q];
@@ -106,8 +121,7 @@ void Walls<T>::apply(Field<T>& f, Parity parity) const {
       k += lanes;
       continue;
     }
-    for (int r = node.first; r < node.first + node.count; ++r)
-      p[refills[r].to] = p[refills[r].from];  // eq. (A.19)
+    for (int r = 0; r < pattern.count; ++r) p[refills[r].to] = p[refills[r].from];  // eq. (A.19)
     T fi[Q];
     for (int i = 0; i < Q; ++i) fi[i] = p[slots.at[i]];
     const Moments m = moments(fi);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "winglbm/grid/field.hpp"
+#include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/parallel/decomposition.hpp"
 
@@ -51,13 +52,17 @@ class Walls {
   struct Refill {  // data[node index + to] = data[node index + from]
     std::int64_t to, from;
   };
+  struct Pattern {  // the refills of one kind of wall node (a face's, an edge's, a corner's)
+    int count = 0;
+    Refill refills[2][d3q15::Q];  // [Parity]
+  };
   struct Node {
     std::int64_t index;
-    int first, count;  // range in refills_
+    std::int64_t pattern;  // in patterns_
   };
+  std::vector<Pattern> patterns_;
   std::vector<Node> nodes_;
-  std::vector<char> run_start_;     // per node: the first of a run of simd::lanes alike
-  std::vector<Refill> refills_[2];  // [Parity]
+  std::vector<char> run_start_;  // per node: the first of a run of simd::lanes alike
   Box fluid_box_;
 };
 
