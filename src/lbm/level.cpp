@@ -69,11 +69,22 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
   if (check) health_.start(f_.interior(), std::move(health_covers_));
   health_requested_ = false;
   const PopulationSlots at_t = slots_;
+  const bool in_place = spec_.streaming == Streaming::aa;
+  // In place, the kernel computes each row's moments from the populations it loads and hands
+  // them over (lbm/row_moments.hpp); with two arrays each row is read just before the kernel.
+  RowMoments* moments = nullptr;
+  if (in_place && (measure || check)) {
+    moments_.done = [&](int y, int z, const double* mass, const double* u2) {
+      if (measure) energy_.finish_row(y, z, u2);
+      if (check) health_.finish_row(y, z, mass, u2);
+    };
+    moments = &moments_;
+  }
   auto before_row = [&](int y, int z) {
+    if (moments) return;
     if (measure) energy_.measure_row(f_, at_t, y, z);
     if (check) health_.measure_row(f_, at_t, y, z);
   };
-  const bool in_place = spec_.streaming == Streaming::aa;
   if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
   const bool even = parity_ == Parity::canonical;
   if (in_place && !even && tap) throw std::logic_error("a row tap in the odd in-place sweep");
@@ -95,9 +106,9 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
         if (!interior) {  // every row, then the exchange
           constexpr SweepKernel lines = SweepKernel::lines;
           if (in_place && even)  // eq. (A.8), the collision half
-            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap);
+            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap, moments);
           else if (in_place)  // eq. (A.8)
-            stream_collide_in_place(f_, collision, lines, NoPlaneHook{}, before_row);
+            stream_collide_in_place(f_, collision, lines, NoPlaneHook{}, before_row, moments);
           else if (after_plane)  // eq. (A.8)
             stream_collide(f_, f_next_, collision, lines, after_plane, before_row, tap);
           else
@@ -130,16 +141,18 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
         // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
         auto sweep = [&](const RowBlock& rows) {
           if (x_rows && pulled) {  // the even in-place sweep
-            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying, tap);
+            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying, tap,
+                              moments);
             copy_pending_row();
           } else if (x_rows) {  // the odd in-place sweep
             stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines,
-                                         before_row_copying);
+                                         before_row_copying, moments);
             copy_pending_row();
           } else if (in_place && even)
-            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row, tap);
+            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row, tap, moments);
           else if (in_place)
-            stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines, before_row);
+            stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines, before_row,
+                                         moments);
           else
             stream_collide_rows(f_, f_next_, collision, rows, SweepKernel::lines, before_row, tap);
         };
@@ -188,6 +201,7 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
   walls_.apply(f_, parity_);  // eq. (A.19) and the slip-cancelling force
   add_body_force();           // eq. (A.9)
   if (measure) swept_energy_ = energy_.total();
+  moments_.done = nullptr;
 }
 
 template <class T>

@@ -14,6 +14,7 @@
 #include "winglbm/lattice/population_slots.hpp"
 #include "winglbm/lbm/row_energy.hpp"
 #include "winglbm/lbm/row_health.hpp"
+#include "winglbm/lbm/row_moments.hpp"
 #include "winglbm/lbm/row_tap.hpp"
 #include "winglbm/lbm/streaming.hpp"
 #include "winglbm/parallel/decomposition.hpp"
@@ -97,15 +98,15 @@ class Level {
   // This rank's sum of w |u|^2 / 2 over its nodes (lbm/row_energy.hpp), a pass of its own.
   double local_kinetic_energy(const RowWeights& weights = {}) const;
   // The same sum of the state at the start of the next step(), taken by that step's sweep as
-  // it reads each row (no pass of its own over memory); swept_energy() has it after the step,
-  // bitwise local_kinetic_energy() of that state.
+  // it relaxes each row (in place, no loads of its own: lbm/row_moments.hpp); swept_energy()
+  // has it after the step, bitwise local_kinetic_energy() of that state.
   void measure_energy_in_next_step(RowWeights weights = {}) {
     energy_requested_ = true;
     energy_weights_ = std::move(weights);
   }
   double swept_energy() const { return swept_energy_; }
   // The health check's row results (lbm/row_health.hpp) of the state at the start of the next
-  // step(), taken by that step's sweep as it reads each row; swept_health() has them after the
+  // step(), taken by that step's sweep as it relaxes each row; swept_health() has them after the
   // step, bitwise those of RowHealth::measure_all on that state. `covers`: this rank's nodes
   // under finer levels.
   void measure_health_in_next_step(std::vector<AxisCover> covers) {
@@ -161,6 +162,7 @@ class Level {
   bool health_requested_ = false;
   std::vector<AxisCover> health_covers_;
   RowHealth health_;
+  RowMoments moments_;  // the kernel's moments for both (in place)
 };
 
 }  // namespace winglbm

@@ -4,11 +4,12 @@
 // restricted from that level, refinement/restriction.hpp, so a fault is named where it was
 // computed and each point of the domain is counted once). Kept per row and combined in (z, y)
 // order, it can ride along the time step's sweep as the kinetic energy does (row_energy.hpp:
-// Level::step reads each row just before the kernel does, so no pass of its own over memory)
-// and gives the same answer, to the last bit, as the separate pass, whatever order the sweep
-// takes its rows in.
+// the in-place kernel hands over each row's node masses and |u|^2, lbm/row_moments.hpp, so no
+// loads of its own) and gives the same answer, to the last bit, as the separate pass, whatever
+// order the sweep takes its rows in.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -48,24 +49,34 @@ class RowHealth {
     u2_.resize(std::size_t(n_[0]));
   }
 
-  // Row (y, z), with f_i of node k at data[slots.at[i] + k]. Never inlined: the sweep's and the
-  // separate pass's results are then one machine code, so the same bits.
+  // Row (y, z), with f_i of node k at data[slots.at[i] + k]: each node's mass and |u|^2 by
+  // row_moments (row_lanes.hpp), then finish_row.
   template <class T>
-  __attribute__((noinline)) void measure_row(const Field<T>& f, const PopulationSlots& slots, int y,
-                                             int z) {
+  void measure_row(const Field<T>& f, const PopulationSlots& slots, int y, int z) {
     const T* row[d3q15::Q];
     for (int i = 0; i < d3q15::Q; ++i) row[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
-    nodes(row);
+    row_moments(row, n_[0], mass_.data(), u2_.data());
+    finish_row(y, z, mass_.data(), u2_.data());
+  }
+  // The row's result from its nodes' mass and |u|^2 (node x at [x], as lane_moments gives
+  // them, here or in the sweep: lbm/row_moments.hpp). Never inlined: the sweep's and the
+  // separate pass's results are then one machine code, so the same bits.
+  __attribute__((noinline)) void finish_row(int y, int z, const double* node_mass,
+                                            const double* node_u2) {
     over_.clear();  // the covers that hold the row's (y, z)
     for (const AxisCover& c : covers_)
       if (c.axis[1][std::size_t(y)] && c.axis[2][std::size_t(z)]) over_.push_back(&c);
     Row r;
+    if (over_.empty() && scan_uncovered(r, node_mass, node_u2)) {
+      rows_[std::size_t(z) * n_[1] + y] = r;
+      return;
+    }
     double mass[4] = {0, 0, 0, 0};  // four chains of additions (x mod 4), added at the end
     for (int x = 0; x < n_[0]; ++x) {
       bool covered = false;
       for (const AxisCover* c : over_) covered = covered || c->axis[0][std::size_t(x)];
       if (covered) continue;
-      const double m = mass_[std::size_t(x)], u2 = u2_[std::size_t(x)];
+      const double m = node_mass[x], u2 = node_u2[x];
       mass[x & 3] += m;
       if (!std::isfinite(m) || !std::isfinite(u2)) {
         if (r.first_non_finite < 0) r.first_non_finite = x;
@@ -107,40 +118,47 @@ class RowHealth {
     int fastest = 0, first_non_finite = -1;
   };
 
-  // Per node of the row its mass, sum f_i in the order i = 0 .. 14 in double, and |u|^2 with u
-  // of eq. (A.6), eight nodes at a time as vectors of doubles (float populations widened), then
-  // the last ones one by one, into mass_ and u2_ (in L1 for the scan above).
-  template <class T>
-  void nodes(const T* const* row) {
-    typedef RowLanes V;
+  // The scan of measure_row for a row with no covered node, four nodes at a time: the four
+  // chains of the mass are the vector's lanes, so the same additions in the same order; the
+  // largest |u|^2 is the vectors' maximum, and the fastest node the first x that has it (as
+  // the scan's strict comparison picks). False, and nothing set, if a node is not finite: the
+  // scan then finds it. (The scalar scan took ~4 ns per node, a check's step 60 % longer.)
+  bool scan_uncovered(Row& r, const double* node_mass, const double* node_u2) const {
+    typedef double V4 __attribute__((vector_size(4 * sizeof(double))));
     const int n = n_[0];
+    V4 mass = {0, 0, 0, 0}, faults = {0, 0, 0, 0}, top = {-1, -1, -1, -1};
     int x = 0;
-    for (; x + 8 <= n; x += 8) {
-      V fi[d3q15::Q];
-      load_row_lanes(row, x, fi);
-      V m = fi[0];
-      for (int i = 1; i < d3q15::Q; ++i) m += fi[i];
-      const d3q15::Velocity<V> u = d3q15::velocity(fi);
-      const V s = u.x * u.x + u.y * u.y + u.z * u.z;
-      __builtin_memcpy(mass_.data() + x, &m, sizeof m);
-      __builtin_memcpy(u2_.data() + x, &s, sizeof s);
+    for (; x + 4 <= n; x += 4) {
+      V4 m, u2;
+      __builtin_memcpy(&m, node_mass + x, sizeof m);
+      __builtin_memcpy(&u2, node_u2 + x, sizeof u2);
+      mass += m;
+      faults += m * 0.0 + u2 * 0.0;  // 0 where finite, NaN where not
+      top = u2 > top ? u2 : top;
     }
+    double chain[4] = {mass[0], mass[1], mass[2], mass[3]};
+    double speed2 = std::max(std::max(top[0], top[1]), std::max(top[2], top[3]));
+    bool finite = (faults[0] + faults[1]) + (faults[2] + faults[3]) == 0;
     for (; x < n; ++x) {
-      double fi[d3q15::Q];
-      for (int i = 0; i < d3q15::Q; ++i) fi[i] = double(row[i][x]);
-      double m = fi[0];
-      for (int i = 1; i < d3q15::Q; ++i) m += fi[i];
-      const d3q15::Velocity<double> u = d3q15::velocity(fi);
-      mass_[std::size_t(x)] = m;
-      u2_[std::size_t(x)] = u.x * u.x + u.y * u.y + u.z * u.z;
+      const double m = node_mass[x], u2 = node_u2[x];
+      chain[x & 3] += m;
+      finite = finite && std::isfinite(m) && std::isfinite(u2);
+      speed2 = std::max(speed2, u2);
     }
+    if (!finite) return false;
+    r.mass = (chain[0] + chain[1]) + (chain[2] + chain[3]);
+    if (n > 0) {
+      r.speed2 = speed2;
+      r.fastest = int(std::find(node_u2, node_u2 + n, speed2) - node_u2);
+    }
+    return true;
   }
 
   Index3 n_{0, 0, 0};
   std::vector<AxisCover> covers_;
   std::vector<const AxisCover*> over_;  // measure_row's covers of its row
   std::vector<Row> rows_;
-  std::vector<double> mass_, u2_;
+  std::vector<double> mass_, u2_;  // measure_row's, of one row
 };
 
 }  // namespace winglbm

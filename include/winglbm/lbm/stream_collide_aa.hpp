@@ -22,6 +22,8 @@
 #include <cstdint>
 
 #include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/row_lanes.hpp"
+#include "winglbm/lbm/row_moments.hpp"
 #include "winglbm/lbm/row_tap.hpp"
 #include "winglbm/lbm/stream_collide.hpp"
 
@@ -74,6 +76,45 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
     V f[Q];
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    collision.apply(f);
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
+  }
+}
+
+// A row of lines as relax_in_place_row_lines does, bitwise, with each node's mass and |u|^2
+// before relaxing (lane_moments) at mass[j lanes + l], u2[j lanes + l] for lane l of line j.
+template <class T, class Collision>
+inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int lines,
+                                             const Collision& collision, double* mass, double* u2) {
+  using namespace d3q15;
+  using U = typename UnalignedLine<T>::type;
+  using V = typename Line<T>::type;
+  constexpr int lanes = kLineBytes / sizeof(T);
+  static_assert(lanes % 8 == 0, "a line holds whole groups of eight nodes");
+  for (int j = 0; j < lines; ++j) {
+    T* p = row + std::int64_t(j) * lanes;
+    V f[Q];
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    if constexpr (lanes == 8) {
+      RowLanes fi[Q];
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i) fi[i] = __builtin_convertvector(f[i], RowLanes);
+      lane_moments(fi, mass + std::int64_t(j) * lanes, u2 + std::int64_t(j) * lanes);
+    } else {
+      static_assert(lanes == 16, "lines of 8 or 16 nodes");
+      RowLanes lo[Q], hi[Q];
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i) {
+        lo[i] = __builtin_convertvector(__builtin_shufflevector(f[i], f[i], 0, 1, 2, 3, 4, 5, 6, 7),
+                                        RowLanes);
+        hi[i] = __builtin_convertvector(
+            __builtin_shufflevector(f[i], f[i], 8, 9, 10, 11, 12, 13, 14, 15), RowLanes);
+      }
+      lane_moments(lo, mass + std::int64_t(j) * lanes, u2 + std::int64_t(j) * lanes);
+      lane_moments(hi, mass + std::int64_t(j) * lanes + 8, u2 + std::int64_t(j) * lanes + 8);
+    }
     collision.apply(f);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
@@ -134,22 +175,40 @@ inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
 
 // The sweep over the rows of `rows`, after_plane(z) after each of its planes; with a tap
 // (and an operator that has one), the tapped lines' f^eq - f handed to tap->done row by row.
+// With `moments` (lbm/row_moments.hpp), every row's nodes' mass and |u|^2 before relaxing
+// handed to moments->done row by row.
 template <class T, class Collision, class PlaneHook, class RowHook>
 void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
                     const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane,
-                    RowHook&& before_row, RowTap<T>* tap = nullptr) {
+                    RowHook&& before_row, RowTap<T>* tap = nullptr, RowMoments* moments = nullptr) {
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = f.interior();
   constexpr int lanes = kLineBytes / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   const int row_lines = int(f.sy() / lanes);
+  if (moments) {
+    moments->mass.resize(std::size_t(row_lines) * lanes + 1);
+    moments->u2.resize(std::size_t(row_lines) * lanes + 1);
+  }
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       before_row(y, z);  // a node's slots are its own until its row is relaxed
+      // The moments of a row not relaxed by plain lines, from memory before it is.
+      auto moments_from_memory = [&] {
+        if (!moments) return;
+        const T* node0 = f.component(0) + f.index(0, y, z);
+        const T* p[d3q15::Q];
+        for (int i = 0; i < d3q15::Q; ++i) p[i] = node0 + at.load[i];
+        row_moments(p, n[0], moments->mass.data() + 1, moments->u2.data() + 1);
+      };
+      auto hand_moments = [&] {
+        if (moments) moments->done(y, z, moments->mass.data() + 1, moments->u2.data() + 1);
+      };
       if constexpr (Collision::taps_non_equilibrium) {
         int head = 0, tail = row_lines;
         if (tap && tap->lines_of(y, z, row_lines, head, tail)) {
+          moments_from_memory();
           if (lines) {
             T* row = f.component(0) + f.index(-1, y, z);
             relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data());
@@ -160,13 +219,20 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
             relax_in_place_row_tapped(f.component(0) + f.index(0, y, z), at, n[0], collision, *tap);
           }
           tap->done(y, z, tap->buffer.data());
+          hand_moments();
           continue;
         }
       }
-      if (lines)
+      if (lines && moments) {
+        relax_in_place_row_lines_moments(f.component(0) + f.index(-1, y, z), at, row_lines,
+                                         collision, moments->mass.data(), moments->u2.data());
+      } else if (lines) {
         relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, row_lines, collision);
-      else
+      } else {
+        moments_from_memory();
         relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
+      }
+      hand_moments();
     }
     after_plane(z);
   }
@@ -176,38 +242,38 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
 
 // The even sweep: canonical -> swapped. `after_plane(z)` and `before_row(y, z)` as in
 // stream_collide.
-// `tap`: lbm/row_tap.hpp (ignored by an operator without one).
+// `tap`: lbm/row_tap.hpp (ignored by an operator without one); `moments`: lbm/row_moments.hpp.
 template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
-                  PlaneHook&& after_plane = {}, RowHook&& before_row = {},
-                  RowTap<T>* tap = nullptr) {
+                  PlaneHook&& after_plane = {}, RowHook&& before_row = {}, RowTap<T>* tap = nullptr,
+                  RowMoments* moments = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, RowBlock::all(f), kernel,
-                         after_plane, before_row, tap);
+                         after_plane, before_row, tap, moments);
 }
 
 // The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
 template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void stream_collide_in_place(Field<T>& f, const Collision& collision,
                              SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {},
-                             RowHook&& before_row = {}) {
+                             RowHook&& before_row = {}, RowMoments* moments = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, RowBlock::all(f), kernel,
-                         after_plane, before_row);
+                         after_plane, before_row, static_cast<RowTap<T>*>(nullptr), moments);
 }
 
 // The same sweeps over the rows of `rows` only (RowBlock, stream_collide.hpp).
 template <class T, class Collision, class RowHook = NoRowHook>
 void collide_swap_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
                        SweepKernel kernel = SweepKernel::lines, RowHook&& before_row = {},
-                       RowTap<T>* tap = nullptr) {
+                       RowTap<T>* tap = nullptr, RowMoments* moments = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, rows, kernel, NoPlaneHook{},
-                         before_row, tap);
+                         before_row, tap, moments);
 }
 template <class T, class Collision, class RowHook = NoRowHook>
 void stream_collide_in_place_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
                                   SweepKernel kernel = SweepKernel::lines,
-                                  RowHook&& before_row = {}) {
+                                  RowHook&& before_row = {}, RowMoments* moments = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, rows, kernel, NoPlaneHook{},
-                         before_row);
+                         before_row, static_cast<RowTap<T>*>(nullptr), moments);
 }
 
 }  // namespace winglbm
