@@ -90,20 +90,20 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
-  constexpr int lanes = kLineBytes / sizeof(T);
-  static_assert(lanes % 8 == 0, "a line holds whole groups of eight nodes");
+  constexpr int lanes = kLineBytes / sizeof(T);  // 4, 8 or 16 nodes
   for (int j = 0; j < lines; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    double* m = mass + std::int64_t(j) * lanes;
+    double* s = u2 + std::int64_t(j) * lanes;
     if constexpr (lanes == 8) {
       RowLanes fi[Q];
 #pragma GCC unroll 15
       for (int i = 0; i < Q; ++i) fi[i] = __builtin_convertvector(f[i], RowLanes);
-      lane_moments(fi, mass + std::int64_t(j) * lanes, u2 + std::int64_t(j) * lanes);
-    } else {
-      static_assert(lanes == 16, "lines of 8 or 16 nodes");
+      lane_moments(fi, m, s);
+    } else if constexpr (lanes == 16) {  // float, AVX-512: two groups of eight
       RowLanes lo[Q], hi[Q];
 #pragma GCC unroll 15
       for (int i = 0; i < Q; ++i) {
@@ -112,8 +112,21 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
         hi[i] = __builtin_convertvector(
             __builtin_shufflevector(f[i], f[i], 8, 9, 10, 11, 12, 13, 14, 15), RowLanes);
       }
-      lane_moments(lo, mass + std::int64_t(j) * lanes, u2 + std::int64_t(j) * lanes);
-      lane_moments(hi, mass + std::int64_t(j) * lanes + 8, u2 + std::int64_t(j) * lanes + 8);
+      lane_moments(lo, m, s);
+      lane_moments(hi, m + 8, s + 8);
+    } else {  // double on 32-byte lines: four nodes in a group of eight padded with zeros
+      static_assert(lanes == 4, "lines of 4, 8 or 16 nodes");
+      const V zero{};
+      RowLanes fi[Q];
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i)
+        fi[i] = __builtin_shufflevector(f[i], zero, 0, 1, 2, 3, 4, 5, 6, 7);
+      double m8[8], s8[8];
+      lane_moments(fi, m8, s8);
+      for (int l = 0; l < 4; ++l) {
+        m[l] = m8[l];
+        s[l] = s8[l];
+      }
     }
     collision.apply(f);
 #pragma GCC unroll 15
