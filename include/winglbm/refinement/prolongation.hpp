@@ -19,6 +19,7 @@
 //    moments exactly interpolated.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -59,7 +60,10 @@ struct Prolongation {
       : rescale(NonEquilibriumRescale::to_fine(collision, tau_fine, tau_coarse)) {}
 
   // I = sum_k w_k f_k over stencil nodes [first, last), whose `node` is the position of its
-  // 15 populations in `values`.
+  // 15 populations in `values`. Each term is added as the vector form (node_simd.hpp, in
+  // CoarseToFine::complete) adds it: fused where the target has FMA, for GCC contracts the
+  // vector code there, but not always this loop (-march=x86-64-v3 left it unfused, and the two
+  // came out an ulp apart: tests/refinement/test_node_simd.cpp).
   template <class T>
   static void interpolate_space(const StencilNode* first, const StencilNode* last, const T* values,
                                 double (&I)[d3q15::Q]) {
@@ -67,7 +71,11 @@ struct Prolongation {
     for (const StencilNode* e = first; e != last; ++e) {
       const T* f = values + e->node * d3q15::Q;
       const double w = e->weight;
+#ifdef __FMA__
+      for (int i = 0; i < d3q15::Q; ++i) I[i] = std::fma(w, double(f[i]), I[i]);
+#else
       for (int i = 0; i < d3q15::Q; ++i) I[i] += w * double(f[i]);
+#endif
     }
   }
 
