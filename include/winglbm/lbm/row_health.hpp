@@ -122,8 +122,7 @@ class RowHealth {
   // chains of the mass are the vector's lanes, so the same additions in the same order; the
   // largest |u|^2 is the vectors' maximum, and the fastest node the first x that has it (as
   // the scan's strict comparison picks). False, and nothing set, if a node is not finite: the
-  // scan then finds it. (The coarse level of the paper grid, one rank of two: the scalar scan
-  // 9.6-10.5 ms per check, this one 4.3-5.8.)
+  // scan then finds it. (About twice as fast as the scalar scan: docs/performance.md.)
   bool scan_uncovered(Row& r, const double* node_mass, const double* node_u2) const {
     typedef double V4 __attribute__((vector_size(4 * sizeof(double))));
     const int n = n_[0];

@@ -28,7 +28,7 @@ inline void load_row_lanes(const T* const* row, int x, RowLanes (&fi)[d3q15::Q])
 // numbers have the same bits in all of them (tests/lbm/test_row_energy.cpp and
 // tests/app/test_health.cpp compare the two bitwise). (A call that is never inlined would
 // guarantee it by construction, but in the odd in-place sweep it made the kernel save and
-// restore its registers around each line's call and ran at less than half speed.)
+// restore its registers around each line's call: docs/design/kernel.md.)
 WINGLBM_INLINE void lane_moments(const RowLanes (&fi)[d3q15::Q], double* mass, double* u2) {
   RowLanes m = fi[0];
   for (int i = 1; i < d3q15::Q; ++i) m += fi[i];

@@ -2,9 +2,9 @@
 // start of a step, computed by the in-place sweep from the populations it has just loaded to
 // relax them, and handed out row by row, so that the row diagnostics (row_energy.hpp,
 // row_health.hpp) of that state need no loads of their own. Reading each row from memory just
-// before the kernel, as they did, took the loads' time out of the kernel's overlap: a step
-// with the kinetic energy or a health check cost about 45-60 % more than one without
-// (docs/performance.md). Rows the sweep does not relax by plain lines (a row tap's, or the
+// before the kernel, as they did, took the loads' time out of the kernel's overlap and made
+// a step with the kinetic energy or a health check much slower than one without
+// (docs/design/kernel.md). Rows the sweep does not relax by plain lines (a row tap's, or the
 // node-by-node form) have their moments read from memory before they are relaxed; the numbers
 // are the same bits either way.
 #pragma once
