@@ -1,8 +1,6 @@
 #include "winglbm/boundary/walls.hpp"
 
 #include <algorithm>
-#include <map>
-#include <vector>
 
 #include "winglbm/common/simd.hpp"
 #include "winglbm/lattice/d3q15.hpp"
@@ -27,9 +25,8 @@ Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout, const WallFace
   const PopulationSlots canonical = PopulationSlots::of(layout, Parity::canonical);
   const PopulationSlots swapped = PopulationSlots::of(layout, Parity::swapped);
   // A node's refills are offsets from its index, the same for every node of a face (or of an
-  // edge, a corner): stored once per kind, in patterns_, not per node.
-  std::map<std::vector<std::int64_t>, int> pattern_of;  // refills of both parities -> pattern
-  std::vector<std::int64_t> key;
+  // edge, a corner): stored once per kind, in patterns_ (a handful), not per node.
+  auto same = [](const Refill& a, const Refill& b) { return a.to == b.to && a.from == b.from; };
   for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
     const Index3 g{dec.box.lo[0] + x, dec.box.lo[1] + y, dec.box.lo[2] + z};
     Refill mine[2][Q];
@@ -52,17 +49,18 @@ Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout, const WallFace
       ++count;
     }
     if (count == 0) return;
-    key.clear();
-    for (int p = 0; p < 2; ++p)
-      for (int k = 0; k < count; ++k) key.insert(key.end(), {mine[p][k].to, mine[p][k].from});
-    auto [it, is_new] = pattern_of.try_emplace(key, int(patterns_.size()));
-    if (is_new) {
+    auto is_mine = [&](const Pattern& q) {
+      return q.count == count && std::equal(mine[0], mine[0] + count, q.refills[0], same) &&
+             std::equal(mine[1], mine[1] + count, q.refills[1], same);
+    };
+    auto found = std::find_if(patterns_.begin(), patterns_.end(), is_mine);
+    if (found == patterns_.end()) {
       Pattern pattern;
       pattern.count = count;
       for (int p = 0; p < 2; ++p) std::copy(mine[p], mine[p] + count, pattern.refills[p]);
-      patterns_.push_back(pattern);
+      found = patterns_.insert(patterns_.end(), pattern);
     }
-    nodes_.push_back({layout.index(x, y, z), it->second});
+    nodes_.push_back({layout.index(x, y, z), found - patterns_.begin()});
   });
   // Runs of `lanes` consecutive nodes of a row with the same refills (a face's nodes, not its
   // edges): apply() treats each as one vector of nodes.

@@ -36,9 +36,7 @@ class RowEnergy {
   // |u|^2 by row_moments (row_lanes.hpp), then finish_row.
   template <class T>
   void measure_row(const Field<T>& f, const PopulationSlots& slots, int y, int z) {
-    const T* p[d3q15::Q];
-    for (int i = 0; i < d3q15::Q; ++i) p[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
-    row_moments(p, n_[0], mass_.data(), u2_.data());
+    row_moments(f, slots, y, z, mass_.data(), u2_.data());
     finish_row(y, z, u2_.data());
   }
   // The row's sum from its nodes' |u|^2 (node x at u2[x], as lane_moments gives them, here or

@@ -53,9 +53,7 @@ class RowHealth {
   // row_moments (row_lanes.hpp), then finish_row.
   template <class T>
   void measure_row(const Field<T>& f, const PopulationSlots& slots, int y, int z) {
-    const T* row[d3q15::Q];
-    for (int i = 0; i < d3q15::Q; ++i) row[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
-    row_moments(row, n_[0], mass_.data(), u2_.data());
+    row_moments(f, slots, y, z, mass_.data(), u2_.data());
     finish_row(y, z, mass_.data(), u2_.data());
   }
   // The row's result from its nodes' mass and |u|^2 (node x at [x], as lane_moments gives

@@ -6,7 +6,9 @@
 #pragma once
 
 #include "winglbm/common/inline.hpp"
+#include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/lattice/population_slots.hpp"
 
 namespace winglbm {
 
@@ -58,6 +60,15 @@ inline void row_moments(const T* const* row, int n, double* mass, double* u2) {
     mass[k] = m[k - x];
     u2[k] = s[k - x];
   }
+}
+
+// The same for local row (y, z) of a level's state, f_i of node k at data[slots.at[i] + k].
+template <class T>
+inline void row_moments(const Field<T>& f, const PopulationSlots& slots, int y, int z, double* mass,
+                        double* u2) {
+  const T* row[d3q15::Q];
+  for (int i = 0; i < d3q15::Q; ++i) row[i] = f.component(0) + slots.at[i] + f.index(0, y, z);
+  row_moments(row, f.interior()[0], mass, u2);
 }
 
 }  // namespace winglbm
