@@ -83,6 +83,26 @@ Walls<T>::Walls(const Decomposition& dec, const Field<T>& layout, const WallFace
 
 template <class T>
 void Walls<T>::apply(Field<T>& f, Parity parity) const {
+  apply_nodes(f, parity, 0, nodes_.size());
+}
+
+template <class T>
+void Walls<T>::apply_rows(Field<T>& f, Parity parity, int y_lo, int y_hi, int z_lo,
+                          int z_hi) const {
+  if (y_lo >= y_hi) return;
+  // nodes_ is in index order and a run lies within a row: the rows' nodes are a range per
+  // plane, from row y_lo to the ghost row y_hi ends it (index(0, y_hi, z) < index(0, 0, z + 1)).
+  auto first_at = [&](std::int64_t index) {
+    return std::size_t(std::lower_bound(nodes_.begin(), nodes_.end(), index,
+                                        [](const Node& n, std::int64_t i) { return n.index < i; }) -
+                       nodes_.begin());
+  };
+  for (int z = z_lo; z < z_hi; ++z)
+    apply_nodes(f, parity, first_at(f.index(0, y_lo, z)), first_at(f.index(0, y_hi, z)));
+}
+
+template <class T>
+void Walls<T>::apply_nodes(Field<T>& f, Parity parity, std::size_t k0, std::size_t k1) const {
   using namespace d3q15;
   using simd::lanes;
   using simd::Vec;
@@ -90,7 +110,7 @@ void Walls<T>::apply(Field<T>& f, Parity parity) const {
   const PopulationSlots slots = PopulationSlots::of(f, parity);
   const int side = int(parity);
   T* base = f.component(0);
-  for (std::size_t k = 0; k < nodes_.size();) {
+  for (std::size_t k = k0; k < k1;) {
     const Node& node = nodes_[k];
     T* p = base + node.index;
     const Pattern& pattern = patterns_[std::size_t(node.pattern)];

@@ -220,6 +220,13 @@ void Level<T>::replace_populations(const std::function<void(const Field<T>&, Fie
 
 template <class T>
 void Level<T>::add_body_force() {
+  const Index3 n = f_.interior();
+  add_body_force_rows(slots_, 0, n[1], 0, n[2]);
+}
+
+template <class T>
+void Level<T>::add_body_force_rows(const PopulationSlots& at, int y_lo, int y_hi, int z_lo,
+                                   int z_hi) {
   const auto& g = spec_.body_force;
   if (g[0] == 0 && g[1] == 0 && g[2] == 0) return;
   const Box& b = walls_.fluid_box();
@@ -227,9 +234,9 @@ void Level<T>::add_body_force() {
     const T df =
         T(3.0 * d3q15::E[i] * (d3q15::cx[i] * g[0] + d3q15::cy[i] * g[1] + d3q15::cz[i] * g[2]));
     if (df == T(0)) continue;
-    T* fi = f_.component(0) + slots_.at[i];
-    for (int z = b.lo[2]; z < b.hi[2]; ++z)
-      for (int y = b.lo[1]; y < b.hi[1]; ++y) {
+    T* fi = f_.component(0) + at.at[i];
+    for (int z = std::max(z_lo, b.lo[2]); z < std::min(z_hi, b.hi[2]); ++z)
+      for (int y = std::max(y_lo, b.lo[1]); y < std::min(y_hi, b.hi[1]); ++y) {
         T* row = fi + f_.index(0, y, z);
         for (int x = b.lo[0]; x < b.hi[0]; ++x) row[x] += df;
       }

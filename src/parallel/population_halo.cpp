@@ -188,7 +188,12 @@ template <class T>
 void PopulationHalo<T>::copy_x_row(Field<T>& f, int y, int z) const {
   if (!in_move_ || !x_by_planes_)
     throw std::logic_error("PopulationHalo::copy_x_row outside a move copying x by planes");
-  const bool pull = move_ == Move::pull;
+  copy_x_row(f, y, z, move_);
+}
+
+template <class T>
+void PopulationHalo<T>::copy_x_row(Field<T>& f, int y, int z, Move move) const {
+  const bool pull = move == Move::pull;
   for (const Link& l : links_) {
     if (!l.x_self) continue;
     // As copy_self, for the nodes of the slabs that row (y, z)'s sweep made. A pull: from the

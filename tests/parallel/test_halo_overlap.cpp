@@ -45,22 +45,6 @@ LevelSpec spec_of(const Case& c, const Index3& grid, Streaming streaming) {
 }
 
 template <class T>
-void start(Level<T>& level) {
-  level.set_equilibrium([](int x, int y, int z) {
-    return d3q15::Moments{1.0 / 3 + 0.001 * std::cos(0.7 * z), 0.02 * std::sin(0.5 * x + 0.3 * y),
-                          0.01 * std::cos(0.4 * x) * std::sin(0.25 * z),
-                          0.015 * std::sin(0.4 * y + 0.2 * x)};
-  });
-}
-
-std::size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return std::max(a.size(), b.size());
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) n += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
-  return n;
-}
-
-template <class T>
 void compare_orders(const Case& c, Streaming streaming) {
   const int rank = test::world_rank();
   for (const Index3& grid : test::rank_grids(test::world_size())) {
@@ -70,8 +54,8 @@ void compare_orders(const Case& c, Streaming streaming) {
     Level<T> overlapped(MPI_COMM_WORLD, spec_of(c, grid, streaming));
     Level<T> reference(MPI_COMM_WORLD, spec_of(c, grid, streaming));
     reference.set_overlap(false);
-    start(overlapped);
-    start(reference);
+    test::set_wavy_state(overlapped);
+    test::set_wavy_state(reference);
     const int planes = overlapped.populations().interior()[2];
     for (int step = 1; step <= 9; ++step) {
       if (streaming == Streaming::two_array) {
@@ -89,7 +73,7 @@ void compare_orders(const Case& c, Streaming streaming) {
       const auto a = test::gather_populations(overlapped);
       const auto b = test::gather_populations(reference);
       if (rank == 0) {
-        EXPECT_EQ(differing(a, b), 0u) << where << ", step " << step;
+        EXPECT_EQ(test::bitwise_differing(a, b), 0u) << where << ", step " << step;
         EXPECT_EQ(a.size(), std::size_t(d3q15::Q) * c.nodes[0] * c.nodes[1] * c.nodes[2]);
       }
     }

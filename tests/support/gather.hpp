@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "winglbm/lbm/level.hpp"
@@ -79,6 +80,25 @@ template <class T>
 std::vector<double> gather_populations(const Level<T>& level) {
   return gather_nodes(level, d3q15::Q, [&](int x, int y, int z, double* out) {
     for (int i = 0; i < d3q15::Q; ++i) out[i] = level.population(i, x, y, z);
+  });
+}
+
+// How many of two gathered arrays' numbers differ in any bit (the sizes' larger if they differ).
+inline std::size_t bitwise_differing(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return std::max(a.size(), b.size());
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) n += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
+  return n;
+}
+
+// A smooth state of small waves in p and u on every node: the start of the tests that compare
+// two orders of the same steps bit for bit.
+template <class T>
+void set_wavy_state(Level<T>& level) {
+  level.set_equilibrium([](int x, int y, int z) {
+    return d3q15::Moments{1.0 / 3 + 0.001 * std::cos(0.7 * z), 0.02 * std::sin(0.5 * x + 0.3 * y),
+                          0.01 * std::cos(0.4 * x) * std::sin(0.25 * z),
+                          0.015 * std::sin(0.4 * y + 0.2 * x)};
   });
 }
 

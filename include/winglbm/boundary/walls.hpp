@@ -44,6 +44,11 @@ class Walls {
   // stored with `parity` (lattice/population_slots.hpp). Swapped: after an in-place even sweep
   // and the pull halo, the bounced-back values go to the ghost slots the odd sweep reads.
   void apply(Field<T>& f, Parity parity = Parity::canonical) const;
+  // The same on the wall nodes of rows y in [y_lo, y_hi) of planes z in [z_lo, z_hi) only
+  // (local coordinates), for a sweep that treats its rows as it goes (Level::step_pair). In
+  // swapped parity a node's refills and force touch only the slots its own odd-sweep update
+  // reads; in canonical parity its own slots and the ghost slots it pushed out.
+  void apply_rows(Field<T>& f, Parity parity, int y_lo, int y_hi, int z_lo, int z_hi) const;
   std::size_t owned_wall_nodes() const { return nodes_.size(); }
   // The owned nodes that are not wall nodes, as a box in local coordinates.
   const Box& fluid_box() const { return fluid_box_; }
@@ -60,6 +65,8 @@ class Walls {
     std::int64_t index;
     std::int64_t pattern;  // in patterns_
   };
+  // nodes_[k0, k1) (k0 the first of a run or not in one), in order.
+  void apply_nodes(Field<T>& f, Parity parity, std::size_t k0, std::size_t k1) const;
   std::vector<Pattern> patterns_;
   std::vector<Node> nodes_;
   std::vector<char> run_start_;  // per node: the first of a run of simd::lanes alike

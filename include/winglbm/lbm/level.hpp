@@ -73,6 +73,20 @@ class Level {
   // order (the halo's rows first), with an operator that has a tap (BGK; others ignore it);
   // in place, only from the canonical state (refused otherwise).
   void step(const std::function<void(int)>& after_plane = {}, RowTap<T>* tap = nullptr);
+  // Two steps, bitwise step(); step(), in one pass over memory where it can (temporal
+  // blocking of the in-place pair, src/lbm/level_pair.cpp): from the canonical state the even
+  // sweep and the odd sweep run together plane by plane, the odd one a few planes behind, in
+  // tiles of rows, so that the odd sweep finds in the cache what the even one left there. The
+  // planes next to a neighbour rank (or this rank across a periodic z) wait for the halo and
+  // are stepped after the pass. Without the conditions of can_step_pair() it is step(); step().
+  void step_pair();
+  // In place, canonical, no neighbour rank along x or y nor this rank across a periodic y
+  // (their halo slots lie in every plane), at least 4 planes on every rank, and no energy or
+  // health asked of the next step. The same on every rank when they were asked alike.
+  bool can_step_pair() const;
+  // Rows per tile of step_pair()'s pass (default 16; for tests and benchmarks).
+  void set_pair_tile_rows(int rows) { pair_tile_rows_ = rows < 1 ? 1 : rows; }
+
   // With a clock set, step() adds the seconds of its halo exchange to it (run --profile): with
   // the overlap, the seconds spent in the halo's calls, not those of the sweep between them.
   void set_halo_timer(double* seconds) { halo_timer_ = seconds; }
@@ -139,6 +153,8 @@ class Level {
 
  private:
   void add_body_force();
+  // The same on rows y in [y_lo, y_hi) of planes z in [z_lo, z_hi), stored as `at`.
+  void add_body_force_rows(const PopulationSlots& at, int y_lo, int y_hi, int z_lo, int z_hi);
   void set_parity(Parity p) {
     parity_ = p;
     slots_ = PopulationSlots::of(f_, p);
@@ -155,6 +171,7 @@ class Level {
   AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau
   double* halo_timer_ = nullptr;
   bool overlap_ = true;
+  int pair_tile_rows_ = 16;
   bool energy_requested_ = false;
   RowWeights energy_weights_;
   RowEnergy energy_;

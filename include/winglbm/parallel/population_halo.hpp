@@ -63,6 +63,9 @@ class PopulationHalo {
   void begin_copying_x_by_planes() { x_by_planes_ = true; }
   void copy_x_planes(Field<T>& f, int z_lo, int z_hi) const;
   void copy_x_row(Field<T>& f, int y, int z) const;
+  // The same copies of `move` outside a move of the exchange (begin .. finish): for a sweep
+  // that makes two steps in one pass (Level::step_pair), whose pulled and pushed rows mingle.
+  void copy_x_row(Field<T>& f, int y, int z, Move move) const;
 
  private:
   void move(Field<T>& f, Move move);
