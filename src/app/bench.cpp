@@ -6,7 +6,9 @@
 // own cost) and one uniform level of as many updates per step (the multi-block overhead as
 // the issue defines it, which also holds the kernel's dependence on box shapes), timed in
 // turn within each repeat, and where the two-level step spends its time, phase by phase.
-// With --calibrate, both on the ranks running, kept for check's time estimates.
+// With --calibrate, both on the ranks running, kept for check's time estimates. With --pair,
+// two in-place steps in one pass (Level::step_pair, temporal blocking) against two steps, on
+// the paper's coarse level's boundaries (walls in y and z, periodic x), in turn per repeat.
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include <ctime>
 #include <functional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "winglbm/app/calibration.hpp"
@@ -242,6 +245,52 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
   return {mlups, updates * o.steps / median(two_level_seconds) / 1e6};
 }
 
+// --pair: Level::step_pair against two calls of Level::step on one level (both advance the
+// same state), timed in turn within each repeat; MLUPS of the best repeat of each and the
+// median of the repeats' ratios. Returns the pair's best.
+template <class T>
+double bench_pair(const BenchOptions& o, MPI_Comm world, int rank, int size) {
+  LevelSpec spec;
+  spec.nodes = {o.cells, o.cells, o.cells};
+  spec.periodic = {true, false, false};
+  spec.tau = 0.6;
+  spec.collision = bench_collision(o);
+  spec.rank_grid = {1, 1, size};
+  spec.streaming = Streaming::aa;
+  Level<T> level(world, spec);
+  level.set_equilibrium(bench_flow);
+  if (!level.can_step_pair())
+    throw std::invalid_argument(
+        "bench --pair: the pass needs at least 4 planes per rank (--cells " +
+        std::to_string(o.cells) + " over " + std::to_string(size) + " ranks)");
+  const int pairs = std::max(1, o.steps / 2);
+  const double updates = 2.0 * pairs * double(o.cells) * o.cells * o.cells;
+  for (int s = 0; s < o.warmup; ++s) level.step_pair();
+  double best_two = 1e300, best_pair = 1e300;
+  std::vector<double> ratios;
+  for (int r = 0; r < o.repeats; ++r) {
+    const double two = timed(world, pairs, [&] {
+      level.step();
+      level.step();
+    });
+    const double one_pass = timed(world, pairs, [&] { level.step_pair(); });
+    best_two = std::min(best_two, two);
+    best_pair = std::min(best_pair, one_pass);
+    ratios.push_back(two / one_pass);
+    if (rank == 0)
+      std::printf("bench: pair repeat %d: two steps %.2f MLUPS, one pass %.2f MLUPS (x %.3f)\n",
+                  r + 1, updates / two / 1e6, updates / one_pass / 1e6, two / one_pass);
+  }
+  if (rank == 0)
+    std::printf(
+        "bench: pair: %d^3 nodes, x periodic, walls on y and z, %d ranks along z, %s, %s; "
+        "best repeats: two steps %.2f MLUPS, one pass %.2f MLUPS; one pass faster x %.3f "
+        "(median of the repeats' ratios)\n",
+        o.cells, size, o.precision.c_str(), o.collision.c_str(), updates / best_two / 1e6,
+        updates / best_pair / 1e6, median(ratios));
+  return updates / best_pair / 1e6;
+}
+
 // The immersed boundary's forcing (the paper's 5 iterations) of a sphere of points centred in
 // a periodic level of side `side`, on the ranks running, for two sphere sizes: the seconds of
 // one forcing as fixed + per point (its collectives, waits included), each from the median
@@ -361,6 +410,12 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
       if (rank == 0)
         std::printf("ib: %.3f ms fixed + %.3f us per point per forcing (%d ranks)\n", 1e3 * fixed,
                     1e6 * per_point, size);
+      return 0;
+    }
+    if (o.pair) {
+      const double m = o.precision == "double" ? bench_pair<double>(o, world, rank, size)
+                                               : bench_pair<float>(o, world, rank, size);
+      if (rank == 0) std::printf("mlups=%.2f\n", m);
       return 0;
     }
     const Index3 cube{o.cells, o.cells, o.cells};

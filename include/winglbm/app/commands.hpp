@@ -39,6 +39,9 @@ struct BenchOptions {
   // Time the immersed boundary's forcing alone (two spheres of points in the --cells cube):
   // ms per forcing of each, and the fit fixed + per point.
   bool ib = false;
+  // Time Level::step_pair (two in-place steps in one pass) against step(); step() in turn
+  // within each repeat, on a cube of --cells walled in y and z, periodic in x, split along z.
+  bool pair = false;
   // the population storage: aa (in place, the runs' default) or two_array
   std::string streaming = "aa";
   // the collision operator timed: bgk, trt or mrt (as lattice.collision, default parameters)
