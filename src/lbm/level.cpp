@@ -60,6 +60,7 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
 
 template <class T>
 void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap) {
+  if (pair_open_) throw std::logic_error("Level::step between begin_pair and finish_pair");
   // The kinetic energy of the state at t, if asked for, row by row as the sweep comes to it.
   const bool measure = energy_requested_;
   if (measure) energy_.start(f_.interior(), std::move(energy_weights_));

@@ -30,6 +30,7 @@
 // after the odd sweep of it and of the plane beside it wait for those.
 #include <algorithm>
 #include <climits>
+#include <stdexcept>
 
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/lbm/stream_collide_aa.hpp"
@@ -38,7 +39,7 @@ namespace winglbm {
 
 template <class T>
 bool Level<T>::can_step_pair() const {
-  if (spec_.streaming != Streaming::aa || parity_ != Parity::canonical) return false;
+  if (spec_.streaming != Streaming::aa || parity_ != Parity::canonical || pair_open_) return false;
   if (energy_requested_ || health_requested_) return false;
   // The same answer on every rank (their halos must agree): the thinnest box along z.
   int thinnest = INT_MAX;
@@ -66,9 +67,60 @@ void Level<T>::step_pair() {
     step();
     return;
   }
+  begin_pair({});
+  finish_pair();
+}
+
+template <class T>
+void Level<T>::pair_rows(bool odd, int y0, int y1, int z) {
+  if (y0 >= y1) return;
+  using Move = typename PopulationHalo<T>::Move;
+  const RowBlock block{y0, y1, z, z + 1};
+  const Move move = odd ? Move::push : Move::pull;
+  const bool x_rows = halo_.has_x_self();
+  int pending = -1;
+  auto copy_pending = [&](int y, int) {  // each row's x copies right after it
+    if (pending >= 0) halo_.copy_x_row(f_, pending, z, move);
+    pending = y;
+  };
+  auto none = [](int, int) {};
+  std::visit(
+      [&](const auto& collision) {
+        if (odd && x_rows)  // eq. (A.8)
+          stream_collide_in_place_rows(f_, collision, block, SweepKernel::lines, copy_pending);
+        else if (odd)
+          stream_collide_in_place_rows(f_, collision, block, SweepKernel::lines, none);
+        else if (x_rows)  // eq. (A.8), the collision half
+          collide_swap_rows(f_, collision, block, SweepKernel::lines, copy_pending);
+        else
+          collide_swap_rows(f_, collision, block, SweepKernel::lines, none);
+      },
+      collision_);
+  if (x_rows) copy_pending(-1, z);
+}
+
+template <class T>
+void Level<T>::pair_walls(Parity parity, int y0, int y1, int z) {
+  walls_.apply_rows(f_, parity, y0, y1, z, z + 1);                         // eq. (A.19)
+  add_body_force_rows(PopulationSlots::of(f_, parity), y0, y1, z, z + 1);  // eq. (A.9)
+}
+
+template <class T>
+void Level<T>::pair_halo(const std::function<void()>& part) {
+  const double t0 = halo_timer_ ? MPI_Wtime() : 0;
+  part();
+  if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
+}
+
+template <class T>
+void Level<T>::begin_pair(const std::vector<char>& held) {
+  if (pair_open_ || !can_step_pair())
+    throw std::logic_error("Level::begin_pair: a pair is open, or this level cannot pair");
   using Move = typename PopulationHalo<T>::Move;
   const Index3 n = f_.interior();
   const int ny = n[1], nz = n[2];
+  if (!held.empty() && int(held.size()) != nz)
+    throw std::logic_error("Level::begin_pair: one flag per plane");
   // A z side with a halo: a neighbour rank, or this rank across a periodic z.
   bool linked[2] = {false, false};  // [high side]
   for (int dy = -1; dy <= 1; ++dy)
@@ -76,109 +128,97 @@ void Level<T>::step_pair() {
       for (int side = 0; side < 2; ++side)
         linked[side] =
             linked[side] || dec_.neighbour[direction_index(dx, dy, side ? 1 : -1)] != MPI_PROC_NULL;
-  const bool x_rows = halo_.has_x_self();
-  // Planes whose parts wait for the halo, within `d` planes of a linked side: the walls after
-  // the even sweep of the boundary plane (d = 0), the odd updates of it and the plane next to
-  // it (1), the walls after the odd sweep of those and the next (2).
+  pair_linked_ = linked[0] || linked[1];
+  // Planes whose parts wait, within `d` planes of a linked side: the walls after the even
+  // sweep of the boundary plane (d = 0), the odd updates of it and the plane next to it (1),
+  // the walls after the odd sweep of those and the next (2); and the held planes' odd updates
+  // and the walls after the odd sweep of them and the planes beside them.
   auto near_link = [&](int z, int d) {
     return (linked[0] && z <= d) || (linked[1] && z >= nz - 1 - d);
   };
+  auto is_held = [&](int z) { return z >= 0 && z < nz && !held.empty() && held[z]; };
   auto halo_plane = [&](int z) { return near_link(z, 0); };
-  auto late_odd = [&](int z) { return near_link(z, 1); };
-  auto late_odd_walls = [&](int z) { return near_link(z, 2); };
-  const PopulationSlots swapped = PopulationSlots::of(f_, Parity::swapped);
-  const PopulationSlots canonical = PopulationSlots::of(f_, Parity::canonical);
-  auto halo = [&](auto&& part) {
-    const double t0 = halo_timer_ ? MPI_Wtime() : 0;
-    part();
-    if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
-  };
-  std::visit(
-      [&](const auto& collision) {
-        // The kernel over rows [y0, y1) of plane z, each row's x copies right after it.
-        auto rows = [&](bool odd, int y0, int y1, int z) {
-          if (y0 >= y1) return;
-          const RowBlock block{y0, y1, z, z + 1};
-          const Move move = odd ? Move::push : Move::pull;
-          int pending = -1;
-          auto copy_pending = [&](int y, int) {
-            if (pending >= 0) halo_.copy_x_row(f_, pending, z, move);
-            pending = y;
-          };
-          auto none = [](int, int) {};
-          if (odd && x_rows)
-            stream_collide_in_place_rows(f_, collision, block, SweepKernel::lines, copy_pending);
-          else if (odd)
-            stream_collide_in_place_rows(f_, collision, block, SweepKernel::lines, none);
-          else if (x_rows)
-            collide_swap_rows(f_, collision, block, SweepKernel::lines, copy_pending);
-          else
-            collide_swap_rows(f_, collision, block, SweepKernel::lines, none);
-          if (x_rows) copy_pending(-1, z);
-        };
-        auto even_walls = [&](int y0, int y1, int z) {  // eq. (A.19), then (A.9)
-          walls_.apply_rows(f_, Parity::swapped, y0, y1, z, z + 1);
-          add_body_force_rows(swapped, y0, y1, z, z + 1);
-        };
-        auto odd_walls = [&](int y0, int y1, int z) {
-          walls_.apply_rows(f_, Parity::canonical, y0, y1, z, z + 1);
-          add_body_force_rows(canonical, y0, y1, z, z + 1);
-        };
-        // 1. The even updates of the planes the pulled halo sends, then the sends.
-        const bool any_link = linked[0] || linked[1];
-        if (any_link) {
-          halo([&] { halo_.begin(Move::pull); });
-          if (x_rows) halo_.begin_copying_x_by_planes();
-          for (int z : {0, nz - 1})
-            if (halo_plane(z)) rows(false, 0, ny, z);
-          complete_sweep_stores();
-          halo([&] { halo_.send(f_); });
-        }
-        // 2. The pass, tile by tile (rows [y0, y1) of the odd sweep), plane by plane.
-        const int tile = pair_tile_rows_;
-        int even_from = 0, walls_from = 0, odd_walls_from = 0;
-        for (int y0 = 0; y0 < ny; y0 += tile) {
-          const int y1 = std::min(ny, y0 + tile);
-          const bool last = y1 == ny;
-          const int even_to = last ? ny : y1 + 2, walls_to = last ? ny : y1 + 1,
-                    odd_walls_to = last ? ny : y1 - 1;
-          for (int s = 0; s < nz + 3; ++s) {
-            if (s < nz && !halo_plane(s)) rows(false, even_from, even_to, s);
-            const int w = s - 1, o = s - 2, ow = s - 3;
-            if (w >= 0 && w < nz && !halo_plane(w)) even_walls(walls_from, walls_to, w);
-            if (o >= 0 && o < nz && !late_odd(o)) rows(true, y0, y1, o);
-            if (ow >= 0 && ow < nz && !late_odd_walls(ow))
-              odd_walls(odd_walls_from, std::max(odd_walls_from, odd_walls_to), ow);
-            if (any_link && s % 4 == 3) halo([&] { halo_.test(); });
-          }
-          even_from = even_to;
-          walls_from = walls_to;
-          odd_walls_from = std::max(odd_walls_from, odd_walls_to);
-        }
-        if (!any_link) return;
-        // 3. The pulled halo; the boundary planes' walls and odd updates; the pushed halo; the
-        //    walls after the odd sweep that waited for it.
-        complete_sweep_stores();
-        halo([&] { halo_.finish(f_); });
-        for (int z : {0, nz - 1})
-          if (halo_plane(z)) even_walls(0, ny, z);
-        halo([&] { halo_.begin(Move::push); });
-        if (x_rows) halo_.begin_copying_x_by_planes();
-        for (int z = 0; z < nz; ++z)
-          if (late_odd(z)) rows(true, 0, ny, z);
-        complete_sweep_stores();
-        halo([&] { halo_.send(f_); });
-        halo([&] { halo_.finish(f_); });
-        for (int z = 0; z < nz; ++z)
-          if (late_odd_walls(z)) odd_walls(0, ny, z);
-      },
-      collision_);
-  set_parity(Parity::canonical);
+  pair_late_odd_.assign(nz, 0);
+  pair_late_walls_.assign(nz, 0);
+  for (int z = 0; z < nz; ++z) {
+    pair_late_odd_[z] = near_link(z, 1) || is_held(z);
+    pair_late_walls_[z] = near_link(z, 2) || is_held(z - 1) || is_held(z) || is_held(z + 1);
+  }
+  // 1. The even updates of the planes the pulled halo sends, then the sends.
+  if (pair_linked_) {
+    pair_halo([&] { halo_.begin(Move::pull); });
+    if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
+    for (int z : {0, nz - 1})
+      if (halo_plane(z)) pair_rows(false, 0, ny, z);
+    complete_sweep_stores();
+    pair_halo([&] { halo_.send(f_); });
+  }
+  // 2. The pass, tile by tile (rows [y0, y1) of the odd sweep), plane by plane.
+  const int tile = pair_tile_rows_;
+  int even_from = 0, walls_from = 0, odd_walls_from = 0;
+  for (int y0 = 0; y0 < ny; y0 += tile) {
+    const int y1 = std::min(ny, y0 + tile);
+    const bool last = y1 == ny;
+    const int even_to = last ? ny : y1 + 2, walls_to = last ? ny : y1 + 1,
+              odd_walls_to = std::max(odd_walls_from, last ? ny : y1 - 1);
+    for (int s = 0; s < nz + 3; ++s) {
+      if (s < nz && !halo_plane(s)) pair_rows(false, even_from, even_to, s);
+      const int w = s - 1, o = s - 2, ow = s - 3;
+      if (w >= 0 && w < nz && !halo_plane(w)) pair_walls(Parity::swapped, walls_from, walls_to, w);
+      if (o >= 0 && o < nz && !pair_late_odd_[o]) pair_rows(true, y0, y1, o);
+      if (ow >= 0 && ow < nz && !pair_late_walls_[ow])
+        pair_walls(Parity::canonical, odd_walls_from, odd_walls_to, ow);
+      if (pair_linked_ && s % 4 == 3) pair_halo([&] { halo_.test(); });
+    }
+    even_from = even_to;
+    walls_from = walls_to;
+    odd_walls_from = odd_walls_to;
+  }
+  // 3. The pulled halo and the boundary planes' walls: the first step is whole.
+  if (pair_linked_) {
+    complete_sweep_stores();
+    pair_halo([&] { halo_.finish(f_); });
+    for (int z : {0, nz - 1})
+      if (halo_plane(z)) pair_walls(Parity::swapped, 0, ny, z);
+  }
+  set_parity(Parity::swapped);
+  pair_open_ = true;
 }
 
-template void Level<double>::step_pair();
-template void Level<float>::step_pair();
-template bool Level<double>::can_step_pair() const;
-template bool Level<float>::can_step_pair() const;
+template <class T>
+void Level<T>::finish_pair() {
+  if (!pair_open_) throw std::logic_error("Level::finish_pair without begin_pair");
+  using Move = typename PopulationHalo<T>::Move;
+  const Index3 n = f_.interior();
+  const int ny = n[1], nz = n[2];
+  // The odd updates that waited, the pushed halo, the walls after the odd sweep that waited.
+  if (pair_linked_) {
+    pair_halo([&] { halo_.begin(Move::push); });
+    if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
+  }
+  for (int z = 0; z < nz; ++z)
+    if (pair_late_odd_[z]) pair_rows(true, 0, ny, z);
+  complete_sweep_stores();
+  if (pair_linked_) {
+    pair_halo([&] { halo_.send(f_); });
+    pair_halo([&] { halo_.finish(f_); });
+  }
+  for (int z = 0; z < nz; ++z)
+    if (pair_late_walls_[z]) pair_walls(Parity::canonical, 0, ny, z);
+  set_parity(Parity::canonical);
+  pair_open_ = false;
+}
+
+#define WINGLBM_LEVEL_PAIR(T)                                   \
+  template void Level<T>::step_pair();                          \
+  template bool Level<T>::can_step_pair() const;                \
+  template void Level<T>::begin_pair(const std::vector<char>&); \
+  template void Level<T>::finish_pair();                        \
+  template void Level<T>::pair_rows(bool, int, int, int);       \
+  template void Level<T>::pair_walls(Parity, int, int, int);    \
+  template void Level<T>::pair_halo(const std::function<void()>&);
+WINGLBM_LEVEL_PAIR(double)
+WINGLBM_LEVEL_PAIR(float)
+#undef WINGLBM_LEVEL_PAIR
 
 }  // namespace winglbm

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <functional>
+#include <vector>
 
 #include "winglbm/boundary/walls.hpp"
 #include "winglbm/collision/any.hpp"
@@ -84,6 +85,18 @@ class Level {
   // (their halo slots lie in every plane), at least 4 planes on every rank, and no energy or
   // health asked of the next step. The same on every rank when they were asked alike.
   bool can_step_pair() const;
+  // step_pair() in two halves, for a level whose second step waits for something else (the
+  // coarse level of the two-level grid: its border layer is restricted from the fine level
+  // between its steps, and its interface stencil read after the first). begin_pair(held): the
+  // first step whole, and the second on every plane but the held ones (one flag per plane of
+  // this rank's box; empty: none) and those next to them or to a halo; the level is then
+  // swapped, as after step(), on the held planes and their neighbours' slots that they read
+  // (lattice/population_slots.hpp), and a step ahead elsewhere. finish_pair(): the rest of the
+  // second step. Between them the level must not be read or written except through slots() on
+  // the held planes; step() is refused. Needs can_step_pair() (throws std::logic_error).
+  void begin_pair(const std::vector<char>& held);
+  void finish_pair();
+  bool pair_open() const { return pair_open_; }
   // Rows per tile of step_pair()'s pass (default 16; for tests and benchmarks).
   void set_pair_tile_rows(int rows) { pair_tile_rows_ = rows < 1 ? 1 : rows; }
 
@@ -153,6 +166,11 @@ class Level {
 
  private:
   void add_body_force();
+  // step_pair's parts (level_pair.cpp): the kernel over rows [y0, y1) of plane z, with their
+  // x copies; the walls and body force after a sweep on them; a halo call, timed.
+  void pair_rows(bool odd, int y0, int y1, int z);
+  void pair_walls(Parity parity, int y0, int y1, int z);
+  void pair_halo(const std::function<void()>& part);
   // The same on rows y in [y_lo, y_hi) of planes z in [z_lo, z_hi), stored as `at`.
   void add_body_force_rows(const PopulationSlots& at, int y_lo, int y_hi, int z_lo, int z_hi);
   void set_parity(Parity p) {
@@ -172,6 +190,9 @@ class Level {
   double* halo_timer_ = nullptr;
   bool overlap_ = true;
   int pair_tile_rows_ = 16;
+  bool pair_open_ = false;                             // between begin_pair and finish_pair
+  bool pair_linked_ = false;                           // a z halo in the open pair
+  std::vector<char> pair_late_odd_, pair_late_walls_;  // per plane: left to finish_pair
   bool energy_requested_ = false;
   RowWeights energy_weights_;
   RowEnergy energy_;
