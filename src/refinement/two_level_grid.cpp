@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "winglbm/lattice/units.hpp"
 
@@ -126,8 +127,17 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
                       coarse_.slots());  // all packed already: reads nothing of the fine level
   lap(P::restrict_);
   // 3. Coarse level (t -> t + 2): collide-stream, equal-level (halo) communication, walls,
-  //    body force.
-  coarse_.step();
+  //    body force. Asked to pair (pair_next_two_steps), from the canonical state, the coarse
+  //    level's next step (t + 2 -> t + 4) is made here too on its planes away from the block,
+  //    in the same pass (Level::begin_pair), and on the held planes at this point of the next
+  //    step, once their border layer is restricted (Level::finish_pair).
+  if (coarse_.pair_open())
+    coarse_.finish_pair();
+  else if (std::exchange(pair_requested_, false) && coarse_.can_step_pair())
+    coarse_.begin_pair(held_coarse_planes());
+  else
+    coarse_.step();
+  pair_requested_ = false;
   lap(P::coarse_step);
   // 4. Coarse-to-fine: the interface stencil populations at t + 2, interpolated in space.
   c2f_->post(coarse_.populations(), coarse_.slots());
@@ -178,6 +188,7 @@ BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
 
 template <class T>
 void TwoLevelGrid<T>::restrict_all() {
+  refuse_in_pair("restrict_all");
   f2c_->restrict_to(fine_.populations(), fine_.slots(), coarse_.populations(), coarse_.slots());
   f2c_->restrict_interior(fine_.populations(), fine_.slots(), coarse_.populations(),
                           coarse_.slots());
@@ -185,13 +196,41 @@ void TwoLevelGrid<T>::restrict_all() {
 }
 
 template <class T>
+std::vector<char> TwoLevelGrid<T>::held_coarse_planes() const {
+  // The coarse planes the block covers, [lo, hi], and `reach` beyond: the interface stencils
+  // (up to 4 coarse nodes along a face's tangential axis, so one plane beyond the block) and
+  // the restricted border layer (inside it) lie there, with a plane to spare.
+  constexpr int reach = 2;
+  const BlockGeometry& b = spec_.block;
+  const int lo = b.origin[2] / 2 - reach, hi = (b.origin[2] + b.extent[2]) / 2 + reach;
+  const int planes = b.coarse_nodes()[2];
+  const Box& box = coarse_.decomposition().box;
+  std::vector<char> held(std::size_t(box.size(2)), 0);
+  for (int z = 0; z < box.size(2); ++z) {
+    const int g = box.lo[2] + z;
+    for (int k = lo; k <= hi && !held[z]; ++k)
+      held[z] = (b.periodic[2] ? ((k % planes) + planes) % planes : k) == g;
+  }
+  return held;
+}
+
+template <class T>
+void TwoLevelGrid<T>::refuse_in_pair(const char* what) const {
+  if (coarse_.pair_open())
+    throw std::logic_error(std::string("TwoLevelGrid::") + what +
+                           " between the two steps of a pair (the coarse level is half-stepped)");
+}
+
+template <class T>
 const Level<T>& TwoLevelGrid<T>::coarse() {
+  refuse_in_pair("coarse");
   if (coarse_stale_) restrict_all();
   return coarse_;
 }
 
 template <class T>
 Level<T>& TwoLevelGrid<T>::coarse_for_update() {
+  refuse_in_pair("coarse_for_update");
   if (coarse_stale_) restrict_all();
   coarse_stale_ = true;
   return coarse_;
@@ -205,6 +244,7 @@ Level<T>& TwoLevelGrid<T>::fine() {
 
 template <class T>
 void TwoLevelGrid<T>::set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
+  refuse_in_pair("set_equilibrium");
   const BlockGeometry& b = spec_.block;
   coarse_.set_equilibrium([&](int x, int y, int z) { return state(2 * x, 2 * y, 2 * z); });
   fine_.set_equilibrium([&](int x, int y, int z) {
@@ -217,6 +257,7 @@ void TwoLevelGrid<T>::set_equilibrium(const std::function<d3q15::Moments(int, in
 template <class T>
 template <class Fn>
 double TwoLevelGrid<T>::weighted_sum(Fn&& per_node) const {
+  refuse_in_pair("a sum over the levels");
   const BlockGeometry& b = spec_.block;
   double local = 0;
   for (const Level<T>* level : {&coarse_, &fine_}) {
@@ -273,6 +314,7 @@ RowWeights TwoLevelGrid<T>::fine_weights() const {
 // so this needs no restriction first, and a step's coarse sweep reads the same values.
 template <class T>
 double TwoLevelGrid<T>::kinetic_energy() const {
+  refuse_in_pair("kinetic_energy");
   double local =
       coarse_.local_kinetic_energy(coarse_weights()) + fine_.local_kinetic_energy(fine_weights());
   double total = 0;
@@ -282,6 +324,7 @@ double TwoLevelGrid<T>::kinetic_energy() const {
 
 template <class T>
 void TwoLevelGrid<T>::measure_energy_in_next_step() {
+  refuse_in_pair("measure_energy_in_next_step");
   coarse_.measure_energy_in_next_step(coarse_weights());
   fine_.measure_energy_in_next_step(fine_weights());  // taken by the first fine step
 }

@@ -15,6 +15,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/refinement/block_geometry.hpp"
@@ -78,6 +79,14 @@ class TwoLevelGrid {
   // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
   // steps the coarse nodes under the block lag behind the fine level until coarse() is read.
   void step(const std::function<void(int)>& after_fine_substep = {});
+  // Makes the coarse steps of the next two step() calls one pass over memory where the block
+  // does not reach (Level::begin_pair / finish_pair: bitwise two steps), if the next one starts
+  // from the canonical state (every other step; otherwise nothing changes). Between the two
+  // calls the coarse level is half-stepped: only the fine level may be read or written (the
+  // immersed boundary, forces), and the calls that read the coarse level (coarse(), the sums,
+  // set_equilibrium, shift_block, measuring the energy) throw std::logic_error.
+  void pair_next_two_steps() { pair_requested_ = true; }
+  bool in_pair() const { return coarse_.pair_open(); }
   // For benchmarks: the coarse step and the two fine steps of step() alone, with no interface
   // work (no restriction, no interface layer: the levels then hold no solution of the coupled
   // problem), so that step()'s time against this one is the interface's.
@@ -161,6 +170,9 @@ class TwoLevelGrid {
   RowWeights coarse_weights() const;
   RowWeights fine_weights() const;
   Prolongation prolongation() const;  // the interface's and the block shift's
+  // Per plane of this rank's coarse box: held by a pair (the block's planes and two beyond).
+  std::vector<char> held_coarse_planes() const;
+  void refuse_in_pair(const char* what) const;
 
   TwoLevelSpec spec_;
   MPI_Comm comm_ = MPI_COMM_NULL;  // for the interface messages (owned)
@@ -168,6 +180,7 @@ class TwoLevelGrid {
   std::unique_ptr<CoarseToFine<T>> c2f_;
   std::unique_ptr<FineToCoarse<T>> f2c_;
   TwoLevelProfile* profile_ = nullptr;
+  bool pair_requested_ = false;
   bool coarse_stale_ = true;  // the coarse nodes under the block wait for restrict_all()
 };
 
