@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override an input key: section.key=value");
   run_cmd->add_option("--out", run.out_dir, "output directory (overrides output.dir)");
   run_cmd->add_option("--restart", run.restart, "restart from a checkpoint: latest or FILE");
+  run_cmd->add_flag("--no-pair", run.no_pair,
+                    "step the coarse level one step at a time instead of two per pass over "
+                    "memory away from the fine block (the same results to the last bit)");
   run_cmd->add_flag("--profile", run.profile,
                     "print where the wall time went at the end (always in summary.json)");
 

@@ -208,7 +208,7 @@ std::map<std::string, double> with_model_parameters(std::map<std::string, double
 
 template <class T>
 int run_with(const RunPlan& input_plan, const std::optional<std::string>& restart, MPI_Comm world,
-             int rank, bool print_profile) {
+             int rank, bool print_profile, bool pair) {
   const Config& c = input_plan.config;
   const fs::path dir = c.output.dir;
 
@@ -403,8 +403,33 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
           ? std::max<long long>(1,
                                 std::llround(c.output.fields_every_periods * c.time.period_steps))
           : 0;
+  // What is due after the advance from fine step `from` to `to`.
+  auto fields_due_between = [&](long long from, long long to) {
+    bool due = fields_every > 0 && to / fields_every != from / fields_every;
+    for (double t : c.output.fields_at) {  // explicit times, at the first step reaching them
+      const long long at = std::llround(t * c.time.period_steps);
+      due = due || (from < at && at <= to);
+    }
+    return due;
+  };
+  auto checkpoint_due_between = [&](long long from, long long to) {
+    const int every = c.output.checkpoint_every_steps;
+    return every > 0 && to / every != from / every;
+  };
+  // Two advances in one pass over the coarse level where the block does not reach
+  // (SolverGrid::pair_next_two_steps, bitwise the same): only where nothing between them reads
+  // the coarse level. Between them the loop records the forces and nothing else; what turns up
+  // there unasked (a signal, a non-finite force, a progress line) waits one advance.
+  const bool may_pair =
+      pair && !sim.body_moves() && !history->reads_levels() && !std::getenv("WINGLBM_TEST_POISON");
   while (sim.step() < plan.derived.total_steps) {
     const long long before = sim.step();
+    if (may_pair && !sim.mid_pair()) {
+      const long long between = before + sim.fine_steps_per_advance();
+      if (between < plan.derived.total_steps && swept_step < 0 &&
+          !fields_due_between(before, between) && !checkpoint_due_between(before, between))
+        sim.pair_next_two_advances();
+    }
     try {
       sim.advance();
     } catch (const BlockAtWall& e) {  // raised before the step: the state is whole
@@ -419,13 +444,9 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
     const long long step = sim.step();
     profile.timed(RunProfile::history, [&] { history->record(sim, before, series.get()); });
-    bool fields_due = fields_every > 0 && step / fields_every != before / fields_every;
-    for (double t : c.output.fields_at) {  // explicit times, at the first step reaching them
-      const long long at = std::llround(t * c.time.period_steps);
-      fields_due = fields_due || (before < at && at <= step);
-    }
-    const int every = c.output.checkpoint_every_steps;
-    const bool checkpoint_due = every > 0 && step / every != before / every;
+    if (sim.mid_pair()) continue;
+    const bool fields_due = fields_due_between(before, step);
+    const bool checkpoint_due = checkpoint_due_between(before, step);
     poison_for_test(sim, before, step);
     // Every rank leaves the loop at the same step: agree on signals, on a non-finite force or
     // energy, and on whether rank 0's progress line is due.
@@ -575,8 +596,8 @@ int run_command(const RunOptions& options, MPI_Comm world) {
   }
   MPI_Barrier(world);
   return plan.config.lattice.precision == Precision::double_
-             ? run_with<double>(plan, restart, world, rank, options.profile)
-             : run_with<float>(plan, restart, world, rank, options.profile);
+             ? run_with<double>(plan, restart, world, rank, options.profile, !options.no_pair)
+             : run_with<float>(plan, restart, world, rank, options.profile, !options.no_pair);
 }
 
 }  // namespace winglbm

@@ -79,6 +79,8 @@ class RefinedGrid final : public SolverGrid<T> {
     grid_.step(after_fine_step);
   }
   int fine_steps_per_step() const override { return 2; }
+  void pair_next_two_steps() override { grid_.pair_next_two_steps(); }
+  bool in_pair() const override { return grid_.in_pair(); }
   double updates_per_step() const override { return grid_.updates_per_step(); }
   Level<T>& finest() override { return grid_.fine(); }
   const Level<T>& finest() const override { return grid_.fine(); }

@@ -86,6 +86,7 @@ class EnergyHistory final : public StepHistory<T> {
     append(series);
   }
   bool finite() const override { return std::isfinite(energy_); }
+  bool reads_levels() const override { return true; }
   std::string progress() const override {
     char text[96];
     std::snprintf(text, sizeof text, "E/U^2 %.4e", energy_);

@@ -15,6 +15,7 @@ struct RunOptions {
   std::string out_dir;                 // --out, overrides output.dir when not empty
   std::string restart;                 // --restart latest|FILE (issue #5)
   bool profile = false;                // --profile: print where the wall time went at the end
+  bool no_pair = false;  // --no-pair: step the coarse level one step at a time (same results)
 };
 
 struct CheckOptions {

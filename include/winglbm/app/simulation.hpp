@@ -59,6 +59,10 @@ class Simulation {
 
   // One coarse step (two fine steps) on two levels, one fine step on one level.
   void advance();
+  // The next two advances in one pass over memory where the grid can (SolverGrid::
+  // pair_next_two_steps); mid_pair() between them, when only the forces may be read.
+  void pair_next_two_advances() { grid_->pair_next_two_steps(); }
+  bool mid_pair() const { return grid_->in_pair(); }
   int fine_steps_per_advance() const { return grid_->fine_steps_per_step(); }
   long long step() const { return step_; }
   void set_step(long long s) { step_ = s; }

@@ -30,6 +30,12 @@ class SolverGrid {
   // steps) on two. `after_fine_step(s)` runs on the finest level after its s-th fine step.
   virtual void step(const std::function<void(int)>& after_fine_step) = 0;
   virtual int fine_steps_per_step() const = 0;
+  // Makes the next two step() calls one pass over memory where the grid can (the two-level
+  // grid's coarse level away from the block: TwoLevelGrid::pair_next_two_steps; bitwise the
+  // same), if the next one starts a pair. Between the two, in_pair(): only the finest level and
+  // the forces may be read (the other readers throw std::logic_error).
+  virtual void pair_next_two_steps() {}
+  virtual bool in_pair() const { return false; }
   // Lattice updates of one step(), all ranks.
   virtual double updates_per_step() const = 0;
 

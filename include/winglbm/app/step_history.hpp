@@ -35,6 +35,9 @@ class StepHistory {
   // Whether the newest values are finite; the force alone (true without wings).
   virtual bool finite() const = 0;
   virtual bool force_finite() const { return true; }
+  // Whether record() may read the levels between advances (the energy): then no two advances
+  // are paired (Simulation::pair_next_two_advances).
+  virtual bool reads_levels() const { return false; }
   // Its part of the progress line.
   virtual std::string progress() const = 0;
 };
