@@ -86,8 +86,9 @@ struct RunState {
   double energy_start = 0, energy_end = 0;
   bool interrupted = false;
   bool diverged = false;
-  long long diverged_step = -1;  // the step at which non-finite values were found
-  std::string stopped;           // why the run stopped early (the fine block at a wall), if it did
+  long long diverged_step = -1;   // the step at which non-finite values were found
+  std::string stopped;            // why the run stopped early (the fine block at a wall), if it did
+  long long paired_advances = 0;  // advances whose coarse step shared a pass with the next's
 };
 
 // Free flight's per-stroke values next to the means: the flight statistics of the period
@@ -133,7 +134,8 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
   o.add("stopped", r.stopped.empty() ? "null" : quote(r.stopped))
       .add("ranks", number(plan.ranks))
       .add("wall_seconds", number(r.seconds))
-      .add("mlups", number(r.mlups));
+      .add("mlups", number(r.mlups))
+      .add("coarse_steps_paired", number(2 * r.paired_advances));
   if (c.case_.model == Model::none) {
     o.add("kinetic_energy_start", number(r.energy_start))
         .add("kinetic_energy_end", number(r.energy_end));
@@ -444,7 +446,10 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
     const long long step = sim.step();
     profile.timed(RunProfile::history, [&] { history->record(sim, before, series.get()); });
-    if (sim.mid_pair()) continue;
+    if (sim.mid_pair()) {
+      ++state.paired_advances;
+      continue;
+    }
     const bool fields_due = fields_due_between(before, step);
     const bool checkpoint_due = checkpoint_due_between(before, step);
     poison_for_test(sim, before, step);
@@ -512,6 +517,12 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
           "%.1f ms per shift), %lld nodes filled from the coarse level on rank 0\n",
           log.shifts, log.seconds, 100 * log.seconds / std::max(state.seconds, 1e-9),
           log.shifts ? 1e3 * log.seconds / log.shifts : 0.0, log.filled_nodes);
+    }
+    if (plan.two_level) {
+      const long long coarse_steps = (step - state.start_step) / 2;
+      std::printf(
+          "coarse level %lld of %lld coarse steps two per pass over memory away from the block%s\n",
+          2 * state.paired_advances, coarse_steps, pair ? "" : " (--no-pair)");
     }
     std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
                 state.diverged ? "DIVERGED (non-finite values; the checkpoints are of steps before)"

@@ -1,6 +1,6 @@
 # `winglbm run` end to end: restart equivalence, SIGTERM, interrupted checkpoint writes,
 # refused restarts.
-foreach(t equivalence sigterm abort mismatch fields streaming streaming_two_level energy)
+foreach(t equivalence sigterm abort mismatch fields streaming streaming_two_level energy pair)
   add_test(NAME app_restart_${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:winglbm>
                    ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml

@@ -17,6 +17,10 @@
 #                forces.h5 and the final populations of both levels bitwise those of two
 #                arrays, on 2 and 1 ranks, also after a restart from a checkpoint written at
 #                an odd coarse step (the coarse level swapped) and from a two_array checkpoint.
+#   pair         two coarse steps per pass over memory away from the block (the default)
+#                against one at a time (--no-pair): forces.h5 and the final populations
+#                bitwise equal, on 2 and 1 ranks, and with checkpoints every 7 fine steps
+#                (boundaries where no pair may straddle) and a restart from one of them.
 #   mismatch     a restart from another configuration, a missing or a corrupt file: exit
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -128,6 +132,20 @@ streaming_two_level)
   run 2 --out two_to_aa "${two[@]}" --set time.periods=0.33666667
   run 2 --out two_to_aa "${aa[@]}" --set time.periods=0.66666667 --restart latest
   /usr/bin/python3 "$compare" two two_to_aa 0
+  ;;
+pair)
+  for np in 2 1; do
+    run $np --out single_$np --set time.periods=0.16666667 --no-pair
+    run $np --out paired_$np --set time.periods=0.16666667
+    /usr/bin/python3 "$compare" single_$np paired_$np 0
+    # the paired run did pair (50 coarse steps, all of them), the other none
+    grep -q '"coarse_steps_paired": 50,' paired_$np/summary.json
+    grep -q '"coarse_steps_paired": 0,' single_$np/summary.json
+  done
+  run 2 --out ticked --set time.periods=0.08333333 --set output.checkpoint_every_steps=7
+  run 2 --out ticked --set time.periods=0.16666667 --set output.checkpoint_every_steps=7 \
+    --restart latest
+  /usr/bin/python3 "$compare" single_2 ticked 0
   ;;
 mismatch)
   # A checkpoint of another configuration is refused, naming the key; so are a missing and a
