@@ -30,12 +30,35 @@
 // after the odd sweep of it and of the plane beside it wait for those.
 #include <algorithm>
 #include <climits>
+#include <cstdint>
 #include <stdexcept>
 
 #include "winglbm/lbm/level.hpp"
 #include "winglbm/lbm/stream_collide_aa.hpp"
 
 namespace winglbm {
+
+namespace {
+
+// part(a, b) for each run [a, b) of rows in [y0, y1) of plane z whose flag (per row, z-major,
+// ny rows per plane) is `value`, in order.
+template <class Part>
+void for_each_run(const std::vector<char>& flags, char value, int ny, int y0, int y1, int z,
+                  Part&& part) {
+  const char* f = flags.data() + std::size_t(z) * ny;
+  for (int y = y0; y < y1;) {
+    if (f[y] != value) {
+      ++y;
+      continue;
+    }
+    int end = y + 1;
+    while (end < y1 && f[end] == value) ++end;
+    part(y, end);
+    y = end;
+  }
+}
+
+}  // namespace
 
 template <class T>
 bool Level<T>::can_step_pair() const {
@@ -119,8 +142,8 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
   using Move = typename PopulationHalo<T>::Move;
   const Index3 n = f_.interior();
   const int ny = n[1], nz = n[2];
-  if (!held.empty() && int(held.size()) != nz)
-    throw std::logic_error("Level::begin_pair: one flag per plane");
+  if (!held.empty() && std::int64_t(held.size()) != std::int64_t(ny) * nz)
+    throw std::logic_error("Level::begin_pair: one flag per row");
   // A z side with a halo: a neighbour rank, or this rank across a periodic z.
   bool linked[2] = {false, false};  // [high side]
   for (int dy = -1; dy <= 1; ++dy)
@@ -131,19 +154,25 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
   pair_linked_ = linked[0] || linked[1];
   // Planes whose parts wait, within `d` planes of a linked side: the walls after the even
   // sweep of the boundary plane (d = 0), the odd updates of it and the plane next to it (1),
-  // the walls after the odd sweep of those and the next (2); and the held planes' odd updates
+  // the walls after the odd sweep of those and the next (2); and the held rows' odd updates
   // and the walls after the odd sweep of them and the planes beside them.
   auto near_link = [&](int z, int d) {
     return (linked[0] && z <= d) || (linked[1] && z >= nz - 1 - d);
   };
-  auto is_held = [&](int z) { return z >= 0 && z < nz && !held.empty() && held[z]; };
+  auto is_held = [&](int y, int z) {
+    return y >= 0 && y < ny && z >= 0 && z < nz && !held.empty() && held[std::size_t(z) * ny + y];
+  };
   auto halo_plane = [&](int z) { return near_link(z, 0); };
-  pair_late_odd_.assign(nz, 0);
-  pair_late_walls_.assign(nz, 0);
-  for (int z = 0; z < nz; ++z) {
-    pair_late_odd_[z] = near_link(z, 1) || is_held(z);
-    pair_late_walls_[z] = near_link(z, 2) || is_held(z - 1) || is_held(z) || is_held(z + 1);
-  }
+  pair_late_odd_.assign(std::size_t(ny) * nz, 0);
+  pair_late_walls_.assign(std::size_t(ny) * nz, 0);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y) {
+      bool held_beside = false;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy) held_beside = held_beside || is_held(y + dy, z + dz);
+      pair_late_odd_[std::size_t(z) * ny + y] = near_link(z, 1) || is_held(y, z);
+      pair_late_walls_[std::size_t(z) * ny + y] = near_link(z, 2) || held_beside;
+    }
   // 1. The even updates of the planes the pulled halo sends, then the sends.
   if (pair_linked_) {
     pair_halo([&] { halo_.begin(Move::pull); });
@@ -165,9 +194,12 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
       if (s < nz && !halo_plane(s)) pair_rows(false, even_from, even_to, s);
       const int w = s - 1, o = s - 2, ow = s - 3;
       if (w >= 0 && w < nz && !halo_plane(w)) pair_walls(Parity::swapped, walls_from, walls_to, w);
-      if (o >= 0 && o < nz && !pair_late_odd_[o]) pair_rows(true, y0, y1, o);
-      if (ow >= 0 && ow < nz && !pair_late_walls_[ow])
-        pair_walls(Parity::canonical, odd_walls_from, odd_walls_to, ow);
+      if (o >= 0 && o < nz)
+        for_each_run(pair_late_odd_, 0, ny, y0, y1, o,
+                     [&](int a, int b) { pair_rows(true, a, b, o); });
+      if (ow >= 0 && ow < nz)
+        for_each_run(pair_late_walls_, 0, ny, odd_walls_from, odd_walls_to, ow,
+                     [&](int a, int b) { pair_walls(Parity::canonical, a, b, ow); });
       if (pair_linked_ && s % 4 == 3) pair_halo([&] { halo_.test(); });
     }
     even_from = even_to;
@@ -197,14 +229,15 @@ void Level<T>::finish_pair() {
     if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
   }
   for (int z = 0; z < nz; ++z)
-    if (pair_late_odd_[z]) pair_rows(true, 0, ny, z);
+    for_each_run(pair_late_odd_, 1, ny, 0, ny, z, [&](int a, int b) { pair_rows(true, a, b, z); });
   complete_sweep_stores();
   if (pair_linked_) {
     pair_halo([&] { halo_.send(f_); });
     pair_halo([&] { halo_.finish(f_); });
   }
   for (int z = 0; z < nz; ++z)
-    if (pair_late_walls_[z]) pair_walls(Parity::canonical, 0, ny, z);
+    for_each_run(pair_late_walls_, 1, ny, 0, ny, z,
+                 [&](int a, int b) { pair_walls(Parity::canonical, a, b, z); });
   set_parity(Parity::canonical);
   pair_open_ = false;
 }

@@ -134,7 +134,7 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   if (coarse_.pair_open())
     coarse_.finish_pair();
   else if (std::exchange(pair_requested_, false) && coarse_.can_step_pair())
-    coarse_.begin_pair(held_coarse_planes());
+    coarse_.begin_pair(held_coarse_rows());
   else
     coarse_.step();
   pair_requested_ = false;
@@ -196,21 +196,28 @@ void TwoLevelGrid<T>::restrict_all() {
 }
 
 template <class T>
-std::vector<char> TwoLevelGrid<T>::held_coarse_planes() const {
-  // The coarse planes the block covers, [lo, hi], and `reach` beyond: the interface stencils
-  // (up to 4 coarse nodes along a face's tangential axis, so one plane beyond the block) and
-  // the restricted border layer (inside it) lie there, with a plane to spare.
+std::vector<char> TwoLevelGrid<T>::held_coarse_rows() const {
+  // The coarse rows (y, z) of the block's coarse nodes, [lo, hi] on each axis, and `reach`
+  // beyond: the interface stencils (up to 4 coarse nodes along a face's tangential axis, so
+  // one node beyond the block) and the restricted border layer (inside it) lie there, with one
+  // to spare. A row is swept whole (x along it), so rows, not nodes, are held.
   constexpr int reach = 2;
   const BlockGeometry& b = spec_.block;
-  const int lo = b.origin[2] / 2 - reach, hi = (b.origin[2] + b.extent[2]) / 2 + reach;
-  const int planes = b.coarse_nodes()[2];
   const Box& box = coarse_.decomposition().box;
-  std::vector<char> held(std::size_t(box.size(2)), 0);
-  for (int z = 0; z < box.size(2); ++z) {
-    const int g = box.lo[2] + z;
-    for (int k = lo; k <= hi && !held[z]; ++k)
-      held[z] = (b.periodic[2] ? ((k % planes) + planes) % planes : k) == g;
+  std::vector<char> near[2];  // [0: y, 1: z] per local index
+  for (int k = 0; k < 2; ++k) {
+    const int a = k + 1;
+    const int lo = b.origin[a] / 2 - reach, hi = (b.origin[a] + b.extent[a]) / 2 + reach;
+    const int nodes = b.coarse_nodes()[a];
+    near[k].assign(std::size_t(box.size(a)), 0);
+    for (int i = 0; i < box.size(a); ++i)
+      for (int c = lo; c <= hi && !near[k][i]; ++c)
+        near[k][i] = (b.periodic[a] ? ((c % nodes) + nodes) % nodes : c) == box.lo[a] + i;
   }
+  const int ny = box.size(1), nz = box.size(2);
+  std::vector<char> held(std::size_t(ny) * nz, 0);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y) held[std::size_t(z) * ny + y] = near[0][y] && near[1][z];
   return held;
 }
 

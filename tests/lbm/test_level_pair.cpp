@@ -8,7 +8,7 @@
 // on one rank: the row copies; a periodic z on one rank: this rank's own halo), body force,
 // the three operators, tiles of 1, 3 and 16 rows, double and float; and in two halves around
 // held planes (Level::begin_pair / finish_pair, the two-level grid's coarse step), the held
-// planes between the halves bitwise the reference's after its first step.
+// rows between the halves bitwise the reference's after its first step.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -61,11 +61,13 @@ void compare_with_two_steps(const Case& c, int tile) {
     // four planes on every rank.
     const bool pairs = grid[0] == 1 && grid[1] == 1 && !c.periodic[1] && c.nodes[2] / grid[2] >= 4;
     EXPECT_EQ(paired.can_step_pair(), pairs) << where;
-    // Pairs 2 and 4 in halves around held planes (the middle ones of each rank's box): the
-    // held planes between the halves are the reference's after its first step.
-    const int nz = paired.populations().interior()[2];
-    std::vector<char> held(nz, 0);
-    for (int z = nz / 2 - 1; z <= nz / 2; ++z) held[z] = 1;
+    // Pairs 2 and 4 in halves around held rows (a block in the middle of each rank's box): the
+    // held rows between the halves are the reference's after its first step.
+    const Index3 box = paired.populations().interior();
+    const int ny = box[1], nz = box[2];
+    std::vector<char> held(std::size_t(ny) * nz, 0);  // a block of rows in the middle
+    for (int z = nz / 2 - 1; z <= nz / 2; ++z)
+      for (int y = ny / 3; y < 2 * ny / 3; ++y) held[std::size_t(z) * ny + y] = 1;
     for (int pair = 1; pair <= 4; ++pair) {
       if (pair % 2 == 1 || !pairs) {
         paired.step_pair();
@@ -76,13 +78,13 @@ void compare_with_two_steps(const Case& c, int tile) {
         const Index3 n = paired.populations().interior();
         std::size_t off = 0;
         for (int z = 0; z < n[2]; ++z)
-          for (int y = 0; y < n[1] && held[z]; ++y)
-            for (int x = 0; x < n[0]; ++x)
+          for (int y = 0; y < n[1]; ++y)
+            for (int x = 0; x < n[0] && held[std::size_t(z) * ny + y]; ++x)
               for (int i = 0; i < d3q15::Q; ++i) {
                 const T a = paired.population(i, x, y, z), b = reference.population(i, x, y, z);
                 off += std::memcmp(&a, &b, sizeof(T)) != 0;
               }
-        EXPECT_EQ(off, 0u) << where << ", held planes after the first half of pair " << pair;
+        EXPECT_EQ(off, 0u) << where << ", held rows after the first half of pair " << pair;
         paired.finish_pair();
       }
       reference.step();

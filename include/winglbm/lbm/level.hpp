@@ -88,12 +88,13 @@ class Level {
   // step_pair() in two halves, for a level whose second step waits for something else (the
   // coarse level of the two-level grid: its border layer is restricted from the fine level
   // between its steps, and its interface stencil read after the first). begin_pair(held): the
-  // first step whole, and the second on every plane but the held ones (one flag per plane of
-  // this rank's box; empty: none) and those next to them or to a halo; the level is then
-  // swapped, as after step(), on the held planes and their neighbours' slots that they read
-  // (lattice/population_slots.hpp), and a step ahead elsewhere. finish_pair(): the rest of the
-  // second step. Between them the level must not be read or written except through slots() on
-  // the held planes; step() is refused. Needs can_step_pair() (throws std::logic_error).
+  // first step whole, and the second on every row but the held ones (one flag per row of this
+  // rank's box, ny per plane, z-major; empty: none) and those beside them or next to a halo;
+  // the level is then swapped, as after step(), on the held rows (their slots() values are
+  // the state after one step, lattice/population_slots.hpp), and a step ahead elsewhere.
+  // finish_pair(): the rest of the second step. Between them the level must not be read or
+  // written except through slots() on the held rows; step() is refused. Needs
+  // can_step_pair() (throws std::logic_error).
   void begin_pair(const std::vector<char>& held);
   void finish_pair();
   bool pair_open() const { return pair_open_; }
@@ -192,7 +193,7 @@ class Level {
   int pair_tile_rows_ = 16;
   bool pair_open_ = false;                             // between begin_pair and finish_pair
   bool pair_linked_ = false;                           // a z halo in the open pair
-  std::vector<char> pair_late_odd_, pair_late_walls_;  // per plane: left to finish_pair
+  std::vector<char> pair_late_odd_, pair_late_walls_;  // per row: left to finish_pair
   bool energy_requested_ = false;
   RowWeights energy_weights_;
   RowEnergy energy_;

@@ -170,8 +170,8 @@ class TwoLevelGrid {
   RowWeights coarse_weights() const;
   RowWeights fine_weights() const;
   Prolongation prolongation() const;  // the interface's and the block shift's
-  // Per plane of this rank's coarse box: held by a pair (the block's planes and two beyond).
-  std::vector<char> held_coarse_planes() const;
+  // Per row of this rank's coarse box: held by a pair (the block's rows and two beyond).
+  std::vector<char> held_coarse_rows() const;
   void refuse_in_pair(const char* what) const;
 
   TwoLevelSpec spec_;
