@@ -3,6 +3,8 @@
 # run by ../shared/tools/roofline, taken right before and right after each figure (on a shared
 # host the two differ: the fraction is printed for both, lowest first), with the machine's load:
 #   1. the kernel (`bench --cells 160`): 1 and 2 ranks, double and float, two_array and aa;
+#      1b. two in-place steps in one pass against two steps (`bench --pair --cells 240`, the
+#      paper coarse level's boundaries), 2 ranks, double and float (a binary without it skips);
 #   2. the two-level step of the paper's grid (`bench --cells 480 --fine-fraction 0.25`) on 2
 #      ranks against one level of as many updates (bench prints both);
 #   3. the whole paper-grid flapping run (inputs/flapping_re100_base.toml, L = 40, Re_f = 100,
@@ -41,6 +43,21 @@ for precision in double float; do
         c=$c2
       done
     done
+  done
+done
+
+echo "## 1b. two in-place steps in one pass (the coarse level's pairs), bench --pair --cells 240, 2 ranks"
+for precision in double float; do
+  c=$(ceiling 2 "$precision")
+  for b in "${bins[@]}"; do
+    if ! "$b" bench --help | grep -q -- --pair; then continue; fi
+    mpirun "${flags[@]}" -np 2 "$b" bench --pair --cells 240 --steps 16 --repeat 5 \
+      --precision "$precision" >"$out/pair_$precision.txt"
+    grep '^bench: pair:' "$out/pair_$precision.txt"
+    m=$(sed -n 's/^mlups=//p' "$out/pair_$precision.txt")
+    c2=$(ceiling 2 "$precision")
+    echo "pair $precision ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load) ($b)"
+    c=$c2
   done
 done
 
