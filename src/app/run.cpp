@@ -422,13 +422,12 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   // (SolverGrid::pair_next_two_steps, bitwise the same): only where nothing between them reads
   // the coarse level. Between them the loop records the forces and nothing else; what turns up
   // there unasked (a signal, a non-finite force, a progress line) waits one advance.
-  const bool may_pair =
-      pair && !sim.body_moves() && !history->reads_levels() && !std::getenv("WINGLBM_TEST_POISON");
+  const bool may_pair = pair && !history->reads_levels() && !std::getenv("WINGLBM_TEST_POISON");
   while (sim.step() < plan.derived.total_steps) {
     const long long before = sim.step();
     if (may_pair && !sim.mid_pair()) {
       const long long between = before + sim.fine_steps_per_advance();
-      if (between < plan.derived.total_steps && swept_step < 0 &&
+      if (between < plan.derived.total_steps && swept_step < 0 && !sim.block_may_shift_soon() &&
           !fields_due_between(before, between) && !checkpoint_due_between(before, between))
         sim.pair_next_two_advances();
     }
@@ -494,7 +493,10 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
   }
   const long long step = sim.step();
-  state.energy_end = sim.kinetic_energy_density() * energy_scale;
+  // (A free flight that blew up between the two advances of a pair: the coarse level is
+  // half-stepped, and the energy is not taken.)
+  state.energy_end = sim.mid_pair() ? std::numeric_limits<double>::quiet_NaN()
+                                    : sim.kinetic_energy_density() * energy_scale;
   state.seconds = progress.elapsed_seconds();
   state.mlups = progress.mean_mlups(step - state.start_step);
 
@@ -514,9 +516,13 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
       const BlockShiftLog& log = sim.block_shifts();
       std::printf(
           "fine block  followed the body: %lld shifts, %.3f s in all (%.2f %% of the run, "
-          "%.1f ms per shift), %lld nodes filled from the coarse level on rank 0\n",
+          "%.1f ms per shift), %lld nodes filled from the coarse level on rank 0%s\n",
           log.shifts, log.seconds, 100 * log.seconds / std::max(state.seconds, 1e-9),
-          log.shifts ? 1e3 * log.seconds / log.shifts : 0.0, log.filled_nodes);
+          log.shifts ? 1e3 * log.seconds / log.shifts : 0.0, log.filled_nodes,
+          log.delayed ? (", " + std::to_string(log.delayed) +
+                         " of them one coarse step late (due within a pair)")
+                            .c_str()
+                      : "");
     }
     if (plan.two_level) {
       const long long coarse_steps = (step - state.start_step) / 2;

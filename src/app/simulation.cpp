@@ -82,6 +82,27 @@ void Simulation<T>::follow_body() {
                       ": the run stops here (enlarge grid.fine_L or grid.domain_L)");
 }
 
+// No shift can be due at the start of the advance after the next one when the body centre
+// is within one coarse cell (2 fine cells) of the block centre on every axis the block
+// follows, with room for what the body can move in the next advance: per fine step twice its
+// speed and 0.05 fine cells (its speed changes by far less per step). Else the next two
+// advances are not paired (run.cpp); should the bound fail, the shift waits one advance.
+template <class T>
+bool Simulation<T>::block_may_shift_soon() const {
+  if ((!free_ && !prescribed_) || !grid_->block() || !follow_) return false;
+  const BlockGeometry& b = *grid_->block();
+  const kinematics::BodyState& s = body_->state();
+  const double reach = grid_->fine_steps_per_step() * (2 * s.velocity.norm() + 0.05);
+  for (int a = 0; a < 3; ++a) {
+    if (b.faces[a][0] == FaceKind::periodic) continue;  // the block spans the axis
+    const int w = b.domain_cells[a];
+    double d = s.centre[a] - (b.origin[a] + b.extent[a] / 2.0);
+    if (b.periodic[a]) d -= w * std::round(d / w);  // nearest image, as follow_shift
+    if (std::abs(d) + reach > 2) return true;
+  }
+  return false;
+}
+
 // The block's domain position of fine node 0 as the body sees it: on a periodic axis the
 // body centre is not wrapped (it flies on), so the image of the block nearest to it.
 template <class T>
@@ -105,6 +126,12 @@ void Simulation<T>::shift_block_to_body() {
   // One decision for all ranks (the body state is the same on every rank; this makes sure).
   MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->finest().decomposition().comm);
   if (by == Index3{0, 0, 0}) return;
+  // Between the two advances of a pair the coarse level is half-stepped and the block stays:
+  // the shift comes after the pair (block_may_shift_soon keeps this rare).
+  if (grid_->in_pair()) {
+    ++shifts_.delayed;
+    return;
+  }
   const double t0 = MPI_Wtime();
   try {
     const BlockShiftCounts n = grid_->shift_block(by);

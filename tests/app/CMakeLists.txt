@@ -16,7 +16,7 @@ target_compile_definitions(test_app_plan_memory PRIVATE WINGLBM_INPUTS="${WINGLB
 winglbm_test(test_app_health SOURCES test_health.cpp PROCESSES 1 2 LABELS unit mpi)
 
 # Free flight: restart across block shifts, the block stopped by a wall.
-foreach(t restart translate wall streaming)
+foreach(t restart translate wall streaming pair)
   add_test(NAME app_free_flight_${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/free_flight.sh $<TARGET_FILE:winglbm>
                    ${WINGLBM_INPUTS}/flapping_re1190_nm336_free_reduced.toml

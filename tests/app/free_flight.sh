@@ -10,6 +10,10 @@
 #   streaming in-place streaming (lattice.streaming = "aa") with block shifts: forces.h5 (body
 #             state included) and the final populations bitwise those of two arrays, also
 #             through a restart from an aa checkpoint written at an odd coarse step.
+#   pair      the coarse steps paired (the default) against one at a time (--no-pair), with
+#             block shifts: forces.h5 (body state included) and the final populations bitwise
+#             equal (no shift fell within a pair: the log says none came late), and the
+#             paired run did pair.
 #   wall      a body started next to the floor falls until the block would reach the wall:
 #             exit status 1, the reason on stderr and in summary.json, a checkpoint written.
 # Usage: free_flight.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -30,6 +34,15 @@ mkdir -p "$work"
 cd "$work"
 shifts() { sed -n 's/.*followed the body: \([0-9]*\) shifts.*/\1/p' "$1"; }
 case $test in
+pair)
+  run 2 --out single --set time.periods=0.6 --no-pair >single.log
+  run 2 --out paired --set time.periods=0.6 >paired.log
+  grep "followed the body" single.log paired.log
+  [ "$(shifts paired.log)" -ge 2 ] || { echo "expected block shifts"; exit 1; }
+  if grep -q "one coarse step late" paired.log; then echo "a shift fell within a pair"; exit 1; fi
+  /usr/bin/python3 -c "import json, sys; n = json.load(open('paired/summary.json'))['coarse_steps_paired']; print('paired coarse steps', n); sys.exit(0 if n > 0 else 1)"
+  /usr/bin/python3 "$compare" single paired 0
+  ;;
 restart)
   # 240 = 120 + 120 fine steps (T = 400).
   run 2 --out straight --set time.periods=0.6 >straight.log

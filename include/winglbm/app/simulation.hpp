@@ -50,6 +50,7 @@ struct BlockShiftLog {
   long long shifts = 0;
   double seconds = 0;
   long long filled_nodes = 0;  // this rank's nodes filled from the coarse level
+  long long delayed = 0;       // shifts due between the two advances of a pair, made after it
 };
 
 template <class T>
@@ -63,6 +64,9 @@ class Simulation {
   // pair_next_two_steps); mid_pair() between them, when only the forces may be read.
   void pair_next_two_advances() { grid_->pair_next_two_steps(); }
   bool mid_pair() const { return grid_->in_pair(); }
+  // Whether the block may have to follow the body at the start of the next advance but one
+  // (then the next two advances are not paired): block_may_shift_soon (simulation.cpp).
+  bool block_may_shift_soon() const;
   int fine_steps_per_advance() const { return grid_->fine_steps_per_step(); }
   long long step() const { return step_; }
   void set_step(long long s) { step_ = s; }
