@@ -94,11 +94,7 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
   const auto move =
       in_place && even ? PopulationHalo<T>::Move::pull : PopulationHalo<T>::Move::push;
   Field<T>& streamed = in_place ? f_ : f_next_;
-  auto halo = [&](auto&& part) {
-    const double t0 = halo_timer_ ? MPI_Wtime() : 0;
-    part();
-    if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
-  };
+  auto halo = [&](const std::function<void()>& part) { timed_halo(part); };
   const Index3 n = f_.interior();
   const std::optional<RowBlock> interior =
       overlap_ ? interior_rows(dec_, n, halo_.has_x_self()) : std::nullopt;

@@ -19,15 +19,21 @@
 // So the odd update of row (y, z) may run once the even updates of the rows (y +- 1, z +- 1)
 // and the walls and force after the even sweep at (y, z) are done; those at (y, z) once the
 // even updates of the rows beside it are; and the walls and force after the odd sweep at
-// (y, z) once the odd updates of the rows beside it are. The pass goes plane by plane: the
+// (y, z) once the odd updates of the rows beside it are. One more order the test found: the
+// line kernels sweep the ghost lanes x = -1 and n too, and the odd kernel's ghost lane of a
+// row overwrites a slot that an edge wall node of a row beside it reads in its refill after
+// the even sweep (what it pushed out, in its own slot): so the walls after the even sweep of a
+// row come before the odd updates of the rows beside it. The pass goes plane by plane: the
 // even sweep of plane z, the walls after it of plane z - 1, the odd sweep of z - 2, the walls
-// after it of z - 3; in tiles of rows, each tile taking one row more of the even sweep and of
-// its walls, and one row fewer of the walls after the odd sweep, than its own rows, so that the
-// next tile's first rows find what they need.
+// after it of z - 3; in tiles of rows [y0, y1) of the odd sweep, the even sweep taking rows up
+// to y1 + 1, its walls up to y1, the walls after the odd sweep up to y1 - 2 (each range going
+// on from where the last tile's stopped).
 // A plane next to a neighbour rank along z (or this rank across a periodic z): its even update
 // comes first, so that the pulled halo can fly during the pass; its walls after the even sweep
-// and its odd update wait for that halo, after the pass, and then the pushed halo; the walls
-// after the odd sweep of it and of the plane beside it wait for those.
+// wait for that halo, and so do the odd updates of it and of the plane next to it (after the
+// pass, with the pushed halo); the walls after the odd sweep of those and the next wait for
+// the push. Held rows (begin_pair) wait for finish_pair, and so do the walls after the odd
+// sweep of the rows beside them.
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -129,7 +135,7 @@ void Level<T>::pair_walls(Parity parity, int y0, int y1, int z) {
 }
 
 template <class T>
-void Level<T>::pair_halo(const std::function<void()>& part) {
+void Level<T>::timed_halo(const std::function<void()>& part) {
   const double t0 = halo_timer_ ? MPI_Wtime() : 0;
   part();
   if (halo_timer_) *halo_timer_ += MPI_Wtime() - t0;
@@ -175,12 +181,12 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
     }
   // 1. The even updates of the planes the pulled halo sends, then the sends.
   if (pair_linked_) {
-    pair_halo([&] { halo_.begin(Move::pull); });
+    timed_halo([&] { halo_.begin(Move::pull); });
     if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
     for (int z : {0, nz - 1})
       if (halo_plane(z)) pair_rows(false, 0, ny, z);
     complete_sweep_stores();
-    pair_halo([&] { halo_.send(f_); });
+    timed_halo([&] { halo_.send(f_); });
   }
   // 2. The pass, tile by tile (rows [y0, y1) of the odd sweep), plane by plane.
   const int tile = pair_tile_rows_;
@@ -200,7 +206,7 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
       if (ow >= 0 && ow < nz)
         for_each_run(pair_late_walls_, 0, ny, odd_walls_from, odd_walls_to, ow,
                      [&](int a, int b) { pair_walls(Parity::canonical, a, b, ow); });
-      if (pair_linked_ && s % 4 == 3) pair_halo([&] { halo_.test(); });
+      if (pair_linked_ && s % 4 == 3) timed_halo([&] { halo_.test(); });
     }
     even_from = even_to;
     walls_from = walls_to;
@@ -209,7 +215,7 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
   // 3. The pulled halo and the boundary planes' walls: the first step is whole.
   if (pair_linked_) {
     complete_sweep_stores();
-    pair_halo([&] { halo_.finish(f_); });
+    timed_halo([&] { halo_.finish(f_); });
     for (int z : {0, nz - 1})
       if (halo_plane(z)) pair_walls(Parity::swapped, 0, ny, z);
   }
@@ -225,15 +231,15 @@ void Level<T>::finish_pair() {
   const int ny = n[1], nz = n[2];
   // The odd updates that waited, the pushed halo, the walls after the odd sweep that waited.
   if (pair_linked_) {
-    pair_halo([&] { halo_.begin(Move::push); });
+    timed_halo([&] { halo_.begin(Move::push); });
     if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
   }
   for (int z = 0; z < nz; ++z)
     for_each_run(pair_late_odd_, 1, ny, 0, ny, z, [&](int a, int b) { pair_rows(true, a, b, z); });
   complete_sweep_stores();
   if (pair_linked_) {
-    pair_halo([&] { halo_.send(f_); });
-    pair_halo([&] { halo_.finish(f_); });
+    timed_halo([&] { halo_.send(f_); });
+    timed_halo([&] { halo_.finish(f_); });
   }
   for (int z = 0; z < nz; ++z)
     for_each_run(pair_late_walls_, 1, ny, 0, ny, z,
@@ -249,7 +255,7 @@ void Level<T>::finish_pair() {
   template void Level<T>::finish_pair();                        \
   template void Level<T>::pair_rows(bool, int, int, int);       \
   template void Level<T>::pair_walls(Parity, int, int, int);    \
-  template void Level<T>::pair_halo(const std::function<void()>&);
+  template void Level<T>::timed_halo(const std::function<void()>&);
 WINGLBM_LEVEL_PAIR(double)
 WINGLBM_LEVEL_PAIR(float)
 #undef WINGLBM_LEVEL_PAIR

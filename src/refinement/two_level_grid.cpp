@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "winglbm/lattice/units.hpp"
 
@@ -128,12 +127,12 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   lap(P::restrict_);
   // 3. Coarse level (t -> t + 2): collide-stream, equal-level (halo) communication, walls,
   //    body force. Asked to pair (pair_next_two_steps), from the canonical state, the coarse
-  //    level's next step (t + 2 -> t + 4) is made here too on its planes away from the block,
-  //    in the same pass (Level::begin_pair), and on the held planes at this point of the next
+  //    level's next step (t + 2 -> t + 4) is made here too on its rows away from the block,
+  //    in the same pass (Level::begin_pair), and on the held rows at this point of the next
   //    step, once their border layer is restricted (Level::finish_pair).
   if (coarse_.pair_open())
     coarse_.finish_pair();
-  else if (std::exchange(pair_requested_, false) && coarse_.can_step_pair())
+  else if (pair_requested_ && coarse_.can_step_pair())
     coarse_.begin_pair(held_coarse_rows());
   else
     coarse_.step();

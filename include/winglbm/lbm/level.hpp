@@ -168,10 +168,11 @@ class Level {
  private:
   void add_body_force();
   // step_pair's parts (level_pair.cpp): the kernel over rows [y0, y1) of plane z, with their
-  // x copies; the walls and body force after a sweep on them; a halo call, timed.
+  // x copies; the walls and body force after a sweep on them.
   void pair_rows(bool odd, int y0, int y1, int z);
   void pair_walls(Parity parity, int y0, int y1, int z);
-  void pair_halo(const std::function<void()>& part);
+  // A call of the halo's, its seconds added to the halo timer if one is set.
+  void timed_halo(const std::function<void()>& part);
   // The same on rows y in [y_lo, y_hi) of planes z in [z_lo, z_hi), stored as `at`.
   void add_body_force_rows(const PopulationSlots& at, int y_lo, int y_hi, int z_lo, int z_hi);
   void set_parity(Parity p) {
