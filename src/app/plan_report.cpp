@@ -11,6 +11,24 @@ namespace winglbm {
 
 namespace {
 
+// Whether `winglbm run` can make the coarse level's steps two per pass (Level::can_step_pair,
+// run.cpp), and if not why: "" when it can.
+std::string why_no_pairs(const RunPlan& p) {
+  const Config& c = p.config;
+  if (!p.two_level) return "one level";
+  if (c.lattice.streaming != Streaming::aa) return "two-array streaming";
+  if (c.case_.model == Model::none) return "the energy history reads the levels every step";
+  for (const LevelPlan& l : p.levels) {
+    if (l.name != "coarse") continue;
+    const LevelSpec& v = l.spec;
+    if (v.rank_grid[0] != 1 || v.rank_grid[1] != 1)
+      return "the coarse level's ranks split x or y (parallel.ranks = [1, 1, N] splits z only)";
+    if (v.periodic[1]) return "a periodic y";
+    if (v.nodes[2] / v.rank_grid[2] < 4) return "fewer than 4 coarse planes per rank";
+  }
+  return "";
+}
+
 const char* face_name(FaceKind k) {
   return k == FaceKind::periodic ? "periodic" : k == FaceKind::wall ? "wall" : "interface";
 }
@@ -129,9 +147,15 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
     s << (p.two_level ? " before the fine block reaches a wall\n"
                       : " before the wings reach a wall\n");
   }
-  if (p.two_level)
+  if (p.two_level) {
     s << "updates     " << 2 * p.updates_per_fine_step
       << " lattice updates per coarse step (coarse nodes + 2 x fine nodes)\n";
+    const std::string no = why_no_pairs(p);
+    s << "pairs       "
+      << (no.empty() ? "the coarse level two steps per pass over memory away from the block, "
+                       "where nothing reads it between them (run --no-pair: one at a time)\n"
+                     : "none, one coarse step per pass: " + no + "\n");
+  }
   s << "ranks       " << p.ranks << ", most loaded rank " << p.max_cells_per_rank
     << " nodes of all levels\n"
     << "memory      " << double(p.bytes_per_rank) / (1 << 20) << " MiB per rank ("
@@ -205,6 +229,7 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
              .add("levels", json::block_array(levels, 1))
              .add("updates_per_fine_step", number(p.updates_per_fine_step))
              .add("ranks", number(p.ranks))
+             .add("coarse_pairs", json::boolean(why_no_pairs(p).empty()))
              .add("max_nodes_per_rank", number(p.max_cells_per_rank))
              .add("bytes_per_rank", number(p.bytes_per_rank))
              .add("mib_per_rank", number(double(p.bytes_per_rank) / (1 << 20)))

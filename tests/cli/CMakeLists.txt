@@ -91,3 +91,11 @@ winglbm_cli_test(cli_check_falling_sphere EXPECT_RC 0
 winglbm_cli_test(cli_error_sphere_start EXPECT_RC 2 EXPECT_REGEX "sphere\\.start_D.*component y"
                  LABELS unit
                  ARGS check ${WINGLBM_INPUTS}/falling_sphere_re20.toml --set sphere.start_D=[4,16,4])
+# check says whether the coarse level's steps can go two per pass: yes with the ranks along z
+# (the decomposition chooses 1 x 1 x 2 for the paper grid), no when a rank grid splits x.
+set(paper ${WINGLBM_INPUTS}/flapping_re100_base.toml)
+winglbm_cli_test(cli_check_pairs EXPECT_RC 0 EXPECT_REGEX "pairs +the coarse level two steps"
+                 LABELS unit ARGS check ${paper} --ranks 2)
+winglbm_cli_test(cli_check_no_pairs EXPECT_RC 0
+                 EXPECT_REGEX "pairs +none, one coarse step per pass: the coarse level's ranks split x"
+                 LABELS unit ARGS check ${paper} --ranks 2 --set parallel.ranks=[2,1,1])
