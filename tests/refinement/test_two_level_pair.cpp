@@ -75,6 +75,7 @@ void compare(const Case& c) {
       if (paired->in_pair()) {
         EXPECT_THROW(paired->coarse(), std::logic_error) << where;
         EXPECT_THROW(paired->kinetic_energy(), std::logic_error) << where;
+        EXPECT_THROW(paired->measure_health_in_next_step({}, {}), std::logic_error) << where;
         continue;
       }
       if (step % 4 != 0) continue;

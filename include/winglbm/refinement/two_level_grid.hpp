@@ -148,6 +148,7 @@ class TwoLevelGrid {
   // The health check of the state at the start of the next step(), taken by that step's
   // sweeps (Level::measure_health_in_next_step; the fine level's by its first fine step).
   void measure_health_in_next_step(std::vector<AxisCover> coarse, std::vector<AxisCover> fine) {
+    refuse_in_pair("measure_health_in_next_step");
     coarse_.measure_health_in_next_step(std::move(coarse));
     fine_.measure_health_in_next_step(std::move(fine));
   }
