@@ -21,10 +21,10 @@ std::string why_no_pairs(const RunPlan& p) {
   for (const LevelPlan& l : p.levels) {
     if (l.name != "coarse") continue;
     const LevelSpec& v = l.spec;
-    if (v.rank_grid[0] != 1 || v.rank_grid[1] != 1)
-      return "the coarse level's ranks split x or y (parallel.ranks = [1, 1, N] splits z only)";
-    if (v.periodic[1]) return "a periodic y";
-    if (v.nodes[2] / v.rank_grid[2] < 4) return "fewer than 4 coarse planes per rank";
+    if (v.rank_grid[0] != 1)
+      return "the coarse level's ranks split x (parallel.ranks = [1, py, pz] splits y and z only)";
+    if (v.nodes[1] / v.rank_grid[1] < 4 || v.nodes[2] / v.rank_grid[2] < 4)
+      return "fewer than 4 coarse rows or planes per rank";
   }
   return "";
 }

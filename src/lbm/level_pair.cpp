@@ -28,14 +28,14 @@
 // after it of z - 3; in tiles of rows [y0, y1) of the odd sweep, the even sweep taking rows up
 // to y1 + 1, its walls up to y1, the walls after the odd sweep up to y1 - 2 (each range going
 // on from where the last tile's stopped).
-// A plane next to a neighbour rank along z (or this rank across a periodic z): its even update
-// comes first, so that the pulled halo can fly during the pass; its walls after the even sweep
-// wait for that halo, and so do the odd updates of it and of the plane next to it (after the
-// pass, with the pushed halo); the walls after the odd sweep of those and the next wait for
-// the push. Held rows (begin_pair) wait for finish_pair, and so do the walls after the odd
-// sweep of the rows beside them.
+// A row next to a neighbour rank along y or z (or this rank across a periodic y or z): its
+// even update comes first, so that the pulled halo can fly during the pass; its walls after
+// the even sweep wait for that halo, and so do the odd updates of it and of the rows next to
+// it (after the pass, with the pushed halo); the walls after the odd sweep of those and the
+// next wait for the push. Another rank along x has halo nodes in every row: two plain steps. Held
+// rows (begin_pair) wait for finish_pair, and so do the walls after the odd sweep of the rows
+// beside them.
 #include <algorithm>
-#include <climits>
 #include <cstdint>
 #include <stdexcept>
 
@@ -70,23 +70,16 @@ template <class T>
 bool Level<T>::can_step_pair() const {
   if (spec_.streaming != Streaming::aa || parity_ != Parity::canonical || pair_open_) return false;
   if (energy_requested_ || health_requested_) return false;
-  // The same answer on every rank (their halos must agree): the thinnest box along z.
-  int thinnest = INT_MAX;
-  for (int c = 0; c < dec_.dims[2]; ++c)
-    thinnest = std::min(thinnest, split_lo(dec_.global[2], dec_.dims[2], c + 1) -
-                                      split_lo(dec_.global[2], dec_.dims[2], c));
-  if (thinnest < 4) return false;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0 && dz == 0) continue;
-        const int r = dec_.neighbour[direction_index(dx, dy, dz)];
-        if (r == MPI_PROC_NULL) continue;
-        if (dy != 0) return false;                         // a halo across y: in every plane
-        if (dz == 0 && r != dec_.rank) return false;       // another rank along x
-        if (dz == 0 && !halo_.has_x_self()) return false;  // (not expected)
-      }
-  return true;
+  // The same answer on every rank (their halos must agree): the thinnest box along y and z.
+  for (int a = 1; a <= 2; ++a)
+    for (int c = 0; c < dec_.dims[a]; ++c)
+      if (split_lo(dec_.global[a], dec_.dims[a], c + 1) -
+              split_lo(dec_.global[a], dec_.dims[a], c) <
+          4)
+        return false;
+  // Another rank along x has halo nodes in every row; a periodic x on one rank is copied
+  // row by row (PopulationHalo::copy_x_row).
+  return dec_.dims[0] == 1 && (!dec_.periodic[0] || halo_.has_x_self());
 }
 
 template <class T>
@@ -150,25 +143,28 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
   const int ny = n[1], nz = n[2];
   if (!held.empty() && std::int64_t(held.size()) != std::int64_t(ny) * nz)
     throw std::logic_error("Level::begin_pair: one flag per row");
-  // A z side with a halo: a neighbour rank, or this rank across a periodic z.
-  bool linked[2] = {false, false};  // [high side]
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int side = 0; side < 2; ++side)
-        linked[side] =
-            linked[side] || dec_.neighbour[direction_index(dx, dy, side ? 1 : -1)] != MPI_PROC_NULL;
-  pair_linked_ = linked[0] || linked[1];
-  // Planes whose parts wait, within `d` planes of a linked side: the walls after the even
-  // sweep of the boundary plane (d = 0), the odd updates of it and the plane next to it (1),
-  // the walls after the odd sweep of those and the next (2); and the held rows' odd updates
-  // and the walls after the odd sweep of them and the planes beside them.
-  auto near_link = [&](int z, int d) {
-    return (linked[0] && z <= d) || (linked[1] && z >= nz - 1 - d);
+  // A y or z side with a halo: a neighbour rank, or this rank across a periodic axis.
+  bool linked[3][2] = {};  // [axis][high side]
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dec_.neighbour[direction_index(dx, dy, dz)] == MPI_PROC_NULL) continue;
+        if (dy != 0) linked[1][dy > 0] = true;
+        if (dz != 0) linked[2][dz > 0] = true;
+      }
+  pair_linked_ = linked[1][0] || linked[1][1] || linked[2][0] || linked[2][1];
+  // Rows whose parts wait, within `d` rows or planes of a linked side: the walls after the
+  // even sweep of the boundary rows (d = 0), the odd updates of them and the rows next to
+  // them (1), the walls after the odd sweep of those and the next (2); and the held rows' odd
+  // updates and the walls after the odd sweep of them and the rows beside them.
+  auto near_link = [&](int y, int z, int d) {
+    return (linked[2][0] && z <= d) || (linked[2][1] && z >= nz - 1 - d) ||
+           (linked[1][0] && y <= d) || (linked[1][1] && y >= ny - 1 - d);
   };
   auto is_held = [&](int y, int z) {
     return y >= 0 && y < ny && z >= 0 && z < nz && !held.empty() && held[std::size_t(z) * ny + y];
   };
-  auto halo_plane = [&](int z) { return near_link(z, 0); };
+  std::vector<char> halo_row(std::size_t(ny) * nz, 0);  // the rows the pulled halo sends
   pair_late_odd_.assign(std::size_t(ny) * nz, 0);
   pair_late_walls_.assign(std::size_t(ny) * nz, 0);
   for (int z = 0; z < nz; ++z)
@@ -176,15 +172,16 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
       bool held_beside = false;
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy) held_beside = held_beside || is_held(y + dy, z + dz);
-      pair_late_odd_[std::size_t(z) * ny + y] = near_link(z, 1) || is_held(y, z);
-      pair_late_walls_[std::size_t(z) * ny + y] = near_link(z, 2) || held_beside;
+      halo_row[std::size_t(z) * ny + y] = near_link(y, z, 0);
+      pair_late_odd_[std::size_t(z) * ny + y] = near_link(y, z, 1) || is_held(y, z);
+      pair_late_walls_[std::size_t(z) * ny + y] = near_link(y, z, 2) || held_beside;
     }
-  // 1. The even updates of the planes the pulled halo sends, then the sends.
+  // 1. The even updates of the rows the pulled halo sends, then the sends.
   if (pair_linked_) {
     timed_halo([&] { halo_.begin(Move::pull); });
     if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
-    for (int z : {0, nz - 1})
-      if (halo_plane(z)) pair_rows(false, 0, ny, z);
+    for (int z = 0; z < nz; ++z)
+      for_each_run(halo_row, 1, ny, 0, ny, z, [&](int a, int b) { pair_rows(false, a, b, z); });
     complete_sweep_stores();
     timed_halo([&] { halo_.send(f_); });
   }
@@ -197,9 +194,13 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
     const int even_to = last ? ny : y1 + 2, walls_to = last ? ny : y1 + 1,
               odd_walls_to = std::max(odd_walls_from, last ? ny : y1 - 1);
     for (int s = 0; s < nz + 3; ++s) {
-      if (s < nz && !halo_plane(s)) pair_rows(false, even_from, even_to, s);
       const int w = s - 1, o = s - 2, ow = s - 3;
-      if (w >= 0 && w < nz && !halo_plane(w)) pair_walls(Parity::swapped, walls_from, walls_to, w);
+      if (s < nz)
+        for_each_run(halo_row, 0, ny, even_from, even_to, s,
+                     [&](int a, int b) { pair_rows(false, a, b, s); });
+      if (w >= 0 && w < nz)
+        for_each_run(halo_row, 0, ny, walls_from, walls_to, w,
+                     [&](int a, int b) { pair_walls(Parity::swapped, a, b, w); });
       if (o >= 0 && o < nz)
         for_each_run(pair_late_odd_, 0, ny, y0, y1, o,
                      [&](int a, int b) { pair_rows(true, a, b, o); });
@@ -212,12 +213,13 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
     walls_from = walls_to;
     odd_walls_from = odd_walls_to;
   }
-  // 3. The pulled halo and the boundary planes' walls: the first step is whole.
+  // 3. The pulled halo and the boundary rows' walls: the first step is whole.
   if (pair_linked_) {
     complete_sweep_stores();
     timed_halo([&] { halo_.finish(f_); });
-    for (int z : {0, nz - 1})
-      if (halo_plane(z)) pair_walls(Parity::swapped, 0, ny, z);
+    for (int z = 0; z < nz; ++z)
+      for_each_run(halo_row, 1, ny, 0, ny, z,
+                   [&](int a, int b) { pair_walls(Parity::swapped, a, b, z); });
   }
   set_parity(Parity::swapped);
   pair_open_ = true;

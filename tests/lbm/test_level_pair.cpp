@@ -3,8 +3,8 @@
 // checks against analytic solutions and the two-array sweep. Every node's update reads the
 // same values in either order (the slot argument at the top of level_pair.cpp), so every
 // population must be bitwise equal after each pair: on every rank grid of 1 to 4 ranks (those
-// with ranks along x or y fall back to two steps, those along z alone pair, with the planes
-// next to the halo stepped after the pass), with walls, edges and periodic faces (a periodic x
+// with ranks along x fall back to two steps, those along y and z pair, with the rows next to
+// the halo stepped after the pass), with walls, edges and periodic faces (a periodic x
 // on one rank: the row copies; a periodic z on one rank: this rank's own halo), body force,
 // the three operators, tiles of 1, 3 and 16 rows, double and float; and in two halves around
 // held planes (Level::begin_pair / finish_pair, the two-level grid's coarse step), the held
@@ -56,10 +56,9 @@ void compare_with_two_steps(const Case& c, int tile) {
     paired.set_pair_tile_rows(tile);
     test::set_wavy_state(paired);
     test::set_wavy_state(reference);
-    // Where the pass must be taken (so that a silent fallback to two steps cannot pass):
-    // ranks along z only, no periodic y (this rank across it in every plane), and at least
-    // four planes on every rank.
-    const bool pairs = grid[0] == 1 && grid[1] == 1 && !c.periodic[1] && c.nodes[2] / grid[2] >= 4;
+    // Where the pass must be taken (so that a silent fallback to two steps cannot pass): no
+    // ranks along x, and at least four rows and planes on every rank.
+    const bool pairs = grid[0] == 1 && c.nodes[1] / grid[1] >= 4 && c.nodes[2] / grid[2] >= 4;
     EXPECT_EQ(paired.can_step_pair(), pairs) << where;
     // Pairs 2 and 4 in halves around held rows (a block in the middle of each rank's box): the
     // held rows between the halves are the reference's after its first step.
@@ -107,7 +106,9 @@ const std::vector<Case>& cases() {
       {"walls everywhere", {9, 10, 12}, {false, false, false}, CollisionKind::trt},
       {"z periodic", {10, 9, 16}, {false, false, true}, CollisionKind::mrt},
       {"x and z periodic", {16, 7, 12}, {true, false, true}, CollisionKind::bgk},
-      {"periodic (two steps)", {12, 10, 9}, {true, true, true}, CollisionKind::bgk},
+      {"periodic", {12, 10, 9}, {true, true, true}, CollisionKind::bgk},
+      // y halos: 2 and 4 ranks along y (and 2 x 2 in y and z) with walls in z
+      {"y split", {10, 17, 9}, {true, false, false}, CollisionKind::trt},
   };
   return all;
 }

@@ -3,8 +3,8 @@
 // against the same grid stepped one step at a time, the order the rest of the suite checks
 // against analytic solutions and published data. The pair changes only the order of the
 // coarse nodes' updates, never their inputs, so both levels must agree to the last bit after
-// every pair: on every rank grid of 1 to 4 ranks (those with ranks along z alone pair; the
-// others fall back), with the paper's boundaries (x periodic, walls in y and z), a block on the
+// every pair: on every rank grid of 1 to 4 ranks (those with ranks along y and z pair; those
+// along x fall back), with the paper's boundaries (x periodic, walls in y and z), a block on the
 // ground wall (wall and interface faces meeting) and one in the middle, a body force, BGK and
 // TRT, double and float. Asked every step, the grid pairs every other step (from the canonical
 // state); between the two steps of a pair the calls that read the coarse level throw.
@@ -65,8 +65,9 @@ void compare(const Case& c) {
     auto paired = make_grid<T>(c, grid);
     auto reference = make_grid<T>(c, grid);
     const Index3 dims = paired->coarse().decomposition().dims;
-    const int coarse_planes = paired->block().coarse_nodes()[2];
-    const bool pairs = dims[0] == 1 && dims[1] == 1 && coarse_planes / dims[2] >= 4;
+    const Index3 coarse_nodes = paired->block().coarse_nodes();
+    const bool pairs =
+        dims[0] == 1 && coarse_nodes[1] / dims[1] >= 4 && coarse_nodes[2] / dims[2] >= 4;
     for (int step = 1; step <= 8; ++step) {
       paired->pair_next_two_steps();
       paired->step();

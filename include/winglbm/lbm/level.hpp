@@ -78,12 +78,13 @@ class Level {
   // blocking of the in-place pair, src/lbm/level_pair.cpp): from the canonical state the even
   // sweep and the odd sweep run together plane by plane, the odd one a few planes behind, in
   // tiles of rows, so that the odd sweep finds in the cache what the even one left there. The
-  // planes next to a neighbour rank (or this rank across a periodic z) wait for the halo and
-  // are stepped after the pass. Without the conditions of can_step_pair() it is step(); step().
+  // rows next to a neighbour rank along y or z (or this rank across a periodic y or z) wait
+  // for the halo and are stepped after the pass. Without the conditions of can_step_pair() it
+  // is step(); step().
   void step_pair();
-  // In place, canonical, no neighbour rank along x or y nor this rank across a periodic y
-  // (their halo slots lie in every plane), at least 4 planes on every rank, and no energy or
-  // health asked of the next step. The same on every rank when they were asked alike.
+  // In place, canonical, no other rank along x (its halo nodes lie in every row), at least 4
+  // rows and planes on every rank, and no energy or health asked of the next step. The same on
+  // every rank when they were asked alike.
   bool can_step_pair() const;
   // step_pair() in two halves, for a level whose second step waits for something else (the
   // coarse level of the two-level grid: its border layer is restricted from the fine level
