@@ -90,16 +90,12 @@ void Simulation<T>::follow_body() {
 template <class T>
 bool Simulation<T>::block_may_shift_soon() const {
   if ((!free_ && !prescribed_) || !grid_->block() || !follow_) return false;
-  const BlockGeometry& b = *grid_->block();
   const kinematics::BodyState& s = body_->state();
   const double reach = grid_->fine_steps_per_step() * (2 * s.velocity.norm() + 0.05);
-  for (int a = 0; a < 3; ++a) {
-    if (b.faces[a][0] == FaceKind::periodic) continue;  // the block spans the axis
-    const int w = b.domain_cells[a];
-    double d = s.centre[a] - (b.origin[a] + b.extent[a] / 2.0);
-    if (b.periodic[a]) d -= w * std::round(d / w);  // nearest image, as follow_shift
-    if (std::abs(d) + reach > 2) return true;
-  }
+  const std::array<double, 3> d =
+      offset_from_block_centre(*grid_->block(), {s.centre.x(), s.centre.y(), s.centre.z()});
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(d[a]) + reach > 2) return true;  // follow_shift's threshold
   return false;
 }
 

@@ -107,15 +107,23 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
   return counts;
 }
 
-Index3 follow_shift(const BlockGeometry& block, const std::array<double, 3>& centre) {
-  Index3 by{0, 0, 0};
+std::array<double, 3> offset_from_block_centre(const BlockGeometry& block,
+                                               const std::array<double, 3>& centre) {
+  std::array<double, 3> d{0, 0, 0};
   for (int a = 0; a < 3; ++a) {
     if (block.faces[a][0] == FaceKind::periodic) continue;  // the block spans the axis
     const int w = block.domain_cells[a];
-    double d = centre[a] - (block.origin[a] + block.extent[a] / 2.0);
-    if (block.periodic[a]) d -= w * std::round(d / w);  // nearest image
-    if (std::abs(d) > 2) by[a] = 2 * int(std::lround(d / 2));
+    d[a] = centre[a] - (block.origin[a] + block.extent[a] / 2.0);
+    if (block.periodic[a]) d[a] -= w * std::round(d[a] / w);  // nearest image
   }
+  return d;
+}
+
+Index3 follow_shift(const BlockGeometry& block, const std::array<double, 3>& centre) {
+  const std::array<double, 3> d = offset_from_block_centre(block, centre);
+  Index3 by{0, 0, 0};
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(d[a]) > 2) by[a] = 2 * int(std::lround(d[a] / 2));
   return by;
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/gather.hpp"
+#include "support/level_cases.hpp"
 #include "support/mpi_world.hpp"
 #include "winglbm/lbm/level.hpp"
 
@@ -25,24 +26,7 @@ using namespace winglbm;
 
 namespace {
 
-struct Case {
-  std::string name;
-  Index3 nodes;
-  std::array<bool, 3> periodic;
-  CollisionKind collision;
-};
-
-LevelSpec spec_of(const Case& c, const Index3& grid) {
-  LevelSpec spec;
-  spec.nodes = c.nodes;
-  spec.periodic = c.periodic;
-  spec.tau = 0.52;
-  spec.collision.kind = c.collision;
-  spec.body_force = {2e-5, 1e-5, -1e-5};
-  spec.rank_grid = grid;
-  spec.streaming = Streaming::aa;
-  return spec;
-}
+using Case = test::LevelCase;
 
 template <class T>
 void compare_with_two_steps(const Case& c, int tile) {
@@ -51,8 +35,8 @@ void compare_with_two_steps(const Case& c, int tile) {
     const std::string where = c.name + ", rank grid " + std::to_string(grid[0]) + "x" +
                               std::to_string(grid[1]) + "x" + std::to_string(grid[2]) +
                               ", tiles of " + std::to_string(tile) + " rows";
-    Level<T> paired(MPI_COMM_WORLD, spec_of(c, grid));
-    Level<T> reference(MPI_COMM_WORLD, spec_of(c, grid));
+    Level<T> paired(MPI_COMM_WORLD, test::level_case_spec(c, grid, Streaming::aa));
+    Level<T> reference(MPI_COMM_WORLD, test::level_case_spec(c, grid, Streaming::aa));
     paired.set_pair_tile_rows(tile);
     test::set_wavy_state(paired);
     test::set_wavy_state(reference);
@@ -129,7 +113,7 @@ TEST(LevelPair, SameBitsAsTwoStepsFloat) {
 TEST(LevelPair, FallsBackWhenTheNextStepMeasures) {
   Case c = cases()[0];
   c.nodes[2] = 4 * test::world_size();  // four planes per rank
-  LevelSpec spec = spec_of(c, {1, 1, test::world_size()});
+  LevelSpec spec = test::level_case_spec(c, {1, 1, test::world_size()}, Streaming::aa);
   Level<double> level(MPI_COMM_WORLD, spec);
   test::set_wavy_state(level);
   EXPECT_TRUE(level.can_step_pair());

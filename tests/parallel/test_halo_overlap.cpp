@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/gather.hpp"
+#include "support/level_cases.hpp"
 #include "support/mpi_world.hpp"
 #include "winglbm/lbm/level.hpp"
 
@@ -25,24 +26,7 @@ using namespace winglbm;
 
 namespace {
 
-struct Case {
-  std::string name;
-  Index3 nodes;
-  std::array<bool, 3> periodic;
-  CollisionKind collision;
-};
-
-LevelSpec spec_of(const Case& c, const Index3& grid, Streaming streaming) {
-  LevelSpec spec;
-  spec.nodes = c.nodes;
-  spec.periodic = c.periodic;
-  spec.tau = 0.52;
-  spec.collision.kind = c.collision;
-  spec.body_force = {2e-5, 1e-5, -1e-5};
-  spec.rank_grid = grid;
-  spec.streaming = streaming;
-  return spec;
-}
+using Case = test::LevelCase;
 
 template <class T>
 void compare_orders(const Case& c, Streaming streaming) {
@@ -51,8 +35,8 @@ void compare_orders(const Case& c, Streaming streaming) {
     const std::string where = c.name + ", rank grid " + std::to_string(grid[0]) + "x" +
                               std::to_string(grid[1]) + "x" + std::to_string(grid[2]) +
                               (streaming == Streaming::aa ? ", in place" : ", two arrays");
-    Level<T> overlapped(MPI_COMM_WORLD, spec_of(c, grid, streaming));
-    Level<T> reference(MPI_COMM_WORLD, spec_of(c, grid, streaming));
+    Level<T> overlapped(MPI_COMM_WORLD, test::level_case_spec(c, grid, streaming));
+    Level<T> reference(MPI_COMM_WORLD, test::level_case_spec(c, grid, streaming));
     reference.set_overlap(false);
     test::set_wavy_state(overlapped);
     test::set_wavy_state(reference);

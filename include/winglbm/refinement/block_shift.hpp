@@ -50,5 +50,10 @@ BlockShiftCounts shift_fine_populations(MPI_Comm comm, const BlockGeometry& from
 // cell (2 fine cells) of the block centre, else the whole coarse cells that centre it again
 // (nearest image on a periodic axis).
 Index3 follow_shift(const BlockGeometry& block, const std::array<double, 3>& centre);
+// The offset (fine cells per axis) of `centre` from the block centre, the nearest image on a
+// periodic axis; 0 on an axis the block spans (it never shifts along it). follow_shift shifts
+// where its size exceeds 2.
+std::array<double, 3> offset_from_block_centre(const BlockGeometry& block,
+                                               const std::array<double, 3>& centre);
 
 }  // namespace winglbm
