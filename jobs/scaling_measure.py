@@ -75,7 +75,8 @@ def run_point(a, binary, ranks):
     phases = summary["profile"]["phases"]
     step = sum(phases.get(k, 0.0) for k in ("coarse_sweep", "fine_sweep", "interface_c2f",
                                              "interface_f2c", "halo_exchange",
-                                             "immersed_boundary", "immersed_boundary_sums"))
+                                             "immersed_boundary", "immersed_boundary_sums",
+                                             "rank_wait_before_ib"))
     fine_steps = max(1, summary["steps"])
     return {"ranks": ranks, "cells": None, "mlups": summary["mlups"],
             "step_ms": 1e3 * step / fine_steps, "comm": phases["halo_exchange"] / step}

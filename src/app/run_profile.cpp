@@ -24,11 +24,13 @@ std::vector<RunProfile::Row> RunProfile::rows() const {
                  t[P::post_complete] + t[P::fill_1] + t[P::fill_2]});
     r.push_back({"interface_f2c", "interface fine->coarse", t[P::restrict_]});
   } else {
-    r.push_back({"fine_sweep", "sweep", seconds_[grid_step] - seconds_[ib] - halo_fine_});
+    r.push_back({"fine_sweep", "sweep",
+                 seconds_[grid_step] - seconds_[ib] - seconds_[ib_wait] - halo_fine_});
   }
   r.push_back({"halo_exchange", "halo exchange (in its calls)", halo_coarse_ + halo_fine_});
   r.push_back({"immersed_boundary", "immersed boundary", seconds_[ib] - seconds_[ib_sums]});
   r.push_back({"immersed_boundary_sums", "immersed boundary, sums over ranks", seconds_[ib_sums]});
+  r.push_back({"rank_wait_before_ib", "ranks' wait before the IB (barrier)", seconds_[ib_wait]});
   r.push_back({"body_follow", "body and block following", seconds_[body_follow]});
   r.push_back({"history", "history rows, progress", seconds_[history]});
   r.push_back({"field_files", "field files", seconds_[fields]});
@@ -42,6 +44,10 @@ std::vector<RunProfile::Row> RunProfile::rows() const {
 
 double RunProfile::ib_share_of_step() const {
   return seconds_[grid_step] > 0 ? seconds_[ib] / seconds_[grid_step] : 0;
+}
+
+double RunProfile::wait_share_of_step() const {
+  return seconds_[grid_step] > 0 ? seconds_[ib_wait] / seconds_[grid_step] : 0;
 }
 
 double RunProfile::ib_work_share_of_step() const {
@@ -101,11 +107,14 @@ std::string RunProfile::table() const {
   int k = 0;
   for (const Row& r : rows()) add(r.name, r.seconds, k++);
   add("total", total, -1);
-  std::snprintf(line, sizeof line,
+  char ib_line[320];
+  std::snprintf(ib_line, sizeof ib_line,
                 "            immersed boundary: %.1f %% of the time step (the grid step with it), "
-                "%.1f %% without its sums over the ranks\n",
-                100 * ib_share_of_step(), 100 * ib_work_share_of_step());
-  s += line;
+                "%.1f %% without its sums over the ranks; the ranks' wait for the slowest before "
+                "it %.1f %%\n",
+                100 * ib_share_of_step(), 100 * ib_work_share_of_step(),
+                100 * wait_share_of_step());
+  s += ib_line;
   auto files = [&](const char* what, const Files& f) {
     if (f.count == 0) return;
     std::snprintf(line, sizeof line, "            %s: %d written, %.1f MB in %.3f s: %.0f MB/s\n",
@@ -153,6 +162,7 @@ std::string RunProfile::json() const {
       .add("phases", phases.inline_text())
       .add("ib_share_of_step", number(ib_share_of_step()))
       .add("ib_work_share_of_step", number(ib_work_share_of_step()))
+      .add("rank_wait_share_of_step", number(wait_share_of_step()))
       .add("checkpoints", files(checkpoints_))
       .add("checkpoint_commits", json::Object()
                                      .add("count", number(commits_))

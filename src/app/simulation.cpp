@@ -154,6 +154,12 @@ void Simulation<T>::immersed_boundary(Level<T>& level, long long step,
   move_body(step);
   // The points at the new time t + 1 (eqs. (A.13)-(A.17) use X_k(t + dt), U_k(t + dt)).
   const auto& pts = body_->in_level(double(step), origin);
+  // Between the two fine steps of a two-level step, the layer of the first is written by the
+  // second's sweep (TwoLevelGrid::step): points whose support reaches it have it written
+  // first. (follow_body keeps a moving body's supports two nodes clear of the level's edges;
+  // a fixed body's stroke is sized by the block.)
+  if (!ib::MultiDirectForcing<T>::supports_inside(pts, level.decomposition().global, 1))
+    grid_->complete_interface_layer();
   const ib::ForcingResult r = ib_->apply(level.populations(), level.slots(), pts);
   if (free_) free_->record_force(r.force);
   const kinematics::BodyState& b = body_->state();
@@ -176,6 +182,11 @@ void Simulation<T>::advance() {
   double ib_seconds = 0;
   const double sums0 = ib_ ? ib_->reduce_seconds() : 0.0;
   grid_->step([&](int substep) {
+    // Profiled, the ranks meet first: the sweeps' imbalance is then their wait here, not a part
+    // of the immersed boundary's first sum (docs/performance.md).
+    if (profile_ && ib_)
+      profile_->timed(RunProfile::ib_wait,
+                      [&] { MPI_Barrier(grid_->finest().decomposition().comm); });
     const double s = MPI_Wtime();
     immersed_boundary(grid_->finest(), step_ + substep, origin);
     ib_seconds += MPI_Wtime() - s;

@@ -34,8 +34,8 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 TWO_LEVEL = REPO / "inputs" / "default_revolving_re100_a45.toml"
 ONE_LEVEL = REPO / "inputs" / "taylor_green_re100.toml"
 TWO_LEVEL_PHASES = ["coarse_sweep", "fine_sweep", "interface_c2f", "interface_f2c",
-                    "halo_exchange", "immersed_boundary", "immersed_boundary_sums", "body_follow",
-                    "history",
+                    "halo_exchange", "immersed_boundary", "immersed_boundary_sums",
+                    "rank_wait_before_ib", "body_follow", "history",
                     "field_files", "checkpoints", "health_checks", "other"]
 
 
@@ -64,6 +64,8 @@ class RunProfile(unittest.TestCase):
         self.assertLessEqual(p["ib_share_of_step"], 1.0)
         self.assertGreaterEqual(p["ib_work_share_of_step"], 0.0)
         self.assertLessEqual(p["ib_work_share_of_step"], p["ib_share_of_step"])
+        self.assertGreaterEqual(p["rank_wait_share_of_step"], 0.0)
+        self.assertLessEqual(p["rank_wait_share_of_step"], 1.0)
         self.assertEqual(p["steps"] * (2 if "coarse_sweep" in phases else 1), summary["steps"])
         # The spread over the ranks (gathered at the end): rank 0's seconds of each phase lie
         # between the least and the most of any rank.
@@ -102,7 +104,8 @@ class RunProfile(unittest.TestCase):
                                delta=0.0005 * len(rows) + 1e-9)
         self.assertRegex(table, r"over the ranks: least, most \(rank\)")
         self.assertRegex(table, r"immersed boundary: [0-9.]+ % of the time step \(the grid step "
-                                r"with it\), [0-9.]+ % without its sums over the ranks")
+                                r"with it\), [0-9.]+ % without its sums over the ranks; the "
+                                r"ranks' wait for the slowest before it [0-9.]+ %")
         self.assertRegex(table, r"checkpoints: [0-9]+ written, [0-9.]+ MB in [0-9.]+ s: "
                                 r"[0-9]+ MB/s")
 

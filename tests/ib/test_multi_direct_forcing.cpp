@@ -155,3 +155,43 @@ TEST(MultiDirectForcing, ForceAndPowerDoNotDependOnTheRanks) {
     }
   }
 }
+
+// supports_inside decides from the points' least and largest coordinates; the reference is its
+// definition, every point's own support (peskin_support, eq. (A.11)'s 4 x 4 x 4 nodes) inside
+// [margin, n - 1 - margin] on every axis, over clouds of points placed on and near the limits
+// (a node, half a node and a hair off each).
+TEST(MultiDirectForcing, SupportsInsideAsEveryPointsOwnSupport) {
+  const Index3 nodes{20, 17, 23};
+  const double offsets[] = {0.0, 1e-9, 0.5, 1 - 1e-9};
+  int tried = 0, inside = 0;
+  for (int margin : {0, 1, 2})
+    for (int a = 0; a < 3; ++a)
+      for (int side : {0, 1})
+        for (int k = -1; k <= 1; ++k)
+          for (double off : offsets) {
+            ib::LagrangianPoints pts;
+            pts.X.resize(3, 3);
+            pts.local.setZero(3, 3);  // size() counts these
+            pts.X.col(0) = Eigen::Vector3d(8.3, 7.1, 9.6);
+            pts.X.col(1) = Eigen::Vector3d(11.0, 8.5, 12.2);
+            pts.X.col(2) = pts.X.col(0);
+            // the last coordinate whose support is inside: first = margin, or first + 3 = n - 1 -
+            // margin (first = floor(x) - 1)
+            const double limit = side ? nodes[a] - 3 - margin : 1 + margin;
+            pts.X(a, 2) = limit + k + off;
+            bool expected = true;
+            for (Eigen::Index p = 0; p < pts.X.cols(); ++p) {
+              const ib::DeltaSupport s = ib::peskin_support(pts.X.col(p));
+              for (int b = 0; b < 3; ++b)
+                expected =
+                    expected && s.first[b] >= margin && s.first[b] + 3 <= nodes[b] - 1 - margin;
+            }
+            EXPECT_EQ(ib::MultiDirectForcing<double>::supports_inside(pts, nodes, margin), expected)
+                << "margin " << margin << ", axis " << a << ", side " << side
+                << ", x = " << pts.X(a, 2);
+            ++tried;
+            inside += expected;
+          }
+  EXPECT_GT(inside, 0);
+  EXPECT_LT(inside, tried);  // both answers were asked for
+}

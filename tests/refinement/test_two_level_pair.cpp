@@ -17,9 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "support/gather.hpp"
-#include "support/mpi_world.hpp"
-#include "winglbm/refinement/two_level_grid.hpp"
+#include "support/two_level_cases.hpp"
 
 using namespace winglbm;
 
@@ -33,28 +31,8 @@ struct Case {
 
 template <class T>
 std::unique_ptr<TwoLevelGrid<T>> make_grid(const Case& c, const Index3& requested) {
-  const BlockGeometry block = place_block(c.domain, {true, false, false}, c.origin, c.extent);
-  CollisionSpec collision;
-  collision.kind = c.collision;
-  TwoLevelSpec spec = make_two_level_spec(block, 0.56, {2e-6, 1e-6, -1e-6}, test::world_size(),
-                                          requested, collision);
-  spec.coarse.streaming = spec.fine.streaming = Streaming::aa;
-  auto grid = std::make_unique<TwoLevelGrid<T>>(MPI_COMM_WORLD, spec);
-  grid->set_equilibrium([](int x, int y, int z) {
-    const double k = 2 * M_PI / 24;
-    return d3q15::Moments{1.0 / 3 + 1e-4 * std::cos(k * x),
-                          0.03 * std::sin(k * x) * std::sin(0.15 * y),
-                          0.02 * std::cos(k * x) * std::sin(0.16 * z), 0.02 * std::sin(0.2 * y)};
-  });
-  return grid;
-}
-
-template <class T>
-std::vector<double> all_populations(TwoLevelGrid<T>& g) {
-  std::vector<double> all = test::gather_populations(g.coarse());
-  const std::vector<double> fine = test::gather_populations(g.fine());
-  all.insert(all.end(), fine.begin(), fine.end());
-  return all;
+  return test::make_wavy_two_level_grid<T>(c.domain, c.origin, c.extent, c.collision,
+                                           {2e-6, 1e-6, -1e-6}, requested);
 }
 
 template <class T>
@@ -80,11 +58,7 @@ void compare(const Case& c) {
         continue;
       }
       if (step % 4 != 0) continue;
-      const auto a = all_populations(*paired);
-      const auto b = all_populations(*reference);
-      if (test::world_rank() == 0) {
-        EXPECT_EQ(test::bitwise_differing(a, b), 0u) << where << ", step " << step;
-      }
+      test::expect_same_bits(*paired, *reference, where + ", step " + std::to_string(step));
     }
   }
 }

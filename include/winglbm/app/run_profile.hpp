@@ -24,6 +24,8 @@ class RunProfile {
     grid_step,    // SolverGrid::step, the immersed boundary inside it included
     ib,           // the immersed boundary (multi-direct forcing) of each fine step
     ib_sums,      // of it, its sums over the ranks (the waits for slower ranks they hold)
+    ib_wait,      // the ranks meeting before it (a barrier, profiled runs only): what they
+                  // waited for the slowest, which its first sum would hold otherwise
     body_follow,  // moving the body and the fine block after it, between steps
     history,      // force / energy history rows, their file, progress lines
     fields,       // field files
@@ -82,6 +84,8 @@ class RunProfile {
   // same without its sums over the ranks: its own work, where rank 0 does not wait.
   double ib_share_of_step() const;
   double ib_work_share_of_step() const;
+  // The ranks' wait for the slowest before the immersed boundary (ib_wait), likewise.
+  double wait_share_of_step() const;
 
   // Collective, after stop(): every rank's rows to rank 0, which keeps each phase's least and
   // most seconds over the ranks and the rank of the most. A phase where rank 0 waits for a

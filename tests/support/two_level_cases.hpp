@@ -1,0 +1,60 @@
+// Test support: the small two-level grids of the tests that compare two orders of the same
+// steps bit for bit (the coarse pair, the interface layer filled in the sweep): the paper's
+// boundaries (x periodic, walls in y and z), tau_f = 0.56, in place, a wavy start.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "support/gather.hpp"
+#include "support/mpi_world.hpp"
+#include "winglbm/refinement/two_level_grid.hpp"
+
+namespace winglbm::test {
+
+template <class T>
+std::unique_ptr<TwoLevelGrid<T>> make_wavy_two_level_grid(const Index3& domain,
+                                                          const Index3& origin,
+                                                          const Index3& extent, CollisionKind kind,
+                                                          const std::array<double, 3>& body_force,
+                                                          const Index3& requested) {
+  const BlockGeometry block = place_block(domain, {true, false, false}, origin, extent);
+  CollisionSpec collision;
+  collision.kind = kind;
+  TwoLevelSpec spec =
+      make_two_level_spec(block, 0.56, body_force, world_size(), requested, collision);
+  spec.coarse.streaming = spec.fine.streaming = Streaming::aa;
+  auto grid = std::make_unique<TwoLevelGrid<T>>(MPI_COMM_WORLD, spec);
+  grid->set_equilibrium([](int x, int y, int z) {
+    const double k = 2 * M_PI / 24;
+    return d3q15::Moments{1.0 / 3 + 1e-4 * std::cos(k * x),
+                          0.03 * std::sin(k * x) * std::sin(0.15 * y),
+                          0.02 * std::cos(k * x) * std::sin(0.16 * z), 0.02 * std::sin(0.2 * y)};
+  });
+  return grid;
+}
+
+// Every population of both levels (rank 0: all of them; collective).
+template <class T>
+std::vector<double> all_populations(TwoLevelGrid<T>& g) {
+  std::vector<double> all = gather_populations(g.coarse());
+  const std::vector<double> fine = gather_populations(g.fine());
+  all.insert(all.end(), fine.begin(), fine.end());
+  return all;
+}
+
+// Expects (on rank 0) both grids' populations bitwise the same (collective).
+template <class T>
+void expect_same_bits(TwoLevelGrid<T>& a, TwoLevelGrid<T>& b, const std::string& where) {
+  const auto x = all_populations(a), y = all_populations(b);
+  if (world_rank() == 0) {
+    EXPECT_EQ(bitwise_differing(x, y), 0u) << where;
+  }
+}
+
+}  // namespace winglbm::test
