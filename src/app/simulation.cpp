@@ -154,12 +154,6 @@ void Simulation<T>::immersed_boundary(Level<T>& level, long long step,
   move_body(step);
   // The points at the new time t + 1 (eqs. (A.13)-(A.17) use X_k(t + dt), U_k(t + dt)).
   const auto& pts = body_->in_level(double(step), origin);
-  // Between the two fine steps of a two-level step, the layer of the first is written by the
-  // second's sweep (TwoLevelGrid::step): points whose support reaches it have it written
-  // first. (follow_body keeps a moving body's supports two nodes clear of the level's edges;
-  // a fixed body's stroke is sized by the block.)
-  if (!ib::MultiDirectForcing<T>::supports_inside(pts, level.decomposition().global, 1))
-    grid_->complete_interface_layer();
   const ib::ForcingResult r = ib_->apply(level.populations(), level.slots(), pts);
   if (free_) free_->record_force(r.force);
   const kinematics::BodyState& b = body_->state();

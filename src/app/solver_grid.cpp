@@ -98,7 +98,6 @@ class RefinedGrid final : public SolverGrid<T> {
     grid_.set_equilibrium(state);
   }
   void restore_interface() override { grid_.rebuild_interface(); }
-  void complete_interface_layer() override { grid_.complete_interface_layer(); }
   std::vector<LevelView<T>> levels() override {
     const Index3& o = grid_.block().origin;
     return {

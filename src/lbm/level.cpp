@@ -59,35 +59,8 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
 }
 
 template <class T>
-std::pair<int, int> Level<T>::planes_done_behind_sweep() const {
-  // A plane's nodes are written by the sweep of the planes beside it (a node's slots at the end
-  // of a step, wherever the parity puts them, are written by its own update or those of its
-  // neighbours'), then by the halo on the planes next to one (a rank, or this rank across a
-  // periodic z), by the walls on their own nodes (boundary/walls.hpp) and by the body force
-  // everywhere.
-  const std::pair<int, int> none{0, 0};
-  const auto& g = spec_.body_force;
-  if (g[0] != 0 || g[1] != 0 || g[2] != 0 || halo_.has_x_self()) return none;
-  const WallFaces walls = spec_.wall_faces();
-  for (int a = 0; a < 2; ++a)
-    if (dec_.dims[a] > 1 || spec_.periodic[a] || walls[a][0] || walls[a][1]) return none;
-  const int nz = f_.interior()[2];
-  auto late = [&](int side) {
-    const int dz = side ? 1 : -1;
-    const bool wall =
-        walls[2][side] && (side ? dec_.box.hi[2] == dec_.global[2] : dec_.box.lo[2] == 0);
-    return wall || dec_.neighbour[direction_index(0, 0, dz)] != MPI_PROC_NULL;
-  };
-  const int lo = late(0) ? 1 : 0, hi = late(1) ? nz - 1 : nz;
-  return lo < hi ? std::pair<int, int>{lo, hi} : none;
-}
-
-template <class T>
-void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
-                    const PlaneWork* work) {
+void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap) {
   if (pair_open_) throw std::logic_error("Level::step between begin_pair and finish_pair");
-  if (work && spec_.streaming != Streaming::aa)
-    throw std::logic_error("Level::step: plane work needs in-place streaming");
   // The kinetic energy of the state at t, if asked for, row by row as the sweep comes to it.
   const bool measure = energy_requested_;
   if (measure) energy_.start(f_.interior(), std::move(energy_weights_));
@@ -108,37 +81,13 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
     };
     moments = &moments_;
   }
-  if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
-  const bool even = parity_ == Parity::canonical;
-  const Index3 n = f_.interior();
-  // The plane work (PlaneWork): before(z) at the first row of plane z that the sweep comes to;
-  // done() behind the sweep on the planes of planes_done_behind_sweep() once the planes beside
-  // them are swept, and for the rest at the end.
-  std::vector<char> started, finished;
-  std::pair<int, int> behind{0, 0};
-  const PopulationSlots at_end =
-      in_place ? PopulationSlots::of(f_, even ? Parity::swapped : Parity::canonical) : slots_;
-  if (work) {
-    started.assign(std::size_t(n[2]), 0);
-    finished.assign(std::size_t(n[2]), 0);
-    behind = planes_done_behind_sweep();
-  }
-  const auto finish_plane = [&](int z) {
-    if (z < behind.first || z >= behind.second || finished[std::size_t(z)]) return;
-    finished[std::size_t(z)] = 1;
-    if (work->done) work->done(z, z + 1, at_end);
-  };
-  bool whole_sweep = false;  // every row in order, in one block (then plane z - 2 is done at z)
   auto before_row = [&](int y, int z) {
-    if (work && !started[std::size_t(z)]) {
-      started[std::size_t(z)] = 1;
-      if (whole_sweep && z >= 2) finish_plane(z - 2);
-      if (work->before) work->before(z);
-    }
     if (moments) return;
     if (measure) energy_.measure_row(f_, at_t, y, z);
     if (check) health_.measure_row(f_, at_t, y, z);
   };
+  if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
+  const bool even = parity_ == Parity::canonical;
   if (in_place && !even && tap) throw std::logic_error("a row tap in the odd in-place sweep");
   // In place, the even sweep's halo pulls the neighbours' post-collision values that the odd
   // sweep reads; the others push what left the box.
@@ -146,13 +95,13 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
       in_place && even ? PopulationHalo<T>::Move::pull : PopulationHalo<T>::Move::push;
   Field<T>& streamed = in_place ? f_ : f_next_;
   auto halo = [&](const std::function<void()>& part) { timed_halo(part); };
+  const Index3 n = f_.interior();
   const std::optional<RowBlock> interior =
       overlap_ ? interior_rows(dec_, n, halo_.has_x_self()) : std::nullopt;
   std::visit(
       [&](const auto& collision) {
         if (!interior) {  // every row, then the exchange
           constexpr SweepKernel lines = SweepKernel::lines;
-          whole_sweep = true;
           if (in_place && even)  // eq. (A.8), the collision half
             collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap, moments);
           else if (in_place)  // eq. (A.8)
@@ -161,8 +110,6 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
             stream_collide(f_, f_next_, collision, lines, after_plane, before_row, tap);
           else
             stream_collide(f_, f_next_, collision, lines, NoPlaneHook{}, before_row, tap);
-          if (work)  // the last two planes' neighbours are swept too
-            for (int z = std::max(0, n[2] - 2); z < n[2]; ++z) finish_plane(z);
           halo([&] { in_place&& even ? halo_.pull(f_) : halo_.exchange(streamed); });
           return;
         }
@@ -232,14 +179,12 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
         constexpr int planes_per_test = 4;
         for (int z = interior->z_lo; z < interior->z_hi; ++z) {
           sweep({interior->y_lo, interior->y_hi, z, z + 1});
-          if (work && z >= 1) finish_plane(z - 1);  // planes z - 2 .. z swept
           copy_x_until(z + 1 - lag);
           plane_read(z);
           if ((z - interior->z_lo) % planes_per_test == planes_per_test - 1)
             halo([&] { halo_.test(); });
         }
         complete_sweep_stores();
-        if (work && interior->z_hi >= 1) finish_plane(interior->z_hi - 1);
         copy_x_until(n[2]);
         for (int z = interior->z_hi; z < n[2]; ++z) plane_read(z);
         // 3. Wait, and unpack what came.
@@ -252,17 +197,6 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
     f_.swap(f_next_);
   walls_.apply(f_, parity_);  // eq. (A.19) and the slip-cancelling force
   add_body_force();           // eq. (A.9)
-  if (work && work->done)     // the planes left, in runs
-    for (int z0 = 0; z0 < n[2];) {
-      if (finished[std::size_t(z0)]) {
-        ++z0;
-        continue;
-      }
-      int z1 = z0 + 1;
-      while (z1 < n[2] && !finished[std::size_t(z1)]) ++z1;
-      work->done(z0, z1, at_end);
-      z0 = z1;
-    }
   if (measure) swept_energy_ = energy_.total();
   moments_.done = nullptr;
 }

@@ -22,12 +22,9 @@ CoarseToFine<T>::CoarseToFine(const InterfaceLevels<T>& levels, const Prolongati
   // 1. The owned fine interface nodes and their stencils, as (global coarse index, weight).
   std::vector<StencilNode> stencil;
   first_entry_.push_back(0);
-  const int planes = levels.fine_layout.interior()[2];
-  plane_first_.assign(std::size_t(planes) + 1, 0);
   for_each_node(Box{{0, 0, 0}, levels.fine_layout.interior()}, [&](int x, int y, int z) {
     const Index3 q{fine.box.lo[0] + x, fine.box.lo[1] + y, fine.box.lo[2] + z};
     if (!block.is_interface_node(q)) return;
-    ++plane_first_[std::size_t(z) + 1];
     Index3 pos;
     for (int a = 0; a < 3; ++a) pos[a] = block.fine_position(a, q[a]);
     append_prolongation_stencil(block, pos, stencil);
@@ -35,8 +32,6 @@ CoarseToFine<T>::CoarseToFine(const InterfaceLevels<T>& levels, const Prolongati
     fine_node_.push_back(q);
     first_entry_.push_back(std::int64_t(stencil.size()));
   });
-
-  for (int z = 0; z < planes; ++z) plane_first_[std::size_t(z) + 1] += plane_first_[std::size_t(z)];
 
   // 2. Each needed coarse node once per owner, sorted; the owners learn what to send.
   auto owner = [&](std::int64_t g) { return levels.coarse.owner_of(from_linear_index(g, nc)); };
@@ -98,39 +93,23 @@ void CoarseToFine<T>::complete() {
 
 template <class T>
 void CoarseToFine<T>::fill(Field<T>& fine, const PopulationSlots& at, int substep) const {
-  fill_nodes(fine, at, substep, 0, fine_offset_.size());
-}
-
-template <class T>
-void CoarseToFine<T>::fill_planes(Field<T>& fine, const PopulationSlots& at, int substep, int z_lo,
-                                  int z_hi) const {
-  fill_nodes(fine, at, substep, std::size_t(plane_first_[std::size_t(z_lo)]),
-             std::size_t(plane_first_[std::size_t(z_hi)]));
-}
-
-template <class T>
-void CoarseToFine<T>::fill_nodes(Field<T>& fine, const PopulationSlots& at, int substep,
-                                 std::size_t first, std::size_t last) const {
-  if (first >= last) return;
   const TimeWeights w = time_weights(time_, substep, levels_);
   prolongation_.rescale.with_form(
-      [&](auto form) { fill_weighted<decltype(form)::value>(fine, at, w, first, last); });
+      [&](auto form) { fill_weighted<decltype(form)::value>(fine, at, w); });
 }
 
 template <class T>
 template <bool by_moment>
-void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w,
-                                    std::size_t first, std::size_t last) const {
+void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
+                                    const TimeWeights& w) const {
   constexpr int Q = d3q15::Q;
   using namespace node_simd;
   const double* history[3] = {history_[oldest_].data(), history_[current_].data(),
                               history_[newest_].data()};
   T* base = fine.component(0);
-  // `lanes` interface nodes at a time, one lane per node: the groups of the history that hold
-  // nodes [first, last), their lanes outside it computed but not stored.
-  const std::size_t nodes = last;
-  for (std::size_t k = first / lanes * lanes; k < nodes; k += lanes) {
-    const int l0 = int(std::max(k, first) - k);
+  const std::size_t nodes = fine_offset_.size();
+  // `lanes` interface nodes at a time, one lane per node.
+  for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
       prefetch_populations_write(base, at, fine_offset_[a]);
@@ -145,12 +124,12 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, c
     prolongation_.change_lattice<by_moment>(f);
     const std::int64_t* off = fine_offset_.data() + k;
     if constexpr (sizeof(T) == sizeof(double)) {
-      if (l0 == 0 && n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // a row's: vectors
+      if (n == lanes && off[lanes - 1] == off[0] + lanes - 1) {  // `lanes` nodes of a row: vectors
         for (int i = 0; i < Q; ++i) __builtin_memcpy(base + off[0] + at.at[i], &f[i], sizeof(Vec));
         continue;
       }
     }
-    for (int l = l0; l < n; ++l) {
+    for (int l = 0; l < n; ++l) {
       T* p = base + off[l];
       for (int i = 0; i < Q; ++i) p[at.at[i]] = T(f[i][l]);
     }
@@ -185,7 +164,6 @@ std::vector<std::pair<std::int64_t, double>> CoarseToFine<T>::stencil_of(std::in
 template <class T>
 std::size_t CoarseToFine<T>::bytes() const {
   std::size_t n = transfer_.bytes() + entries_.size() * sizeof(StencilNode) +
-                  plane_first_.size() * sizeof(std::int64_t) +
                   fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3)) +
                   received_node_.size() * sizeof(std::int64_t);
   for (const auto& h : history_) n += h.size() * sizeof(double);

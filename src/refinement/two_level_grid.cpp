@@ -144,61 +144,20 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   lap(P::post_complete);
   // 5. The interface layer of fine step 1, interpolated in time to t + 1 between the coarse
   //    data at t (kept since the last step, or priming) and t + 2; then the immersed boundary
-  //    of fine step 1 (it forces the fine level only). In place, the layer is written by the
-  //    sweep of step 2, each plane's right before the sweep comes to it (step()'s header).
-  const bool in_sweep = fill_in_sweep_ && fine_.spec().streaming == Streaming::aa;
-  if (in_sweep) {
-    fill_1_pending_ = true;
-  } else {
-    c2f_->fill(fine_.populations(), fine_.slots(), 1);
-    lap(P::fill_1);
-  }
+  //    of fine step 1 (it forces the fine level only).
+  c2f_->fill(fine_.populations(), fine_.slots(), 1);
+  lap(P::fill_1);
   if (after_fine_substep) after_fine_substep(1);
-  // 6. Fine step 2 (to t + 2): the same, with the interface layer at t + 2; in place, that
-  //    layer's planes written behind the sweep where the level can tell they are done
-  //    (PlaneWork), the rest after it.
+  // 6. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
   t0 = profile_ ? MPI_Wtime() : 0;
-  if (in_sweep) {
-    const PopulationSlots at_1 = fine_.slots();
-    double fill_seconds[2] = {0, 0};
-    auto timed = [&](int k, auto&& fill) {
-      const double s = profile_ ? MPI_Wtime() : 0;
-      fill();
-      if (profile_) fill_seconds[k] += MPI_Wtime() - s;
-    };
-    PlaneWork work;
-    work.before = [&](int z) {
-      if (fill_1_pending_)
-        timed(0, [&] { c2f_->fill_planes(fine_.populations(), at_1, 1, z, z + 1); });
-    };
-    work.done = [&](int z_lo, int z_hi, const PopulationSlots& at) {
-      timed(1, [&] { c2f_->fill_planes(fine_.populations(), at, 2, z_lo, z_hi); });
-    };
-    fine_.step({}, nullptr, &work);
-    fill_1_pending_ = false;
-    if (profile_) {
-      lap(P::fine_step_2);
-      profile_->seconds[P::fine_step_2] -= fill_seconds[0] + fill_seconds[1];
-      profile_->seconds[P::fill_1] += fill_seconds[0];
-      profile_->seconds[P::fill_2] += fill_seconds[1];
-    }
-  } else {
-    fine_.step();
-    lap(P::fine_step_2);
-    c2f_->fill(fine_.populations(), fine_.slots(), 2);
-    lap(P::fill_2);
-  }
+  fine_.step();
+  lap(P::fine_step_2);
+  c2f_->fill(fine_.populations(), fine_.slots(), 2);
+  lap(P::fill_2);
   if (after_fine_substep) after_fine_substep(2);
   c2f_->advance();
   coarse_stale_ = true;
   if (profile_) ++profile_->steps;
-}
-
-template <class T>
-void TwoLevelGrid<T>::complete_interface_layer() {
-  if (!fill_1_pending_) return;
-  c2f_->fill(fine_.populations(), fine_.slots(), 1);
-  fill_1_pending_ = false;
 }
 
 template <class T>

@@ -1,6 +1,6 @@
 // Test support: the small two-level grids of the tests that compare two orders of the same
-// steps bit for bit (the coarse pair, the interface layer filled in the sweep): the paper's
-// boundaries (x periodic, walls in y and z), tau_f = 0.56, in place, a wavy start.
+// steps bit for bit (the coarse pair): the paper's boundaries (x periodic, walls in y and z),
+// tau_f = 0.56, in place, a wavy start.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -60,9 +60,6 @@ class SolverGrid {
   // After populations were read from a checkpoint: the interface history from the current
   // coarse state.
   virtual void restore_interface() {}
-  // In after_fine_step(1): writes the finest level's interface layer of that sub-step now,
-  // which the two-level grid otherwise writes in its next sweep (TwoLevelGrid::step).
-  virtual void complete_interface_layer() {}
   // The levels as they stand: the two-level grid restricts the coarse nodes under the block
   // first when the fine level changed since (collective).
   virtual std::vector<LevelView<T>> levels() = 0;

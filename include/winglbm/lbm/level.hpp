@@ -6,7 +6,6 @@
 
 #include <array>
 #include <functional>
-#include <utility>
 #include <vector>
 
 #include "winglbm/boundary/walls.hpp"
@@ -52,20 +51,6 @@ struct LevelSpec {
   }
 };
 
-// Work that a level's in-place sweep does on its planes in passing, while their lines are in
-// the cache (Level::step): `before(z)` right before the sweep comes to the first row of plane z,
-// when no node of the plane has been relaxed yet, so a node's slots of the state at the start
-// of the step are still its own (lattice/population_slots.hpp), wherever they lie; `done(z_lo,
-// z_hi, at)` once nothing of the step writes the nodes of planes [z_lo, z_hi) of the state at
-// its end again (the sweep of the planes beside them, the halo, walls and body force), `at`
-// where that state lies. Each plane once in each, in no promised order: behind the sweep where
-// the level can tell (no rank, wall or period along x or y, no body force; the planes next to a
-// z halo or wall at the end), otherwise all at the end of the step.
-struct PlaneWork {
-  std::function<void(int z)> before;
-  std::function<void(int z_lo, int z_hi, const PopulationSlots& at)> done;
-};
-
 // The state held between steps is the post-streaming, post-forcing f(x, t) of eq. (A.9),
 // from which p and u follow by eqs. (A.5), (A.6). With in-place streaming it is stored
 // swapped after every other step (population_slots.hpp): read and write it through slots()
@@ -87,10 +72,8 @@ class Level {
   // and it is refused. `tap`, if given (lbm/row_tap.hpp), gets f^eq - f of the state at the
   // start of the step of its rows' tapped lines as the sweep relaxes them, rows in the sweep's
   // order (the halo's rows first), with an operator that has a tap (BGK; others ignore it);
-  // in place, only from the canonical state (refused otherwise). `work`, if given: PlaneWork,
-  // in place only (refused otherwise).
-  void step(const std::function<void(int)>& after_plane = {}, RowTap<T>* tap = nullptr,
-            const PlaneWork* work = nullptr);
+  // in place, only from the canonical state (refused otherwise).
+  void step(const std::function<void(int)>& after_plane = {}, RowTap<T>* tap = nullptr);
   // Two steps, bitwise step(); step(), in one pass over memory where it can (temporal
   // blocking of the in-place pair, src/lbm/level_pair.cpp): from the canonical state the even
   // sweep and the odd sweep run together plane by plane, the odd one a few planes behind, in
@@ -185,9 +168,6 @@ class Level {
 
  private:
   void add_body_force();
-  // The planes [lo, hi) that step()'s PlaneWork::done may have behind the sweep (PlaneWork);
-  // empty where none.
-  std::pair<int, int> planes_done_behind_sweep() const;
   // step_pair's parts (level_pair.cpp): the kernel over rows [y0, y1) of plane z, with their
   // x copies; the walls and body force after a sweep on them.
   void pair_rows(bool odd, int y0, int y1, int z);

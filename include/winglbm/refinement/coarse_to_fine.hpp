@@ -44,10 +44,6 @@ class CoarseToFine {
   void complete();
   // The interface layer of `fine` after fine sub-step 1 (time-interpolated) or 2.
   void fill(Field<T>& fine, const PopulationSlots& at, int substep) const;
-  // The same on its nodes in local planes [z_lo, z_hi) only (for a sweep that fills the layer
-  // as it goes: TwoLevelGrid::step).
-  void fill_planes(Field<T>& fine, const PopulationSlots& at, int substep, int z_lo,
-                   int z_hi) const;
   // After sub-step 2: the new coarse time becomes the current one.
   void advance();
   // Makes the current coarse state the only history (at the start, or after the block moved).
@@ -67,19 +63,14 @@ class CoarseToFine {
   static std::size_t bytes_for(const BlockGeometry& block, const Box& fine);
 
  private:
-  // Nodes [first, last) of the list.
-  void fill_nodes(Field<T>& fine, const PopulationSlots& at, int substep, std::size_t first,
-                  std::size_t last) const;
   template <bool by_moment>  // prolongation_.rescale.by_moment()
-  void fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w,
-                     std::size_t first, std::size_t last) const;
+  void fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w) const;
   PopulationTransfer<T> transfer_;
   Prolongation prolongation_;
   TimeInterpolation time_;
   std::vector<std::int64_t> fine_offset_;  // Field offset of each owned interface node
   std::vector<Index3> fine_node_;          // its fine index q
   std::vector<std::int64_t> first_entry_;  // stencil of node n: [first_entry_[n], [n + 1])
-  std::vector<std::int64_t> plane_first_;  // nodes of local plane z: [plane_first_[z], [z + 1])
   std::vector<StencilNode> entries_;       // node: position in the receive buffer, in nodes
   std::vector<std::int64_t> received_node_;
   // I at t - 2, t, t + 2 (ring), in groups of `lanes` nodes (node_simd::lanes): the Q vectors

@@ -78,20 +78,7 @@ class TwoLevelGrid {
   // which forces the fine level at fine time t + s. The restriction of the state at t into
   // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
   // steps the coarse nodes under the block lag behind the fine level until coarse() is read.
-  // In place (the default), the interface layer of sub-step 1 is written by the sweep of
-  // sub-step 2 as it comes to each plane, and that of sub-step 2 behind that sweep where it
-  // can (Level::step's PlaneWork): the layer's lines are then in the cache for the sweep, not
-  // read from memory a second time. So in after_fine_substep(1) the interface layer (the
-  // outermost fine nodes on an interface face) is not yet written: a callback that reads or
-  // writes it calls complete_interface_layer() first (the immersed boundary's points stay two
-  // nodes clear of it: Simulation::follow_body, immersed_boundary). The results are bitwise
-  // those of filling the layer after each sub-step (set_fill_in_sweep(false)).
   void step(const std::function<void(int)>& after_fine_substep = {});
-  // In after_fine_substep(1): writes the interface layer of sub-step 1 now (else nothing).
-  void complete_interface_layer();
-  // Whether step() fills the interface layer in the sweep of sub-step 2 (default) or after
-  // each sub-step (for tests and benchmarks). Two-array storage always fills after.
-  void set_fill_in_sweep(bool on) { fill_in_sweep_ = on; }
   // Makes the coarse steps of the next two step() calls one pass over memory where the block
   // does not reach (Level::begin_pair / finish_pair: bitwise two steps), if the next one starts
   // from the canonical state (every other step; otherwise nothing changes). Between the two
@@ -196,8 +183,6 @@ class TwoLevelGrid {
   TwoLevelProfile* profile_ = nullptr;
   bool pair_requested_ = false;
   bool coarse_stale_ = true;  // the coarse nodes under the block wait for restrict_all()
-  bool fill_in_sweep_ = true;
-  bool fill_1_pending_ = false;  // in after_fine_substep(1): the layer of sub-step 1 not written
 };
 
 }  // namespace winglbm
