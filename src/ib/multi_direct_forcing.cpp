@@ -52,14 +52,10 @@ void MultiDirectForcing<T>::find_shared() {
 template <class T>
 bool MultiDirectForcing<T>::supports_inside(const LagrangianPoints& points, const Index3& nodes,
                                             int margin) {
-  // A support's first node, floor(X) - 1 per axis (peskin_support), grows with X: the points'
-  // least and largest coordinates decide for all of them (a few microseconds for the wings'
-  // points, checked every fine step).
-  if (points.size() == 0) return true;
-  const Eigen::Vector3d lo = points.X.rowwise().minCoeff(), hi = points.X.rowwise().maxCoeff();
-  for (int a = 0; a < 3; ++a) {
-    if (peskin_support_1d(lo[a]).first < margin) return false;
-    if (peskin_support_1d(hi[a]).first + 3 > nodes[a] - 1 - margin) return false;
+  for (Eigen::Index k = 0; k < points.size(); ++k) {
+    const DeltaSupport s = peskin_support(points.X.col(k));
+    for (int a = 0; a < 3; ++a)
+      if (s.first[a] < margin || s.first[a] + 3 > nodes[a] - 1 - margin) return false;
   }
   return true;
 }
