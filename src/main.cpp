@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--pair", bench.pair,
                       "time two in-place steps in one pass (temporal blocking) against two "
                       "steps, on a cube walled in y and z and periodic in x (the paper's "
-                      "coarse level), split along z");
+                      "coarse level), split along z; with --fine-fraction, the two-level step "
+                      "with its coarse steps paired as runs make them (even --steps)");
   bench_cmd->add_flag("--ib", bench.ib,
                       "time the immersed boundary's forcing (5 iterations) alone: two spheres "
                       "of points, 0.25 and 0.75 of the cube's side across, in ms per forcing");

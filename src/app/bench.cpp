@@ -6,9 +6,13 @@
 // own cost) and one uniform level of as many updates per step (the multi-block overhead as
 // the issue defines it, which also holds the kernel's dependence on box shapes), timed in
 // turn within each repeat, and where the two-level step spends its time, phase by phase.
-// With --calibrate, both on the ranks running, kept for check's time estimates. With --pair,
-// two in-place steps in one pass (Level::step_pair, temporal blocking) against two steps, on
-// the paper's coarse level's boundaries (walls in y and z, periodic x), in turn per repeat.
+// With --calibrate, both (the two-level step also with its coarse steps paired) on the ranks
+// running, kept for check's time estimates. With --pair, two in-place steps in one pass
+// (Level::step_pair, temporal blocking) against two steps, on the paper's coarse level's
+// boundaries (walls in y and z, periodic x), in turn per repeat; with --pair and
+// --fine-fraction, the two-level step with the coarse level's steps two per pass where the
+// grid can (TwoLevelGrid::pair_next_two_steps, as `winglbm run` makes them), an even number
+// of steps per repeat.
 #include <unistd.h>
 
 #include <algorithm>
@@ -164,23 +168,31 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
     std::printf(
         "bench: two-level: coarse %d^3 nodes (%d x %d x %d ranks), fine block %d^3 nodes "
         "(%d x %d x %d ranks), %.0f updates per coarse step, %d coarse steps per repeat, %s, "
-        "%s, %s\n",
+        "%s, %s%s\n",
         c.nodes[0], c.rank_grid[0], c.rank_grid[1], c.rank_grid[2], f.nodes[0], f.rank_grid[0],
         f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str(), o.streaming.c_str(),
-        o.collision.c_str());
+        o.collision.c_str(), o.pair ? ", the coarse level's steps paired (the one level not)" : "");
     std::printf("bench: one level: %d x %d x %d periodic nodes (%d x %d x %d ranks)\n",
                 one.nodes[0], one.nodes[1], one.nodes[2], one.rank_grid[0], one.rank_grid[1],
                 one.rank_grid[2]);
   }
-  auto two_level = [&] { grid.step(); };
+  // Paired (--pair): asked every step, the grid pairs every other one, from the canonical
+  // state; the repeats' steps are even (bench_command), so no pair is open between them.
+  auto two_level = [&] {
+    if (o.pair) grid.pair_next_two_steps();
+    grid.step();
+  };
   // The same two levels stepped without their coupling (coarse step + two fine steps): the
   // cost of the interface alone, free of the kernel's dependence on box shapes. (Stepped
   // through coarse_for_update() it paid a restriction of every covered node each step.)
   auto uncoupled = [&] { grid.step_uncoupled(); };
   auto uniform = [&] { level.step(); };
+  // Paired, the others too step in twos, so that each timed part starts from the canonical
+  // coarse state with no pair open.
+  const int twos = o.pair ? 2 : 1;
   for (int s = 0; s < o.warmup; ++s) {
-    two_level();
-    uncoupled();
+    for (int k = 0; k < twos; ++k) two_level();
+    for (int k = 0; k < twos; ++k) uncoupled();
     uniform();
   }
   std::vector<double> coupling, multi_block, two_level_seconds;
@@ -347,6 +359,13 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
                           : bench_level<float>(o, world, rank, size, cube, "level");
   const Mlups two_level = dp ? bench_two_level<double>(two, world, rank, size)
                              : bench_two_level<float>(two, world, rank, size);
+  // The same with the coarse steps paired, as `winglbm run` makes them where nothing reads
+  // the coarse level between two steps (check uses it for the plans that pair).
+  BenchOptions paired = two;
+  paired.pair = true;
+  paired.steps += paired.steps % 2;
+  const Mlups two_level_paired = dp ? bench_two_level<double>(paired, world, rank, size)
+                                    : bench_two_level<float>(paired, world, rank, size);
   // The block's side: a level the size of the two-level grid's fine block.
   const int block = std::max(16, int(std::lround(two.fine_fraction * o.cells)));
   const auto [ib_fixed, ib_per_point] = dp ? bench_ib<double>(o, world, rank, size, block)
@@ -357,6 +376,7 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   e.ranks = size;
   e.kernel_mlups_per_rank = kernel.median / size;
   e.two_level_mlups_per_rank = two_level.median / size;
+  e.two_level_paired_mlups_per_rank = two_level_paired.median / size;
   e.date = utc_now();
   e.host = host_name();
   e.code_version = code_version();
@@ -371,11 +391,12 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   write_calibration(path, e);
   std::printf(
       "calibration %s: %d ranks, %s, median repeats: kernel %.2f MLUPS per rank (%d^3), "
-      "two-level step %.2f MLUPS per rank (%d^3, fine fraction %g), immersed boundary %.3f ms "
-      "+ %.3f us per point per forcing; 1-minute load %.2f\n",
+      "two-level step %.2f MLUPS per rank, %.2f with its coarse steps paired (%d^3, fine "
+      "fraction %g), immersed boundary %.3f ms + %.3f us per point per forcing; 1-minute load "
+      "%.2f\n",
       path.c_str(), size, o.precision.c_str(), e.kernel_mlups_per_rank, o.cells,
-      e.two_level_mlups_per_rank, o.cells, two.fine_fraction, 1e3 * ib_fixed, 1e6 * ib_per_point,
-      e.load_average);
+      e.two_level_mlups_per_rank, e.two_level_paired_mlups_per_rank, o.cells, two.fine_fraction,
+      1e3 * ib_fixed, 1e6 * ib_per_point, e.load_average);
   return 0;
 }
 
@@ -412,7 +433,7 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
                     1e6 * per_point, size);
       return 0;
     }
-    if (o.pair) {
+    if (o.pair && o.fine_fraction == 0) {
       const double m = o.precision == "double" ? bench_pair<double>(o, world, rank, size)
                                                : bench_pair<float>(o, world, rank, size);
       if (rank == 0) std::printf("mlups=%.2f\n", m);
@@ -420,12 +441,15 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
     }
     const Index3 cube{o.cells, o.cells, o.cells};
     Mlups mlups;
-    if (o.fine_fraction > 0)
-      mlups = o.precision == "double" ? bench_two_level<double>(o, world, rank, size)
-                                      : bench_two_level<float>(o, world, rank, size);
-    else
+    if (o.fine_fraction > 0) {
+      BenchOptions t = o;
+      t.steps += o.pair ? t.steps % 2 : 0;  // whole pairs per repeat
+      mlups = o.precision == "double" ? bench_two_level<double>(t, world, rank, size)
+                                      : bench_two_level<float>(t, world, rank, size);
+    } else {
       mlups = o.precision == "double" ? bench_level<double>(o, world, rank, size, cube, "level")
                                       : bench_level<float>(o, world, rank, size, cube, "level");
+    }
     if (rank == 0) std::printf("mlups=%.2f\n", mlups.best);
   } catch (const std::exception& e) {
     if (rank == 0) std::fprintf(stderr, "winglbm: error: %s\n", e.what());

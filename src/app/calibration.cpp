@@ -77,6 +77,7 @@ CalibrationEntry entry_of(const std::string& path, std::size_t k, const json::Va
   c.load_average = number("load_average", -1);
   c.ib_seconds_fixed = number("ib_seconds_fixed", -1);
   c.ib_seconds_per_point = number("ib_seconds_per_point", -1);
+  c.two_level_paired_mlups_per_rank = std::max(0.0, number("two_level_paired_mlups_per_rank", 0));
   return c;
 }
 
@@ -87,6 +88,7 @@ std::string entry_json(const CalibrationEntry& c) {
       .add("ranks", number(c.ranks))
       .add("kernel_mlups_per_rank", number(c.kernel_mlups_per_rank))
       .add("two_level_mlups_per_rank", number(c.two_level_mlups_per_rank))
+      .add("two_level_paired_mlups_per_rank", number(c.two_level_paired_mlups_per_rank))
       .add("date", quote(c.date))
       .add("host", quote(c.host))
       .add("code_version", quote(c.code_version))
@@ -197,11 +199,21 @@ EstimateRate estimate_rate(const RunPlan& plan, std::string path) {
     if (plan.ib_points > 0) r.ib_source = "not counted (no calibration)";
     return r;
   }
-  const double mlups = two_level ? best->two_level_mlups_per_rank : best->kernel_mlups_per_rank;
+  double mlups = two_level ? best->two_level_mlups_per_rank : best->kernel_mlups_per_rank;
+  std::string pairing;
+  if (two_level && why_no_coarse_pairs(plan).empty()) {
+    if (block_follows_body(plan))
+      pairing = " (unpaired: the block follows the body)";
+    else if (best->two_level_paired_mlups_per_rank > 0)
+      mlups = best->two_level_paired_mlups_per_rank, pairing = " with its coarse steps paired";
+    else
+      pairing = " (unpaired: the entry has none paired; bench --calibrate times it)";
+  }
   r.updates_per_rank_second = mlups * 1e6;
   r.calibrated = true;
-  s << "calibrated " << kind << ", " << best->ranks << " rank" << (best->ranks > 1 ? "s" : "")
-    << ", " << precision << ", on " << best->host << " at " << best->date << " (" << path << ")";
+  s << "calibrated " << kind << pairing << ", " << best->ranks << " rank"
+    << (best->ranks > 1 ? "s" : "") << ", " << precision << ", on " << best->host << " at "
+    << best->date << " (" << path << ")";
   r.source = s.str();
   if (plan.ib_points > 0) {
     std::ostringstream ib;

@@ -9,11 +9,7 @@
 
 namespace winglbm {
 
-namespace {
-
-// Whether `winglbm run` can make the coarse level's steps two per pass (Level::can_step_pair,
-// run.cpp), and if not why: "" when it can.
-std::string why_no_pairs(const RunPlan& p) {
+std::string why_no_coarse_pairs(const RunPlan& p) {
   const Config& c = p.config;
   if (!p.two_level) return "one level";
   if (c.lattice.streaming != Streaming::aa) return "two-array streaming";
@@ -28,6 +24,14 @@ std::string why_no_pairs(const RunPlan& p) {
   }
   return "";
 }
+
+bool block_follows_body(const RunPlan& p) {
+  const auto& v = p.config.body.velocity;
+  const bool moves = p.free_flight.has_value() || v[0] != 0 || v[1] != 0 || v[2] != 0;
+  return p.two_level.has_value() && moves && p.config.grid.follow_body;
+}
+
+namespace {
 
 const char* face_name(FaceKind k) {
   return k == FaceKind::periodic ? "periodic" : k == FaceKind::wall ? "wall" : "interface";
@@ -150,7 +154,7 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
   if (p.two_level) {
     s << "updates     " << 2 * p.updates_per_fine_step
       << " lattice updates per coarse step (coarse nodes + 2 x fine nodes)\n";
-    const std::string no = why_no_pairs(p);
+    const std::string no = why_no_coarse_pairs(p);
     s << "pairs       "
       << (no.empty() ? "the coarse level two steps per pass over memory away from the block, "
                        "where nothing reads it between them (run --no-pair: one at a time)\n"
@@ -229,7 +233,7 @@ std::string describe_json(const RunPlan& p, const EstimateRate& r) {
              .add("levels", json::block_array(levels, 1))
              .add("updates_per_fine_step", number(p.updates_per_fine_step))
              .add("ranks", number(p.ranks))
-             .add("coarse_pairs", json::boolean(why_no_pairs(p).empty()))
+             .add("coarse_pairs", json::boolean(why_no_coarse_pairs(p).empty()))
              .add("max_nodes_per_rank", number(p.max_cells_per_rank))
              .add("bytes_per_rank", number(p.bytes_per_rank))
              .add("mib_per_rank", number(double(p.bytes_per_rank) / (1 << 20)))

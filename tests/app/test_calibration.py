@@ -2,13 +2,15 @@
 """`winglbm bench --calibrate` and the rate `winglbm check` estimates with (app/calibration.hpp).
 
 - calibrate writes the calibration file named by WINGLBM_CALIBRATION with the fields it
-  promises (date, host, ranks, precision, kernel and two-level MLUPS per rank, code version),
+  promises (date, host, ranks, precision, kernel and two-level MLUPS per rank, the latter also
+  with the coarse steps paired, code version),
   and a second precision adds an entry beside the first;
 - check, given a hand-written file with known rates, estimates the run's hours as the whole
   run's lattice updates over (rate x ranks): the updates counted here from the levels' node
   counts, (coarse nodes + 2 x fine nodes) per coarse step, or the nodes of one level per step,
   times the fine steps (periods x period_steps), so the relation is analytic, not check's own
-  output read back; plus, when the entry timed the immersed boundary, fine steps x (fixed +
+  output read back; the paired two-level rate where the plan's coarse steps pair and its block
+  stays put, the unpaired one otherwise; plus, when the entry timed the immersed boundary, fine steps x (fixed +
   per point x points) x (iterations + 1) / 6, the points counted by hand; it names the file
   and the entry it used, in the text and in --json;
 - without a file, or without an entry of the plan's precision, check assumes its 15 MLUPS per
@@ -82,6 +84,7 @@ class Calibration(unittest.TestCase):
         self.assertGreaterEqual(e["ib_seconds_per_point"], 0)
         self.assertGreater(e["kernel_mlups_per_rank"], 0)
         self.assertGreater(e["two_level_mlups_per_rank"], 0)
+        self.assertGreater(e["two_level_paired_mlups_per_rank"], 0)
         self.assertRegex(e["date"], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$")
         self.assertTrue(e["host"] and e["code_version"])
         # Another precision is added beside it; the same precision and ranks replace it.
@@ -106,8 +109,10 @@ class Calibration(unittest.TestCase):
         self.assertAlmostEqual(plan["core_hours"], updates / 25e6 / 3600, delta=1e-12)
         text = self.check(TWO_LEVEL, "--ranks", 2)
         self.assertRegex(text, r"h on 2 ranks at 25 MLUPS per rank")
-        self.assertRegex(text, r"rate\s+calibrated two-level step, 2 ranks, double, on testhost "
-                               r"at 2026-01-02T03:04:05Z \(" + re.escape(str(self.path)) + r"\)")
+        self.assertRegex(text, r"rate\s+calibrated two-level step \(unpaired: the entry has "
+                               r"none paired; bench --calibrate times it\), 2 ranks, double, on "
+                               r"testhost at 2026-01-02T03:04:05Z \(" + re.escape(str(self.path)) +
+                         r"\)")
         self.assertEqual(plan["ib_points"], 300)
         self.assertIn("not counted", plan["ib_source"])  # the entry did not time the IB
         # With the immersed boundary timed: its forcing of each fine step on top, at the
@@ -126,7 +131,28 @@ class Calibration(unittest.TestCase):
                                      "ib.iterations=2"))
         self.assertAlmostEqual(plan["hours"], (updates / (25e6 * 2) + ib / 2) / 3600,
                                delta=1e-12)
+        # With a paired rate: the plans whose coarse steps pair use it (the default case
+        # pairs on 2 ranks, check's `coarse_pairs`), those that do not the unpaired one.
+        self.write(entry(kernel=40.0, two_level=25.0, two_level_paired_mlups_per_rank=32.0))
+        plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json"))
+        self.assertTrue(plan["coarse_pairs"])
+        self.assertEqual(plan["assumed_mlups_per_rank"], 32.0)
+        self.assertIn("two-level step with its coarse steps paired", plan["rate_source"])
+        self.assertAlmostEqual(plan["hours"], updates / (32e6 * 2) / 3600, delta=1e-12)
+        for why in (["--set", "parallel.ranks=[2,1,1]"],  # ranks along x: no pairs
+                    ["--set", 'lattice.streaming="two_array"']):
+            plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json", *why))
+            self.assertFalse(plan["coarse_pairs"], why)
+            self.assertEqual(plan["assumed_mlups_per_rank"], 25.0, why)
+            self.assertNotIn("paired", plan["rate_source"], why)
+        # A block that follows a moving body pairs only now and then: the unpaired rate.
+        plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json", "--set",
+                                     "body.velocity=[-1,0,0]", "--set", "grid.fine_L=4"))
+        self.assertTrue(plan["coarse_pairs"])
+        self.assertEqual(plan["assumed_mlups_per_rank"], 25.0)
+        self.assertIn("unpaired: the block follows the body", plan["rate_source"])
         # One level: the kernel's rate.
+        self.write(entry(kernel=40.0, two_level=25.0))
         plan = json.loads(self.check(ONE_LEVEL, "--ranks", 2, "--json"))
         [level] = plan["levels"]
         updates = math.prod(level["nodes"]) * round(plan["periods"] * plan["period_steps"])

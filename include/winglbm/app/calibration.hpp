@@ -22,7 +22,10 @@ struct CalibrationEntry {
   int ranks = 0;
   double kernel_mlups_per_rank = 0;     // one periodic level (bench --cells N)
   double two_level_mlups_per_rank = 0;  // the two-level step (bench --fine-fraction F)
-  std::string date;                     // UTC, ISO 8601
+  // The same with the coarse steps paired (bench --fine-fraction F --pair); 0: not measured
+  // (a file of an older winglbm).
+  double two_level_paired_mlups_per_rank = 0;
+  std::string date;  // UTC, ISO 8601
   std::string host;
   std::string code_version;
   int kernel_cells = 0, two_level_cells = 0;
@@ -63,7 +66,10 @@ struct EstimateRate {
 };
 
 // From the entries of `path` (calibration_path() when empty) of the plan's precision: the
-// two-level rate for a two-level plan, the kernel rate for one level, of the entry whose rank
+// two-level rate for a two-level plan (the paired one where the plan's coarse steps pair,
+// why_no_coarse_pairs, and its block stays put: a block that follows the body pairs only
+// while the body is near its centre, so it gets the unpaired rate; the unpaired one also where
+// the entry has no paired rate), the kernel rate for one level, of the entry whose rank
 // count is nearest the plan's (ties: the larger, whose per-rank rate is the lower); the
 // assumed rate when the file or such an entry is missing. The immersed boundary: the entry's
 // forcing time for the plan's points, scaled by (ib.iterations + 1) / 6 (one interpolation

@@ -67,6 +67,13 @@ struct RunPlan {
 // Throws ConfigError for any input the solver cannot run.
 RunPlan plan_run(const Config& config, int ranks);
 
+// Whether `winglbm run` can make the coarse level's steps two per pass (Level::can_step_pair,
+// run.cpp), and if not why: "" when it can (app/plan_report.cpp).
+std::string why_no_coarse_pairs(const RunPlan& plan);
+// Whether the fine block follows a moving body (free flight or a prescribed velocity): then
+// the coarse steps pair only while the body is near the block's centre (run.cpp).
+bool block_follows_body(const RunPlan& plan);
+
 // A human-readable account of the plan for `winglbm check` and the start of a run
 // (app/plan_report.cpp), its time estimate at the per-rank rate `rate` (app/calibration.hpp).
 std::string describe(const RunPlan& plan, const EstimateRate& rate);
