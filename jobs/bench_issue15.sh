@@ -6,7 +6,9 @@
 #      1b. two in-place steps in one pass against two steps (`bench --pair --cells 240`, the
 #      paper coarse level's boundaries), 2 ranks, double and float (a binary without it skips);
 #   2. the two-level step of the paper's grid (`bench --cells 480 --fine-fraction 0.25`) on 2
-#      ranks against one level of as many updates (bench prints both);
+#      ranks against one level of as many updates (bench prints both), stepped one step at a
+#      time and with its coarse steps paired as runs make them (--pair; a binary without it
+#      skips);
 #   3. the whole paper-grid flapping run (inputs/flapping_re100_base.toml, L = 40, Re_f = 100,
 #      IB, forces every step) for 1,000 fine steps on 2 ranks with --profile, then the same grid
 #      with case.model = "none" (the kinetic-energy history instead of the forces); each also
@@ -70,6 +72,13 @@ for b in "${bins[@]}"; do
   m=$(sed -n 's/^mlups=//p' "$out/two_level.txt")
   c2=$(ceiling 2 double)
   echo "two-level ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load)"
+  c=$c2
+  if ! "$b" bench --help | grep -q -- "with --fine-fraction, the two-level step"; then continue; fi
+  mpirun "${flags[@]}" -np 2 "$b" bench --cells 480 --fine-fraction 0.25 --steps 6 --repeat 3 \
+    --pair | tee "$out/two_level_paired.txt" | grep -E 'vs one level|coupling'
+  m=$(sed -n 's/^mlups=//p' "$out/two_level_paired.txt")
+  c2=$(ceiling 2 double)
+  echo "two-level paired ranks=2 mlups=$m $(ratio "$m" "$c" "$c2") load=$(load)"
   c=$c2
 done
 
