@@ -23,7 +23,8 @@ class RunProfile {
   enum Phase {
     grid_step,    // SolverGrid::step, the immersed boundary inside it included
     ib,           // the immersed boundary (multi-direct forcing) of each fine step
-    ib_sums,      // of it, its sums over the ranks (the waits for slower ranks they hold)
+    ib_sums,      // of it, its sums over the ranks (with its own imbalance: the ranks meet
+                  // before it, ib_wait)
     ib_wait,      // the ranks meeting before it (a barrier, profiled runs only): what they
                   // waited for the slowest, which its first sum would hold otherwise
     body_follow,  // moving the body and the fine block after it, between steps
