@@ -124,7 +124,9 @@ class SlurmSizingRate(unittest.TestCase):
             self.assertEqual(plan["assumed_mlups_per_rank"], 60.0)
             out, err = sizing("--ranks", "2", env=env, stderr=True)
             self.assertEqual(out.split(), expected_options(plan, 2))
-            self.assertIn("rate 60 MLUPS per rank: winglbm check: calibrated two-level step, "
+            # (the plan pairs its coarse steps; the entry has no paired rate: the unpaired one)
+            self.assertIn("rate 60 MLUPS per rank: winglbm check: calibrated two-level step "
+                          "(unpaired: the entry has none paired; bench --calibrate times it), "
                           f"2 ranks, double, on testhost at 2026-01-02T03:04:05Z ({path})", err)
             job = pathlib.Path(tmp) / "job.sh"
             sizing("--ranks", "2", "--write", str(job), env=env)
