@@ -110,6 +110,12 @@ struct Mlups {
   double best = 0, median = 0;
 };
 
+// The two-level step one step at a time and, with --pair, with its coarse steps paired (both
+// timed in turn within each repeat; zero when not timed).
+struct TwoLevelMlups {
+  Mlups stepwise, paired;
+};
+
 template <class T>
 Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, const Index3& n,
                   const char* what) {
@@ -139,7 +145,7 @@ Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, con
 // so that a change of the machine's load hits all three alike: on a shared machine the
 // ratios of one repeat are steadier than ratios of best times taken minutes apart.
 template <class T>
-Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
+TwoLevelMlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   const int w = o.cells - o.cells % 2;
   const int d = std::max(8, 2 * int(std::lround(o.fine_fraction * w / 2)));
   const BlockGeometry block =
@@ -171,15 +177,17 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
         "%s, %s%s\n",
         c.nodes[0], c.rank_grid[0], c.rank_grid[1], c.rank_grid[2], f.nodes[0], f.rank_grid[0],
         f.rank_grid[1], f.rank_grid[2], updates, o.steps, o.precision.c_str(), o.streaming.c_str(),
-        o.collision.c_str(), o.pair ? ", the coarse level's steps paired (the one level not)" : "");
+        o.collision.c_str(),
+        o.pair ? "; also with its coarse steps paired, in turn (the one level one at a time)" : "");
     std::printf("bench: one level: %d x %d x %d periodic nodes (%d x %d x %d ranks)\n",
                 one.nodes[0], one.nodes[1], one.nodes[2], one.rank_grid[0], one.rank_grid[1],
                 one.rank_grid[2]);
   }
+  auto two_level = [&] { grid.step(); };
   // Paired (--pair): asked every step, the grid pairs every other one, from the canonical
   // state; the repeats' steps are even (bench_command), so no pair is open between them.
-  auto two_level = [&] {
-    if (o.pair) grid.pair_next_two_steps();
+  auto two_level_paired = [&] {
+    grid.pair_next_two_steps();
     grid.step();
   };
   // The same two levels stepped without their coupling (coarse step + two fine steps): the
@@ -192,17 +200,19 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
   const int twos = o.pair ? 2 : 1;
   for (int s = 0; s < o.warmup; ++s) {
     for (int k = 0; k < twos; ++k) two_level();
+    for (int k = 0; k < twos && o.pair; ++k) two_level_paired();
     for (int k = 0; k < twos; ++k) uncoupled();
     uniform();
   }
-  std::vector<double> coupling, multi_block, two_level_seconds;
-  double best_two = 1e300, best_uncoupled = 1e300, best_one = 1e300;
+  std::vector<double> coupling, multi_block, two_level_seconds, paired_overhead, paired_seconds;
+  double best_two = 1e300, best_uncoupled = 1e300, best_one = 1e300, best_paired = 1e300;
   TwoLevelProfile best_profile;
   for (int r = 0; r < o.repeats; ++r) {
     TwoLevelProfile profile;
     grid.set_profile(&profile);
     const double t2 = timed(world, o.steps, two_level);
     grid.set_profile(nullptr);
+    const double tp = o.pair ? timed(world, o.steps, two_level_paired) : 0;
     const double tu = timed(world, o.steps, uncoupled);
     const double t1 = timed(world, o.steps, uniform);
     const double mlups2 = updates * o.steps / t2 / 1e6, mlups1 = one_updates * o.steps / t1 / 1e6;
@@ -213,11 +223,22 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
     best_two = std::min(best_two, t2);
     best_uncoupled = std::min(best_uncoupled, tu);
     best_one = std::min(best_one, t1);
+    char paired_text[96] = "";
+    if (o.pair) {
+      const double mlups_p = updates * o.steps / tp / 1e6;
+      paired_overhead.push_back(100.0 * (mlups1 / mlups_p - 1));
+      paired_seconds.push_back(tp);
+      best_paired = std::min(best_paired, tp);
+      std::snprintf(paired_text, sizeof paired_text,
+                    "; paired %.2f MLUPS, multi-block overhead %.1f %%", mlups_p,
+                    paired_overhead.back());
+    }
     if (rank == 0)
       std::printf(
           "bench: repeat %d: two-level %.2f MLUPS, uncoupled levels %.2f, one level %.2f: "
-          "coupling overhead %.1f %%, multi-block overhead %.1f %%\n",
-          r + 1, mlups2, updates * o.steps / tu / 1e6, mlups1, coupling.back(), multi_block.back());
+          "coupling overhead %.1f %%, multi-block overhead %.1f %%%s\n",
+          r + 1, mlups2, updates * o.steps / tu / 1e6, mlups1, coupling.back(), multi_block.back(),
+          paired_text);
   }
   const double mlups = updates * o.steps / best_two / 1e6;
   const double reference = one_updates * o.steps / best_one / 1e6;
@@ -254,7 +275,20 @@ Mlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size)
         "multi-block overhead %.1f %% of the best times, median of the repeats %.1f %%\n",
         mlups, reference, 100.0 * (reference / mlups - 1), median(multi_block));
   }
-  return {mlups, updates * o.steps / median(two_level_seconds) / 1e6};
+  TwoLevelMlups out;
+  out.stepwise = {mlups, updates * o.steps / median(two_level_seconds) / 1e6};
+  if (o.pair) {
+    out.paired = {updates * o.steps / best_paired / 1e6,
+                  updates * o.steps / median(paired_seconds) / 1e6};
+    if (rank == 0)
+      std::printf(
+          "bench: two-level with its coarse steps paired %.2f MLUPS vs one level of the same "
+          "updates %.2f MLUPS: multi-block overhead %.1f %% of the best times, median of the "
+          "repeats %.1f %%\n",
+          out.paired.best, reference, 100.0 * (reference / out.paired.best - 1),
+          median(paired_overhead));
+  }
+  return out;
 }
 
 // --pair: Level::step_pair against two calls of Level::step on one level (both advance the
@@ -357,15 +391,13 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   const Index3 cube{o.cells, o.cells, o.cells};
   const Mlups kernel = dp ? bench_level<double>(o, world, rank, size, cube, "level")
                           : bench_level<float>(o, world, rank, size, cube, "level");
-  const Mlups two_level = dp ? bench_two_level<double>(two, world, rank, size)
-                             : bench_two_level<float>(two, world, rank, size);
-  // The same with the coarse steps paired, as `winglbm run` makes them where nothing reads
-  // the coarse level between two steps (check uses it for the plans that pair).
-  BenchOptions paired = two;
-  paired.pair = true;
-  paired.steps += paired.steps % 2;
-  const Mlups two_level_paired = dp ? bench_two_level<double>(paired, world, rank, size)
-                                    : bench_two_level<float>(paired, world, rank, size);
+  // The two-level step one step at a time and with its coarse steps paired, as `winglbm run`
+  // makes them where nothing reads the coarse level between two steps (check uses it for the
+  // plans that pair), in turn within each repeat.
+  two.pair = true;
+  two.steps += two.steps % 2;
+  const TwoLevelMlups two_level = dp ? bench_two_level<double>(two, world, rank, size)
+                                     : bench_two_level<float>(two, world, rank, size);
   // The block's side: a level the size of the two-level grid's fine block.
   const int block = std::max(16, int(std::lround(two.fine_fraction * o.cells)));
   const auto [ib_fixed, ib_per_point] = dp ? bench_ib<double>(o, world, rank, size, block)
@@ -375,8 +407,8 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   e.precision = o.precision;
   e.ranks = size;
   e.kernel_mlups_per_rank = kernel.median / size;
-  e.two_level_mlups_per_rank = two_level.median / size;
-  e.two_level_paired_mlups_per_rank = two_level_paired.median / size;
+  e.two_level_mlups_per_rank = two_level.stepwise.median / size;
+  e.two_level_paired_mlups_per_rank = two_level.paired.median / size;
   e.date = utc_now();
   e.host = host_name();
   e.code_version = code_version();
@@ -444,8 +476,10 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
     if (o.fine_fraction > 0) {
       BenchOptions t = o;
       t.steps += o.pair ? t.steps % 2 : 0;  // whole pairs per repeat
-      mlups = o.precision == "double" ? bench_two_level<double>(t, world, rank, size)
-                                      : bench_two_level<float>(t, world, rank, size);
+      const TwoLevelMlups m = o.precision == "double"
+                                  ? bench_two_level<double>(t, world, rank, size)
+                                  : bench_two_level<float>(t, world, rank, size);
+      mlups = o.pair ? m.paired : m.stepwise;
     } else {
       mlups = o.precision == "double" ? bench_level<double>(o, world, rank, size, cube, "level")
                                       : bench_level<float>(o, world, rank, size, cube, "level");
