@@ -64,6 +64,13 @@ void for_each_run(const std::vector<char>& flags, char value, int ny, int y0, in
   }
 }
 
+// part(y0, y1, z) for each run of flagged rows (flags 1) of every plane of nz.
+template <class Part>
+void for_each_flagged_run(const std::vector<char>& flags, int ny, int nz, Part&& part) {
+  for (int z = 0; z < nz; ++z)
+    for_each_run(flags, 1, ny, 0, ny, z, [&](int a, int b) { part(a, b, z); });
+}
+
 }  // namespace
 
 template <class T>
@@ -180,8 +187,7 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
   if (pair_linked_) {
     timed_halo([&] { halo_.begin(Move::pull); });
     if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
-    for (int z = 0; z < nz; ++z)
-      for_each_run(halo_row, 1, ny, 0, ny, z, [&](int a, int b) { pair_rows(false, a, b, z); });
+    for_each_flagged_run(halo_row, ny, nz, [&](int a, int b, int z) { pair_rows(false, a, b, z); });
     complete_sweep_stores();
     timed_halo([&] { halo_.send(f_); });
   }
@@ -217,9 +223,8 @@ void Level<T>::begin_pair(const std::vector<char>& held) {
   if (pair_linked_) {
     complete_sweep_stores();
     timed_halo([&] { halo_.finish(f_); });
-    for (int z = 0; z < nz; ++z)
-      for_each_run(halo_row, 1, ny, 0, ny, z,
-                   [&](int a, int b) { pair_walls(Parity::swapped, a, b, z); });
+    for_each_flagged_run(halo_row, ny, nz,
+                         [&](int a, int b, int z) { pair_walls(Parity::swapped, a, b, z); });
   }
   set_parity(Parity::swapped);
   pair_open_ = true;
@@ -236,16 +241,15 @@ void Level<T>::finish_pair() {
     timed_halo([&] { halo_.begin(Move::push); });
     if (halo_.has_x_self()) halo_.begin_copying_x_by_planes();
   }
-  for (int z = 0; z < nz; ++z)
-    for_each_run(pair_late_odd_, 1, ny, 0, ny, z, [&](int a, int b) { pair_rows(true, a, b, z); });
+  for_each_flagged_run(pair_late_odd_, ny, nz,
+                       [&](int a, int b, int z) { pair_rows(true, a, b, z); });
   complete_sweep_stores();
   if (pair_linked_) {
     timed_halo([&] { halo_.send(f_); });
     timed_halo([&] { halo_.finish(f_); });
   }
-  for (int z = 0; z < nz; ++z)
-    for_each_run(pair_late_walls_, 1, ny, 0, ny, z,
-                 [&](int a, int b) { pair_walls(Parity::canonical, a, b, z); });
+  for_each_flagged_run(pair_late_walls_, ny, nz,
+                       [&](int a, int b, int z) { pair_walls(Parity::canonical, a, b, z); });
   set_parity(Parity::canonical);
   pair_open_ = false;
 }
