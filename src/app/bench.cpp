@@ -143,7 +143,9 @@ Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, con
 // The two-level step against (a) its own levels stepped without the coupling and (b) one
 // uniform level of as many updates per step. The three are timed in turn within each repeat,
 // so that a change of the machine's load hits all three alike: on a shared machine the
-// ratios of one repeat are steadier than ratios of best times taken minutes apart.
+// ratios of one repeat are steadier than ratios of best times taken minutes apart. The order
+// is reversed every other repeat, so that a drift within a repeat (this host's bandwidth
+// moves 2x within seconds) does not always favour the first mode.
 template <class T>
 TwoLevelMlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   const int w = o.cells - o.cells % 2;
@@ -209,12 +211,28 @@ TwoLevelMlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, i
   TwoLevelProfile best_profile;
   for (int r = 0; r < o.repeats; ++r) {
     TwoLevelProfile profile;
-    grid.set_profile(&profile);
-    const double t2 = timed(world, o.steps, two_level);
-    grid.set_profile(nullptr);
-    const double tp = o.pair ? timed(world, o.steps, two_level_paired) : 0;
-    const double tu = timed(world, o.steps, uncoupled);
-    const double t1 = timed(world, o.steps, uniform);
+    double t2 = 0, tp = 0, tu = 0, t1 = 0;
+    auto time_two_level = [&] {
+      grid.set_profile(&profile);
+      t2 = timed(world, o.steps, two_level);
+      grid.set_profile(nullptr);
+    };
+    auto time_paired = [&] {
+      if (o.pair) tp = timed(world, o.steps, two_level_paired);
+    };
+    // In turn, the order reversed every other repeat (A B C D, D C B A, ...): a drift of the
+    // host's bandwidth within a repeat then favours no mode over the medians of the repeats.
+    if (r % 2 == 0) {
+      time_two_level();
+      time_paired();
+      tu = timed(world, o.steps, uncoupled);
+      t1 = timed(world, o.steps, uniform);
+    } else {
+      t1 = timed(world, o.steps, uniform);
+      tu = timed(world, o.steps, uncoupled);
+      time_paired();
+      time_two_level();
+    }
     const double mlups2 = updates * o.steps / t2 / 1e6, mlups1 = one_updates * o.steps / t1 / 1e6;
     coupling.push_back(100.0 * (t2 / tu - 1));
     multi_block.push_back(100.0 * (mlups1 / mlups2 - 1));
@@ -315,11 +333,21 @@ double bench_pair(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   double best_two = 1e300, best_pair = 1e300;
   std::vector<double> ratios;
   for (int r = 0; r < o.repeats; ++r) {
-    const double two = timed(world, pairs, [&] {
-      level.step();
-      level.step();
-    });
-    const double one_pass = timed(world, pairs, [&] { level.step_pair(); });
+    auto two_steps = [&] {
+      return timed(world, pairs, [&] {
+        level.step();
+        level.step();
+      });
+    };
+    auto pass = [&] { return timed(world, pairs, [&] { level.step_pair(); }); };
+    double two = 0, one_pass = 0;
+    if (r % 2 == 0) {  // the order reversed every other repeat, as in bench_two_level
+      two = two_steps();
+      one_pass = pass();
+    } else {
+      one_pass = pass();
+      two = two_steps();
+    }
     best_two = std::min(best_two, two);
     best_pair = std::min(best_pair, one_pass);
     ratios.push_back(two / one_pass);
