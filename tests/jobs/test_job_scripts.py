@@ -11,7 +11,10 @@
   summary.json says interrupted is resubmitted with WINGLBM_RESUBMIT; with a checkpoint in
   the output folder the run is started with --restart latest;
 - jobs/bench_common.sh's `ratio`: a figure against the ceilings measured before and after
-  it, checked against the divisions done by hand.
+  it, checked against the divisions done by hand;
+- jobs/bench_sampled.py: its fractions and medians from hand-made ceilings and samples
+  (computed by hand in the tests), and its reading of the real bench's per-repeat lines (a
+  tiny `winglbm bench --fine-fraction --pair`) against the numbers those lines print.
 
     test_job_scripts.py WINGLBM
 """
@@ -214,6 +217,58 @@ class BenchRatio(unittest.TestCase):
 
     def test_one_ceiling_twice(self):
         self.assertEqual(self.ratio("90", "100", "100"), "ceiling=100.0..100.0 fraction=0.90..0.90")
+
+
+class BenchSampled(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        import bench_sampled
+        cls.m = bench_sampled
+
+    def test_each_sample_against_the_mean_of_the_ceilings_around_it(self):
+        # Ceilings 100, 300, 200, 200 around samples 180, 225, 150: fractions 180/200 = 0.9,
+        # 225/250 = 0.9, 150/200 = 0.75; of the higher ceiling 0.6, 0.75, 0.75.
+        ceilings = iter([100.0, 300.0, 200.0, 200.0])
+        figures = iter([180.0, 225.0, 150.0])
+        samples = self.m.sample_with_ceilings(lambda: next(figures), lambda: next(ceilings), 3)
+        self.assertEqual([s["ceiling_before"] for s in samples], [100.0, 300.0, 200.0])
+        self.assertEqual([s["ceiling_after"] for s in samples], [300.0, 200.0, 200.0])
+        for got, want in zip([s["fraction"] for s in samples], [0.9, 0.9, 0.75]):
+            self.assertAlmostEqual(got, want, places=12)
+        for got, want in zip([s["fraction_of_higher"] for s in samples], [0.6, 0.75, 0.75]):
+            self.assertAlmostEqual(got, want, places=12)
+        text = self.m.describe_fractions(samples, 0.9)
+        # Median 0.9; quartiles (inclusive) of 0.75, 0.9, 0.9: 0.825 and 0.9.
+        self.assertIn("median 0.90 (quartiles 0.82..0.90, range 0.75..0.90; of the higher "
+                      "ceiling 0.75), 2 of 3 samples >= 0.9", text)
+        self.assertIn("MLUPS median 180.0, ceilings 100.0..300.0", text)
+
+    def test_summary_of_an_even_count(self):
+        # 1, 2, 3, 10: median 2.5; inclusive quartiles 1.75 and 4.75 (linear between ranks).
+        s = self.m.summary([10, 1, 3, 2])
+        self.assertEqual((s["median"], s["q1"], s["q3"], s["min"], s["max"]),
+                         (2.5, 1.75, 4.75, 1, 10))
+
+    def test_the_bench_lines_it_reads(self):
+        out = subprocess.run([BINARY, "bench", "--cells", "32", "--fine-fraction", "0.25", "--pair",
+                              "--steps", "2", "--repeat", "3"],
+                             capture_output=True, text=True, check=True).stdout
+        rows = self.m.two_level_repeats(out)
+        lines = [l for l in out.splitlines() if l.startswith("bench: repeat ")]
+        self.assertEqual(len(rows), 3)
+        self.assertEqual(len(lines), 3)
+        for row, line in zip(rows, lines):
+            numbers = [float(x) for x in re.findall(r"-?[0-9]+(?:\.[0-9]+)?", line)]
+            # repeat, two-level, uncoupled, one level, coupling, overhead, paired, overhead
+            self.assertEqual(numbers[0], row["repeat"])
+            self.assertEqual(numbers[1:], [row["two_level"], row["uncoupled"], row["one_level"],
+                                           row["coupling_overhead"], row["overhead"],
+                                           row["paired"], row["paired_overhead"]])
+        text = self.m.describe_overheads(
+            [{"o": 4.0}, {"o": 12.0}, {"o": -2.0}, {"o": 10.0}], "o", 10)
+        # Sorted -2, 4, 10, 12: median 7.0, quartiles 2.5 and 10.5; three of four <= 10.
+        self.assertEqual(text, "median 7.0 % (quartiles 2.5..10.5, range -2.0..12.0), "
+                               "3 of 4 repeats <= 10 %")
 
 
 if __name__ == "__main__":
