@@ -16,6 +16,21 @@ inline constexpr int kLineBytes = 64;
 inline constexpr int kLineBytes = 32;
 #endif
 
+// How far ahead of the sweep, in each population's stream, the in-place sweep prefetches
+// (for writing: it reads and writes the same lines): 6 cache lines of 64 bytes. The hardware
+// prefetchers alone kept 15 in-place streams per core well below what the memory gives; with
+// this, `bench --cells 160` (AMD EPYC guest, 2026-12-24, in turn with the sweep without it)
+// went from a median 166 to 196 MLUPS on 1 rank and from 186 to 255 on 2 (double), 262 -> 297
+// and 316 -> 345 in float; 4 to 8 lines ahead were alike, 1 and 2 gained less
+// (docs/performance.md, "Session of 2026-12-24, ninth").
+inline constexpr int kPrefetchBytes = 6 * 64;
+
+// Prefetches, for writing, the cache line kPrefetchBytes after p (a hint: never faults).
+template <class T>
+inline void prefetch_ahead(const T* p) {
+  __builtin_prefetch(reinterpret_cast<const char*>(p) + kPrefetchBytes, 1, 3);
+}
+
 template <class T>
 struct Line;  // one line of T as a SIMD vector (GCC/Clang vector extension)
 template <>
