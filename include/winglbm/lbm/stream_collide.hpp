@@ -87,6 +87,12 @@ WINGLBM_INLINE void stream_collide_lines(const T* __restrict in, T* __restrict o
   for (int j = j0; j < j1; ++j) {
     const std::int64_t at = std::int64_t(j) * lanes;
     V f[Q];
+    // The lines this sweep reads next, for reading (its stores are the processor's kind,
+    // store_line: a prefetch for writing would fetch lines a streaming store need not).
+#pragma GCC unroll 15
+    for (int i = 0; i < Q; ++i)
+      __builtin_prefetch(reinterpret_cast<const char*>(in + i * stride + at) + kPrefetchBytes, 0,
+                         3);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const V*>(in + i * stride + at);
     if constexpr (tapped) {
