@@ -27,7 +27,7 @@ inline constexpr int kPrefetchBytes = 6 * 64;
 
 // Prefetches, for writing, the cache line kPrefetchBytes after p (a hint: never faults).
 template <class T>
-inline void prefetch_ahead(const T* p) {
+inline void prefetch_line_ahead(const T* p) {
   __builtin_prefetch(reinterpret_cast<const char*>(p) + kPrefetchBytes, 1, 3);
 }
 

@@ -77,7 +77,7 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
     // The lines this sweep reaches next (a node loads where some node of its line stores:
     // A[i'](x - c_i) of population i is A[k](x + c_k) of k = i'), for writing.
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) prefetch_ahead(p + at.store[i]);
+    for (int i = 0; i < Q; ++i) prefetch_line_ahead(p + at.store[i]);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     collision.apply(f);
@@ -101,7 +101,7 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
     // The lines this sweep reaches next (a node loads where some node of its line stores:
     // A[i'](x - c_i) of population i is A[k](x + c_k) of k = i'), for writing.
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) prefetch_ahead(p + at.store[i]);
+    for (int i = 0; i < Q; ++i) prefetch_line_ahead(p + at.store[i]);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     double* m = mass + std::int64_t(j) * lanes;
@@ -158,7 +158,7 @@ inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int 
     // The lines this sweep reaches next (a node loads where some node of its line stores:
     // A[i'](x - c_i) of population i is A[k](x + c_k) of k = i'), for writing.
 #pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) prefetch_ahead(p + at.store[i]);
+    for (int i = 0; i < Q; ++i) prefetch_line_ahead(p + at.store[i]);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     collision.apply(f, tap + std::int64_t(j) * Q);
