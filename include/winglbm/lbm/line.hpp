@@ -16,13 +16,13 @@ inline constexpr int kLineBytes = 64;
 inline constexpr int kLineBytes = 32;
 #endif
 
-// How far ahead of the sweep, in each population's stream, the in-place sweep prefetches
-// (for writing: it reads and writes the same lines): 6 cache lines of 64 bytes. The hardware
-// prefetchers alone kept 15 in-place streams per core well below what the memory gives; with
-// this, `bench --cells 160` (AMD EPYC guest, 2026-12-24, in turn with the sweep without it)
-// went from a median 166 to 196 MLUPS on 1 rank and from 186 to 255 on 2 (double), 262 -> 297
-// and 316 -> 345 in float; 4 to 8 lines ahead were alike, 1 and 2 gained less
-// (docs/performance.md, "Session of 2026-12-24, ninth").
+// How far ahead of a sweep, in each population's stream, the sweeps prefetch: 6 cache lines
+// of 64 bytes (lbm/stream_collide_aa.hpp for writing, lbm/stream_collide.hpp for reading). The
+// hardware prefetchers alone kept 15 streams per core well below what the memory gives; with
+// it `bench --cells 160` (AMD EPYC guest, 2026-12-24, in turn with the build before, medians of
+// six runs) went from 158 to 187 MLUPS on 1 rank and from 188 to 202 on 2 in double, 313 -> 355
+// and 377 -> 384 in float, and the whole paper-grid flapping run from 137 to 214 MLUPS; 4 to 8
+// lines ahead measured alike, 1 and 2 less (docs/design/kernel.md).
 inline constexpr int kPrefetchBytes = 6 * 64;
 
 // Prefetches, for writing, the cache line kPrefetchBytes after p (a hint: never faults).

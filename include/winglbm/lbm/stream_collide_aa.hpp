@@ -62,6 +62,15 @@ struct InPlaceSlots {
   }
 };
 
+// The lines kPrefetchBytes ahead of line p in each of the sweep's 15 streams, for writing
+// (lbm/line.hpp). A node loads where some node of its line stores (A[i'](x - c_i) of
+// population i is A[k](x + c_k) of k = i'), so the store slots cover every line it reads.
+template <class T>
+inline void prefetch_streams_ahead(const T* p, const InPlaceSlots& at) {
+#pragma GCC unroll 15
+  for (int i = 0; i < d3q15::Q; ++i) prefetch_line_ahead(p + at.store[i]);
+}
+
 // One row of lines; the loads and stores are aligned in the even sweep and not in
 // the odd one (the processor's unaligned access costs nothing on aligned addresses).
 template <class T, class Collision>
@@ -74,10 +83,7 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
   for (int j = 0; j < lines; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
-    // The lines this sweep reaches next (a node loads where some node of its line stores:
-    // A[i'](x - c_i) of population i is A[k](x + c_k) of k = i'), for writing.
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) prefetch_line_ahead(p + at.store[i]);
+    prefetch_streams_ahead(p, at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     collision.apply(f);
@@ -98,10 +104,7 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
   for (int j = 0; j < lines; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
-    // The lines this sweep reaches next (a node loads where some node of its line stores:
-    // A[i'](x - c_i) of population i is A[k](x + c_k) of k = i'), for writing.
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) prefetch_line_ahead(p + at.store[i]);
+    prefetch_streams_ahead(p, at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     double* m = mass + std::int64_t(j) * lanes;
@@ -155,10 +158,7 @@ inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int 
   for (int j = j0; j < j1; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
-    // The lines this sweep reaches next (a node loads where some node of its line stores:
-    // A[i'](x - c_i) of population i is A[k](x + c_k) of k = i'), for writing.
-#pragma GCC unroll 15
-    for (int i = 0; i < Q; ++i) prefetch_line_ahead(p + at.store[i]);
+    prefetch_streams_ahead(p, at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     collision.apply(f, tap + std::int64_t(j) * Q);
