@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "winglbm/app/plan.hpp"
+#include "winglbm/io/descriptions.hpp"
 #include "winglbm/io/json.hpp"
 #include "winglbm/io/json_read.hpp"
 
@@ -214,6 +215,11 @@ EstimateRate estimate_rate(const RunPlan& plan, std::string path) {
   s << "calibrated " << kind << pairing << ", " << best->ranks << " rank"
     << (best->ranks > 1 ? "s" : "") << ", " << precision << ", on " << best->host << " at "
     << best->date << " (" << path << ")";
+  // Timed by another build, the rate may be out of date (the sweeps' prefetch of 2026-12-24
+  // made the paper-grid run 1.6x faster): said, not refused.
+  if (best->code_version != code_version())
+    s << "; timed by build " << best->code_version << ", this is " << code_version()
+      << ": `winglbm bench --calibrate` again for its rate";
   r.source = s.str();
   if (plan.ib_points > 0) {
     std::ostringstream ib;

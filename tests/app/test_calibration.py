@@ -87,6 +87,10 @@ class Calibration(unittest.TestCase):
         self.assertGreater(e["two_level_paired_mlups_per_rank"], 0)
         self.assertRegex(e["date"], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$")
         self.assertTrue(e["host"] and e["code_version"])
+        # Timed by this very build: check names the rate without asking for a new calibration.
+        plan = json.loads(self.check(TWO_LEVEL, "--ranks", 1, "--json"))
+        self.assertTrue(plan["rate_calibrated"])
+        self.assertNotIn("timed by build", plan["rate_source"])
         # Another precision is added beside it; the same precision and ranks replace it.
         for _ in range(2):
             proc = self.winglbm("bench", "--calibrate", "--cells", 16, "--steps", 1, "--repeat",
@@ -113,6 +117,9 @@ class Calibration(unittest.TestCase):
                                r"none paired; bench --calibrate times it\), 2 ranks, double, on "
                                r"testhost at 2026-01-02T03:04:05Z \(" + re.escape(str(self.path)) +
                          r"\)")
+        # The entry's build ("test") is not this one: check says so and how to renew it.
+        self.assertRegex(plan["rate_source"], r"; timed by build test, this is \S+: `winglbm bench "
+                                              r"--calibrate` again for its rate$")
         self.assertEqual(plan["ib_points"], 300)
         self.assertIn("not counted", plan["ib_source"])  # the entry did not time the IB
         # With the immersed boundary timed: its forcing of each fine step on top, at the
