@@ -19,7 +19,9 @@
 #        WHOLE_STREAMING: the storage of the whole runs, each binary's default if unset; BEFORE=another binary, e.g.
 #        an older commit's build: every figure is then measured for it too, right before, with
 #        the same ceiling, so the two are comparable)
-# About 15 minutes on the 2-core development machine; run it with nothing else running.
+# About 15 minutes on the 2-core development machine; run it with nothing else running. Where
+# the host's bandwidth moves within seconds, jobs/bench_sampled.py gives the kernel and
+# two-level figures as medians of many samples, each between two ceilings.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/output/bench_issue15}
