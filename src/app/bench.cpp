@@ -147,7 +147,9 @@ Mlups bench_level(const BenchOptions& o, MPI_Comm world, int rank, int size, con
 // is reversed every other repeat, so that a drift within a repeat (this host's bandwidth
 // moves 2x within seconds) does not always favour the first mode.
 template <class T>
-TwoLevelMlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, int size) {
+TwoLevelMlups bench_two_level(const BenchOptions& options, MPI_Comm world, int rank, int size) {
+  BenchOptions o = options;
+  o.steps += o.pair ? o.steps % 2 : 0;  // paired: whole pairs per repeat
   const int w = o.cells - o.cells % 2;
   const int d = std::max(8, 2 * int(std::lround(o.fine_fraction * w / 2)));
   const BlockGeometry block =
@@ -187,7 +189,7 @@ TwoLevelMlups bench_two_level(const BenchOptions& o, MPI_Comm world, int rank, i
   }
   auto two_level = [&] { grid.step(); };
   // Paired (--pair): asked every step, the grid pairs every other one, from the canonical
-  // state; the repeats' steps are even (bench_command), so no pair is open between them.
+  // state; the repeats' steps are even (rounded up above), so no pair is open between them.
   auto two_level_paired = [&] {
     grid.pair_next_two_steps();
     grid.step();
@@ -423,7 +425,6 @@ int calibrate(const BenchOptions& o, MPI_Comm world, int rank, int size) {
   // makes them where nothing reads the coarse level between two steps (check uses it for the
   // plans that pair), in turn within each repeat.
   two.pair = true;
-  two.steps += two.steps % 2;
   const TwoLevelMlups two_level = dp ? bench_two_level<double>(two, world, rank, size)
                                      : bench_two_level<float>(two, world, rank, size);
   // The block's side: a level the size of the two-level grid's fine block.
@@ -502,11 +503,9 @@ int bench_command(const BenchOptions& o, MPI_Comm world) {
     const Index3 cube{o.cells, o.cells, o.cells};
     Mlups mlups;
     if (o.fine_fraction > 0) {
-      BenchOptions t = o;
-      t.steps += o.pair ? t.steps % 2 : 0;  // whole pairs per repeat
       const TwoLevelMlups m = o.precision == "double"
-                                  ? bench_two_level<double>(t, world, rank, size)
-                                  : bench_two_level<float>(t, world, rank, size);
+                                  ? bench_two_level<double>(o, world, rank, size)
+                                  : bench_two_level<float>(o, world, rank, size);
       mlups = o.pair ? m.paired : m.stepwise;
     } else {
       mlups = o.precision == "double" ? bench_level<double>(o, world, rank, size, cube, "level")
