@@ -59,7 +59,8 @@ Level<T>::Level(MPI_Comm comm, const LevelSpec& spec)
 }
 
 template <class T>
-void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap) {
+void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
+                    const RowEnds<T>* ends) {
   if (pair_open_) throw std::logic_error("Level::step between begin_pair and finish_pair");
   // The kinetic energy of the state at t, if asked for, row by row as the sweep comes to it.
   const bool measure = energy_requested_;
@@ -88,6 +89,10 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
   };
   if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
   const bool even = parity_ == Parity::canonical;
+  if (ends && !in_place) {  // the push sweep reads them from their slots
+    ends->store_rows(f_, slots_.at, 0, f_.interior()[1], 0, f_.interior()[2]);
+    ends = nullptr;
+  }
   if (in_place && !even && tap) throw std::logic_error("a row tap in the odd in-place sweep");
   // In place, the even sweep's halo pulls the neighbours' post-collision values that the odd
   // sweep reads; the others push what left the box.
@@ -103,9 +108,9 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
         if (!interior) {  // every row, then the exchange
           constexpr SweepKernel lines = SweepKernel::lines;
           if (in_place && even)  // eq. (A.8), the collision half
-            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap, moments);
+            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap, moments, ends);
           else if (in_place)  // eq. (A.8)
-            stream_collide_in_place(f_, collision, lines, NoPlaneHook{}, before_row, moments);
+            stream_collide_in_place(f_, collision, lines, NoPlaneHook{}, before_row, moments, ends);
           else if (after_plane)  // eq. (A.8)
             stream_collide(f_, f_next_, collision, lines, after_plane, before_row, tap);
           else
@@ -139,17 +144,18 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap)
         auto sweep = [&](const RowBlock& rows) {
           if (x_rows && pulled) {  // the even in-place sweep
             collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying, tap,
-                              moments);
+                              moments, ends);
             copy_pending_row();
           } else if (x_rows) {  // the odd in-place sweep
             stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines,
-                                         before_row_copying, moments);
+                                         before_row_copying, moments, ends);
             copy_pending_row();
           } else if (in_place && even)
-            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row, tap, moments);
+            collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row, tap, moments,
+                              ends);
           else if (in_place)
             stream_collide_in_place_rows(f_, collision, rows, SweepKernel::lines, before_row,
-                                         moments);
+                                         moments, ends);
           else
             stream_collide_rows(f_, f_next_, collision, rows, SweepKernel::lines, before_row, tap);
         };

@@ -52,6 +52,22 @@ CoarseToFine<T>::CoarseToFine(const InterfaceLevels<T>& levels, const Prolongati
     const int r = owner(w.node);
     entries_.push_back({transfer_.first_node_from(r) + plan.index_in(r, w.node), w.weight});
   }
+  // 4. The nodes that may be handed to the next sweep: on an x face (this rank's x = 0 or
+  //    nx - 1) of a row that is not on an interface y or z face, the row's only interface
+  //    nodes there.
+  const Index3 n = levels.fine_layout.interior();
+  x_ends_.ny = n[1];
+  for (auto& side : x_ends_.node) side.assign(std::size_t(n[1]) * n[2], -1);
+  std::int32_t handed = 0;
+  for (const Index3& q : fine_node_) {
+    const int x = q[0] - fine.box.lo[0], y = q[1] - fine.box.lo[1], z = q[2] - fine.box.lo[2];
+    Index3 middle = q;
+    middle[0] = block.fine_nodes()[0] / 2;
+    const bool end = (x == 0 || x == n[0] - 1) && n[0] > 2 && !block.is_interface_node(middle);
+    x_end_.push_back(end ? handed : -1);
+    if (end) x_ends_.node[x == 0 ? 0 : 1][std::size_t(y) + std::size_t(n[1]) * z] = handed++;
+  }
+  x_ends_.values.assign(std::size_t(handed) * RowEnds<T>::stride, T(0));
   const std::int64_t lanes = node_simd::lanes;
   padded_nodes_ = (std::int64_t(fine_offset_.size()) + lanes - 1) / lanes * lanes;
   for (auto& h : history_) h.assign(std::size_t(padded_nodes_) * d3q15::Q, 0.0);
@@ -92,16 +108,17 @@ void CoarseToFine<T>::complete() {
 }
 
 template <class T>
-void CoarseToFine<T>::fill(Field<T>& fine, const PopulationSlots& at, int substep) const {
+void CoarseToFine<T>::fill(Field<T>& fine, const PopulationSlots& at, int substep,
+                           bool hand_x_ends) {
   const TimeWeights w = time_weights(time_, substep, levels_);
   prolongation_.rescale.with_form(
-      [&](auto form) { fill_weighted<decltype(form)::value>(fine, at, w); });
+      [&](auto form) { fill_weighted<decltype(form)::value>(fine, at, w, hand_x_ends); });
 }
 
 template <class T>
 template <bool by_moment>
-void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
-                                    const TimeWeights& w) const {
+void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w,
+                                    bool hand) {
   constexpr int Q = d3q15::Q;
   using namespace node_simd;
   const double* history[3] = {history_[oldest_].data(), history_[current_].data(),
@@ -112,7 +129,7 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
-      prefetch_populations_write(base, at, fine_offset_[a]);
+      if (!hand || x_end_[a] < 0) prefetch_populations_write(base, at, fine_offset_[a]);
     Vec f[Q];
     Prolongation::interpolate_time(
         w,
@@ -130,6 +147,11 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at,
       }
     }
     for (int l = 0; l < n; ++l) {
+      if (hand && x_end_[k + l] >= 0) {  // a node one per line: to the next sweep
+        T* v = x_ends_.values.data() + std::size_t(x_end_[k + l]) * RowEnds<T>::stride;
+        for (int i = 0; i < Q; ++i) v[i] = T(f[i][l]);
+        continue;
+      }
       T* p = base + off[l];
       for (int i = 0; i < Q; ++i) p[at.at[i]] = T(f[i][l]);
     }
@@ -165,6 +187,8 @@ template <class T>
 std::size_t CoarseToFine<T>::bytes() const {
   std::size_t n = transfer_.bytes() + entries_.size() * sizeof(StencilNode) +
                   fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3)) +
+                  x_end_.size() * sizeof(std::int32_t) + x_ends_.values.size() * sizeof(T) +
+                  (x_ends_.node[0].size() + x_ends_.node[1].size()) * sizeof(std::int32_t) +
                   received_node_.size() * sizeof(std::int64_t);
   for (const auto& h : history_) n += h.size() * sizeof(double);
   return n;
@@ -175,13 +199,17 @@ std::size_t CoarseToFine<T>::bytes() const {
 // cubic stencil), 6.25 on average over a face whose in-plane positions alternate, counted as 7;
 // and the coarse nodes it receives, each sent and received once (15 values both ways, the
 // sender's offset and the receiver's index). A rank's patch of m x m face nodes needs about
-// (m/2 + 3)^2 coarse nodes, 1/4 + 3/m per face node: counted as 1/2 (m >= 12).
+// (m/2 + 3)^2 coarse nodes, 1/4 + 3/m per face node: counted as 1/2 (m >= 12). The handed x
+// ends: an index per node, 16 values per x-face node (counted for every node) and two indices
+// per row of the box.
 template <class T>
 std::size_t CoarseToFine<T>::bytes_for(const BlockGeometry& block, const Box& fine) {
   const double per_node = 3 * 15 * 8 + 3 * sizeof(std::int64_t) + sizeof(Index3) +
                           7 * sizeof(StencilNode) +
-                          0.5 * (2 * 15 * sizeof(T) + 2 * sizeof(std::int64_t));
-  return std::size_t(double(block.interface_nodes_in(fine)) * per_node);
+                          0.5 * (2 * 15 * sizeof(T) + 2 * sizeof(std::int64_t)) +
+                          sizeof(std::int32_t) + RowEnds<T>::stride * sizeof(T);
+  const double rows = double(fine.size(1)) * fine.size(2) * 2 * sizeof(std::int32_t);
+  return std::size_t(double(block.interface_nodes_in(fine)) * per_node + rows);
 }
 
 template class CoarseToFine<double>;

@@ -144,13 +144,19 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   lap(P::post_complete);
   // 5. The interface layer of fine step 1, interpolated in time to t + 1 between the coarse
   //    data at t (kept since the last step, or priming) and t + 2; then the immersed boundary
-  //    of fine step 1 (it forces the fine level only).
-  c2f_->fill(fine_.populations(), fine_.slots(), 1);
+  //    of fine step 1 (it forces the fine level only). In place, the layer's nodes on the x
+  //    faces are handed to fine step 2 (CoarseToFine::x_ends, lbm/row_ends.hpp), which relaxes
+  //    them from registers: each is alone in its 15 cache lines, which the fill would read and
+  //    write only for the sweep to load them again. Nothing reads them in between: the
+  //    immersed boundary's supports stay clear of the layer (MultiDirectForcing::
+  //    supports_inside, checked by the run before every step).
+  const bool hand = hand_x_ends_ && fine_.spec().streaming == Streaming::aa;
+  c2f_->fill(fine_.populations(), fine_.slots(), 1, hand);
   lap(P::fill_1);
   if (after_fine_substep) after_fine_substep(1);
   // 6. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
   t0 = profile_ ? MPI_Wtime() : 0;
-  fine_.step();
+  fine_.step({}, nullptr, hand ? &c2f_->x_ends() : nullptr);
   lap(P::fine_step_2);
   c2f_->fill(fine_.populations(), fine_.slots(), 2);
   lap(P::fill_2);

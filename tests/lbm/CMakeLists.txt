@@ -3,3 +3,4 @@ winglbm_test(test_lbm_stream_collide_aa SOURCES test_stream_collide_aa.cpp PROCE
 winglbm_test(test_lbm_row_energy SOURCES test_row_energy.cpp PROCESSES 1 2 4 LABELS unit mpi)
 winglbm_test(test_lbm_row_tap SOURCES test_row_tap.cpp PROCESSES 1 LABELS unit)
 winglbm_test(test_lbm_level_pair SOURCES test_level_pair.cpp PROCESSES 1 2 4 LABELS unit mpi)
+winglbm_test(test_lbm_row_ends SOURCES test_row_ends.cpp PROCESSES 1 2 4 LABELS unit mpi)

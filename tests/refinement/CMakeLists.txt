@@ -21,3 +21,5 @@ winglbm_test(test_refinement_operators SOURCES test_operators.cpp PROCESSES 1 LA
 winglbm_test(test_refinement_node_simd SOURCES test_node_simd.cpp PROCESSES 1 LABELS unit)
 winglbm_test(test_refinement_two_level_pair SOURCES test_two_level_pair.cpp PROCESSES 1 2 4
              LABELS unit mpi)
+winglbm_test(test_refinement_two_level_x_ends SOURCES test_two_level_x_ends.cpp PROCESSES 1 2 4
+             LABELS unit mpi)

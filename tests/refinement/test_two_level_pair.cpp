@@ -23,11 +23,7 @@ using namespace winglbm;
 
 namespace {
 
-struct Case {
-  std::string name;
-  Index3 domain, origin, extent;
-  CollisionKind collision;
-};
+using Case = test::TwoLevelCase;
 
 template <class T>
 std::unique_ptr<TwoLevelGrid<T>> make_grid(const Case& c, const Index3& requested) {
@@ -63,15 +59,7 @@ void compare(const Case& c) {
   }
 }
 
-const std::vector<Case>& cases() {
-  static const std::vector<Case> all{
-      // the ground-effect block: on the bottom (y) wall, interface faces elsewhere; 18 coarse
-      // planes along z, four or more on each of 4 ranks
-      {"block on the ground", {24, 20, 36}, {6, -4, 14}, {12, 14, 10}, CollisionKind::bgk},
-      {"block in the middle", {24, 24, 40}, {8, 6, 14}, {8, 12, 12}, CollisionKind::trt},
-  };
-  return all;
-}
+const std::vector<Case>& cases() { return test::bitwise_two_level_cases(); }
 
 }  // namespace
 

@@ -17,6 +17,23 @@
 
 namespace winglbm::test {
 
+struct TwoLevelCase {
+  std::string name;
+  Index3 domain, origin, extent;
+  CollisionKind collision;
+};
+
+// The two blocks of the bitwise comparisons: the ground-effect block, on the bottom (y) wall
+// with interface faces elsewhere (wall and interface faces meeting; 18 coarse planes along z,
+// four or more on each of 4 ranks), and one in the middle.
+inline const std::vector<TwoLevelCase>& bitwise_two_level_cases() {
+  static const std::vector<TwoLevelCase> all{
+      {"block on the ground", {24, 20, 36}, {6, -4, 14}, {12, 14, 10}, CollisionKind::bgk},
+      {"block in the middle", {24, 24, 40}, {8, 6, 14}, {8, 12, 12}, CollisionKind::trt},
+  };
+  return all;
+}
+
 template <class T>
 std::unique_ptr<TwoLevelGrid<T>> make_wavy_two_level_grid(const Index3& domain,
                                                           const Index3& origin,

@@ -13,6 +13,7 @@
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
 #include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/row_ends.hpp"
 #include "winglbm/lbm/row_energy.hpp"
 #include "winglbm/lbm/row_health.hpp"
 #include "winglbm/lbm/row_moments.hpp"
@@ -72,8 +73,11 @@ class Level {
   // and it is refused. `tap`, if given (lbm/row_tap.hpp), gets f^eq - f of the state at the
   // start of the step of its rows' tapped lines as the sweep relaxes them, rows in the sweep's
   // order (the halo's rows first), with an operator that has a tap (BGK; others ignore it);
-  // in place, only from the canonical state (refused otherwise).
-  void step(const std::function<void(int)>& after_plane = {}, RowTap<T>* tap = nullptr);
+  // in place, only from the canonical state (refused otherwise). `ends`, if given
+  // (lbm/row_ends.hpp), are the state's populations of those rows' end nodes, not in their slots:
+  // the in-place sweep relaxes them from registers (or stores them first where it cannot).
+  void step(const std::function<void(int)>& after_plane = {}, RowTap<T>* tap = nullptr,
+            const RowEnds<T>* ends = nullptr);
   // Two steps, bitwise step(); step(), in one pass over memory where it can (temporal
   // blocking of the in-place pair, src/lbm/level_pair.cpp): from the canonical state the even
   // sweep and the odd sweep run together plane by plane, the odd one a few planes behind, in

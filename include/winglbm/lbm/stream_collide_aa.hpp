@@ -22,6 +22,7 @@
 #include <cstdint>
 
 #include "winglbm/lattice/population_slots.hpp"
+#include "winglbm/lbm/row_ends.hpp"
 #include "winglbm/lbm/row_lanes.hpp"
 #include "winglbm/lbm/row_moments.hpp"
 #include "winglbm/lbm/row_tap.hpp"
@@ -71,11 +72,55 @@ inline void prefetch_streams_ahead(const T* p, const InPlaceSlots& at) {
   for (int i = 0; i < d3q15::Q; ++i) prefetch_line_ahead(p + at.store[i]);
 }
 
+// No values handed to the lines of a row (relax_in_place_row_lines' default).
+struct NoLinePatch {
+  template <class V>
+  void operator()(int, V*) const {}
+};
+
+// The handed values of a row's end nodes (lbm/row_ends.hpp), put in their lanes of the lines
+// just loaded: x = 0 is lane 1 of line 0, x = nx - 1 lane nx % lanes of line nx / lanes (a
+// row's lines start at its ghost node x = -1). A vector select per population: the other lanes
+// keep the loaded bits.
+template <class T>
+struct RowEndLanes {
+  using V = typename Line<T>::type;
+  using I = typename Line<T>::index;
+  static constexpr int lanes = kLineBytes / sizeof(T);
+  I lo_mask, hi_mask;
+  int hi_line;
+  const T* lo = nullptr;  // the row's handed values, or nullptr
+  const T* hi = nullptr;
+
+  static RowEndLanes for_row_length(int nx) {
+    RowEndLanes e;
+    for (int l = 0; l < lanes; ++l) {
+      e.lo_mask[l] = l == 1 ? -1 : 0;
+      e.hi_mask[l] = l == nx % lanes ? -1 : 0;
+    }
+    e.hi_line = nx / lanes;
+    return e;
+  }
+  void operator()(int j, V* f) const {
+    if (j == 0 && lo) take(lo_mask, lo, f);
+    if (j == hi_line && hi) take(hi_mask, hi, f);
+  }
+  static void take(const I& mask, const T* v, V* f) {
+#pragma GCC unroll 15
+    for (int i = 0; i < d3q15::Q; ++i) {
+      V b;
+      for (int l = 0; l < lanes; ++l) b[l] = v[i];
+      f[i] = mask ? b : f[i];
+    }
+  }
+};
+
 // One row of lines; the loads and stores are aligned in the even sweep and not in
 // the odd one (the processor's unaligned access costs nothing on aligned addresses).
-template <class T, class Collision>
+// `patch(j, f)` sees line j's loaded values before they are relaxed.
+template <class T, class Collision, class Patch = NoLinePatch>
 inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
-                                     const Collision& collision) {
+                                     const Collision& collision, const Patch& patch = {}) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
@@ -86,6 +131,7 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
     prefetch_streams_ahead(p, at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    patch(j, f);
     collision.apply(f);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
@@ -201,17 +247,25 @@ inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
 // The sweep over the rows of `rows`, after_plane(z) after each of its planes; with a tap
 // (and an operator that has one), the tapped lines' f^eq - f handed to tap->done row by row.
 // With `moments` (lbm/row_moments.hpp), every row's nodes' mass and |u|^2 before relaxing
-// handed to moments->done row by row.
+// handed to moments->done row by row. With `ends` (lbm/row_ends.hpp), the handed end nodes'
+// values relaxed instead of those in their slots; with a tap, moments or the node form they are
+// stored in their slots first (the plain lines alone take them from registers).
 template <class T, class Collision, class PlaneHook, class RowHook>
 void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
                     const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane,
-                    RowHook&& before_row, RowTap<T>* tap = nullptr, RowMoments* moments = nullptr) {
+                    RowHook&& before_row, RowTap<T>* tap = nullptr, RowMoments* moments = nullptr,
+                    const RowEnds<T>* ends = nullptr) {
   // A local copy: its parameters then cannot alias the stores and stay in registers.
   const Collision collision = collision_params;
   const Index3 n = f.interior();
   constexpr int lanes = kLineBytes / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   const int row_lines = int(f.sy() / lanes);
+  if (ends && (!lines || tap || moments)) {
+    ends->store_rows(f, at.load, rows.y_lo, rows.y_hi, rows.z_lo, rows.z_hi);
+    ends = nullptr;
+  }
+  RowEndLanes<T> end_lanes = RowEndLanes<T>::for_row_length(n[0]);
   if (moments) {
     moments->mass.resize(std::size_t(row_lines) * lanes + 1);
     moments->u2.resize(std::size_t(row_lines) * lanes + 1);
@@ -252,7 +306,15 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
         relax_in_place_row_lines_moments(f.component(0) + f.index(-1, y, z), at, row_lines,
                                          collision, moments->mass.data(), moments->u2.data());
       } else if (lines) {
-        relax_in_place_row_lines(f.component(0) + f.index(-1, y, z), at, row_lines, collision);
+        T* row = f.component(0) + f.index(-1, y, z);
+        if (ends) {
+          end_lanes.lo = ends->at(0, y, z);
+          end_lanes.hi = ends->at(1, y, z);
+        }
+        if (end_lanes.lo || end_lanes.hi)
+          relax_in_place_row_lines(row, at, row_lines, collision, end_lanes);
+        else
+          relax_in_place_row_lines(row, at, row_lines, collision);
       } else {
         moments_from_memory();
         relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
@@ -267,38 +329,42 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
 
 // The even sweep: canonical -> swapped. `after_plane(z)` and `before_row(y, z)` as in
 // stream_collide.
-// `tap`: lbm/row_tap.hpp (ignored by an operator without one); `moments`: lbm/row_moments.hpp.
+// `tap`: lbm/row_tap.hpp (ignored by an operator without one); `moments`: lbm/row_moments.hpp;
+// `ends`: lbm/row_ends.hpp.
 template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void collide_swap(Field<T>& f, const Collision& collision, SweepKernel kernel = SweepKernel::lines,
                   PlaneHook&& after_plane = {}, RowHook&& before_row = {}, RowTap<T>* tap = nullptr,
-                  RowMoments* moments = nullptr) {
+                  RowMoments* moments = nullptr, const RowEnds<T>* ends = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, RowBlock::all(f), kernel,
-                         after_plane, before_row, tap, moments);
+                         after_plane, before_row, tap, moments, ends);
 }
 
 // The odd sweep: swapped -> canonical, with the ghost slots it reads already filled.
 template <class T, class Collision, class PlaneHook = NoPlaneHook, class RowHook = NoRowHook>
 void stream_collide_in_place(Field<T>& f, const Collision& collision,
                              SweepKernel kernel = SweepKernel::lines, PlaneHook&& after_plane = {},
-                             RowHook&& before_row = {}, RowMoments* moments = nullptr) {
+                             RowHook&& before_row = {}, RowMoments* moments = nullptr,
+                             const RowEnds<T>* ends = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, RowBlock::all(f), kernel,
-                         after_plane, before_row, static_cast<RowTap<T>*>(nullptr), moments);
+                         after_plane, before_row, static_cast<RowTap<T>*>(nullptr), moments, ends);
 }
 
 // The same sweeps over the rows of `rows` only (RowBlock, stream_collide.hpp).
 template <class T, class Collision, class RowHook = NoRowHook>
 void collide_swap_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
                        SweepKernel kernel = SweepKernel::lines, RowHook&& before_row = {},
-                       RowTap<T>* tap = nullptr, RowMoments* moments = nullptr) {
+                       RowTap<T>* tap = nullptr, RowMoments* moments = nullptr,
+                       const RowEnds<T>* ends = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::even(f), collision, rows, kernel, NoPlaneHook{},
-                         before_row, tap, moments);
+                         before_row, tap, moments, ends);
 }
 template <class T, class Collision, class RowHook = NoRowHook>
 void stream_collide_in_place_rows(Field<T>& f, const Collision& collision, const RowBlock& rows,
                                   SweepKernel kernel = SweepKernel::lines,
-                                  RowHook&& before_row = {}, RowMoments* moments = nullptr) {
+                                  RowHook&& before_row = {}, RowMoments* moments = nullptr,
+                                  const RowEnds<T>* ends = nullptr) {
   detail::relax_in_place(f, detail::InPlaceSlots::odd(f), collision, rows, kernel, NoPlaneHook{},
-                         before_row, static_cast<RowTap<T>*>(nullptr), moments);
+                         before_row, static_cast<RowTap<T>*>(nullptr), moments, ends);
 }
 
 }  // namespace winglbm

@@ -24,6 +24,7 @@
 
 #include "winglbm/grid/field.hpp"
 #include "winglbm/lattice/d3q15.hpp"
+#include "winglbm/lbm/row_ends.hpp"
 #include "winglbm/parallel/population_transfer.hpp"
 #include "winglbm/refinement/interface_plan.hpp"
 #include "winglbm/refinement/node_simd.hpp"
@@ -42,8 +43,12 @@ class CoarseToFine {
   void post(const Field<T>& coarse, const PopulationSlots& at);
   // Waits for them and interpolates in space: I at the new coarse time, per interface node.
   void complete();
-  // The interface layer of `fine` after fine sub-step 1 (time-interpolated) or 2.
-  void fill(Field<T>& fine, const PopulationSlots& at, int substep) const;
+  // The interface layer of `fine` after fine sub-step 1 (time-interpolated) or 2. With
+  // `hand_x_ends`, the layer's nodes on the block's x faces outside its y and z faces go to
+  // x_ends() instead (lbm/row_ends.hpp), for the next in-place sweep to take (Level::step).
+  void fill(Field<T>& fine, const PopulationSlots& at, int substep, bool hand_x_ends = false);
+  // The last fill's handed nodes (the rows of this rank's fine box that have them).
+  const RowEnds<T>& x_ends() const { return x_ends_; }
   // After sub-step 2: the new coarse time becomes the current one.
   void advance();
   // Makes the current coarse state the only history (at the start, or after the block moved).
@@ -64,12 +69,17 @@ class CoarseToFine {
 
  private:
   template <bool by_moment>  // prolongation_.rescale.by_moment()
-  void fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w) const;
+  void fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w, bool hand);
   PopulationTransfer<T> transfer_;
   Prolongation prolongation_;
   TimeInterpolation time_;
   std::vector<std::int64_t> fine_offset_;  // Field offset of each owned interface node
   std::vector<Index3> fine_node_;          // its fine index q
+  // Per owned interface node: its index in x_ends_.values if it may be handed, else -1. These
+  // are the nodes of rows that hold no other interface node: a fill stores them one per cache
+  // line in each of the 15 populations (refinement.md).
+  std::vector<std::int32_t> x_end_;
+  RowEnds<T> x_ends_;
   std::vector<std::int64_t> first_entry_;  // stencil of node n: [first_entry_[n], [n + 1])
   std::vector<StencilNode> entries_;       // node: position in the receive buffer, in nodes
   std::vector<std::int64_t> received_node_;

@@ -75,7 +75,10 @@ class TwoLevelGrid {
 
   // One coarse step = two fine steps (collective). `after_fine_substep(s)`, if given, runs
   // after fine sub-step s = 1, 2 has its interface layer: the place of the immersed boundary,
-  // which forces the fine level at fine time t + s. The restriction of the state at t into
+  // which forces the fine level at fine time t + s. After sub-step 1, in place, the layer's
+  // nodes on the block's x faces are not in the fine level's storage but held for the next
+  // sweep (hand_x_ends): the callback must not read or write them (the immersed boundary's
+  // supports stay clear of the layer). The restriction of the state at t into
   // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
   // steps the coarse nodes under the block lag behind the fine level until coarse() is read.
   void step(const std::function<void(int)>& after_fine_substep = {});
@@ -96,6 +99,9 @@ class TwoLevelGrid {
     fine_.step();
     coarse_stale_ = true;
   }
+  // Whether step() hands fill 1's x-face nodes to fine step 2 in registers (on, the default)
+  // or stores them (for tests and benchmarks; the populations are bitwise the same).
+  void set_hand_x_ends(bool on) { hand_x_ends_ = on; }
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
   void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
   // Each level's halo exchange adds its time to these (nullptr: none, the default).
@@ -182,6 +188,7 @@ class TwoLevelGrid {
   std::unique_ptr<FineToCoarse<T>> f2c_;
   TwoLevelProfile* profile_ = nullptr;
   bool pair_requested_ = false;
+  bool hand_x_ends_ = true;
   bool coarse_stale_ = true;  // the coarse nodes under the block wait for restrict_all()
 };
 
