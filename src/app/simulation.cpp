@@ -16,7 +16,7 @@ Simulation<T>::Simulation(MPI_Comm comm, const RunPlan& plan)
   const Model model = plan.config.case_.model;
   if (model == Model::revolving || model == Model::flapping || model == Model::sphere) {
     body_ = std::make_unique<WingBody>(plan.config);
-    ib_ = std::make_unique<ib::MultiDirectForcing<T>>(grid_->finest().decomposition(),
+    ib_ = std::make_unique<ib::MultiDirectForcing<T>>(grid_->finest_decomposition(),
                                                       plan.config.ib.iterations);
   }
   const auto& v = plan.config.body.velocity;
@@ -75,7 +75,7 @@ void Simulation<T>::follow_body() {
   // The wings must stay clear of the finest level's edges (an interface layer or a wall)
   // through the coming step.
   const auto& pts = body_->in_level(double(step_), level_origin());
-  if (!ib::MultiDirectForcing<T>::supports_inside(pts, grid_->finest().decomposition().global, 2))
+  if (!ib::MultiDirectForcing<T>::supports_inside(pts, grid_->finest_decomposition().global, 2))
     throw BlockAtWall("free flight: at step " + std::to_string(step_) +
                       " the wings' delta support reaches the edge of the " +
                       (grid_->block() ? "fine block" : "domain") +
@@ -120,7 +120,7 @@ void Simulation<T>::shift_block_to_body() {
   const kinematics::Vec3& c = body_->state().centre;
   Index3 by = follow_shift(*grid_->block(), {c.x(), c.y(), c.z()});
   // One decision for all ranks (the body state is the same on every rank; this makes sure).
-  MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->finest().decomposition().comm);
+  MPI_Bcast(by.data(), 3, MPI_INT, 0, grid_->finest_decomposition().comm);
   if (by == Index3{0, 0, 0}) return;
   // Between the two advances of a pair the coarse level is half-stepped and the block stays:
   // the shift comes after the pair (block_may_shift_soon keeps this rare).
@@ -180,7 +180,7 @@ void Simulation<T>::advance() {
     // of the immersed boundary's first sum (docs/performance.md).
     if (profile_ && ib_)
       profile_->timed(RunProfile::ib_wait,
-                      [&] { MPI_Barrier(grid_->finest().decomposition().comm); });
+                      [&] { MPI_Barrier(grid_->finest_decomposition().comm); });
     const double s = MPI_Wtime();
     immersed_boundary(grid_->finest(), step_ + substep, origin);
     ib_seconds += MPI_Wtime() - s;

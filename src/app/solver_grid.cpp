@@ -22,6 +22,7 @@ class UniformGrid final : public SolverGrid<T> {
   double updates_per_step() const override { return cells(); }
   Level<T>& finest() override { return level_; }
   const Level<T>& finest() const override { return level_; }
+  const Decomposition& finest_decomposition() const override { return level_.decomposition(); }
   BlockShiftCounts shift_block(const Index3&) override {
     throw std::logic_error("one uniform level has no block to shift");
   }
@@ -84,6 +85,7 @@ class RefinedGrid final : public SolverGrid<T> {
   double updates_per_step() const override { return grid_.updates_per_step(); }
   Level<T>& finest() override { return grid_.fine(); }
   const Level<T>& finest() const override { return grid_.fine(); }
+  const Decomposition& finest_decomposition() const override { return grid_.fine_decomposition(); }
   const BlockGeometry* block() const override { return &grid_.block(); }
   BlockShiftCounts shift_block(const Index3& by) override { return grid_.shift_block(by); }
   double kinetic_energy_density() const override { return grid_.kinetic_energy() / cells(); }

@@ -58,7 +58,18 @@ Prolongation TwoLevelGrid<T>::prolongation() const {
 }
 
 template <class T>
+void TwoLevelGrid<T>::store_held_ends() const {
+  if (!held_ends_) return;
+  // Logically const: the state is the same, only where its values lie changes.
+  Level<T>& fine = const_cast<Level<T>&>(fine_);
+  c2f_->x_ends().store_rows(fine.populations(), fine.slots().at, 0,
+                            fine.populations().interior()[1], 0, fine.populations().interior()[2]);
+  held_ends_ = false;
+}
+
+template <class T>
 void TwoLevelGrid<T>::rebuild_interface() {
+  store_held_ends();  // from the plan about to be replaced
   const InterfaceLevels<T> levels{comm_,
                                   spec_.block,
                                   coarse_.decomposition(),
@@ -111,9 +122,13 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
     else
       f2c_->pack_border_until(state, at, limit);
   };
+  //    In place, the interface layer's x-face nodes of the last fill 2 may still be held
+  //    (held_ends_, step 7): the sweep relaxes them from registers. The packing reads none of
+  //    the layer (the restricted nodes' stencils stay one node inside it).
   if (fine_.spec().streaming == Streaming::aa) {
     pack_until(INT64_MAX);
-    fine_.step({}, tap);
+    fine_.step({}, tap, held_ends_ ? &c2f_->x_ends() : nullptr);
+    held_ends_ = false;
   } else {
     const int planes = state.interior()[2];
     fine_.step([&](int z) { pack_until(z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX); },
@@ -153,14 +168,21 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   const bool hand = hand_x_ends_ && fine_.spec().streaming == Streaming::aa;
   c2f_->fill(fine_.populations(), fine_.slots(), 1, hand);
   lap(P::fill_1);
+  in_callback_ = true;
   if (after_fine_substep) after_fine_substep(1);
+  in_callback_ = false;
   // 6. Fine step 2 (to t + 2): the same, with the interface layer at t + 2.
   t0 = profile_ ? MPI_Wtime() : 0;
   fine_.step({}, nullptr, hand ? &c2f_->x_ends() : nullptr);
   lap(P::fine_step_2);
-  c2f_->fill(fine_.populations(), fine_.slots(), 2);
+  // 7. Its layer likewise, the x-face nodes held for the next step's fine step 1
+  //    (held_ends_) until then or until something reads the fine level (store_held_ends).
+  c2f_->fill(fine_.populations(), fine_.slots(), 2, hand);
+  held_ends_ = hand;
   lap(P::fill_2);
+  in_callback_ = true;
   if (after_fine_substep) after_fine_substep(2);
+  in_callback_ = false;
   c2f_->advance();
   coarse_stale_ = true;
   if (profile_) ++profile_->steps;
@@ -194,6 +216,7 @@ BlockShiftCounts TwoLevelGrid<T>::shift_block(const Index3& by) {
 template <class T>
 void TwoLevelGrid<T>::restrict_all() {
   refuse_in_pair("restrict_all");
+  store_held_ends();
   f2c_->restrict_to(fine_.populations(), fine_.slots(), coarse_.populations(), coarse_.slots());
   f2c_->restrict_interior(fine_.populations(), fine_.slots(), coarse_.populations(),
                           coarse_.slots());
@@ -250,13 +273,21 @@ Level<T>& TwoLevelGrid<T>::coarse_for_update() {
 
 template <class T>
 Level<T>& TwoLevelGrid<T>::fine() {
+  if (!in_callback_) store_held_ends();
   coarse_stale_ = true;
+  return fine_;
+}
+
+template <class T>
+const Level<T>& TwoLevelGrid<T>::fine() const {
+  if (!in_callback_) store_held_ends();
   return fine_;
 }
 
 template <class T>
 void TwoLevelGrid<T>::set_equilibrium(const std::function<d3q15::Moments(int, int, int)>& state) {
   refuse_in_pair("set_equilibrium");
+  held_ends_ = false;  // every node is set anew
   const BlockGeometry& b = spec_.block;
   coarse_.set_equilibrium([&](int x, int y, int z) { return state(2 * x, 2 * y, 2 * z); });
   fine_.set_equilibrium([&](int x, int y, int z) {
@@ -270,6 +301,7 @@ template <class T>
 template <class Fn>
 double TwoLevelGrid<T>::weighted_sum(Fn&& per_node) const {
   refuse_in_pair("a sum over the levels");
+  store_held_ends();
   const BlockGeometry& b = spec_.block;
   double local = 0;
   for (const Level<T>* level : {&coarse_, &fine_}) {
@@ -327,6 +359,7 @@ RowWeights TwoLevelGrid<T>::fine_weights() const {
 template <class T>
 double TwoLevelGrid<T>::kinetic_energy() const {
   refuse_in_pair("kinetic_energy");
+  store_held_ends();
   double local =
       coarse_.local_kinetic_energy(coarse_weights()) + fine_.local_kinetic_energy(fine_weights());
   double total = 0;

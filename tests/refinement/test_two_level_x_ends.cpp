@@ -1,12 +1,14 @@
-// The two-level grid handing fill 1's x-face layer nodes to fine step 2 in registers
-// (TwoLevelGrid::set_hand_x_ends, CoarseToFine::x_ends, lbm/row_ends.hpp) against the same grid
+// The two-level grid handing its fills' x-face layer nodes to the next fine sweep in registers
+// (fill 1's to fine step 2, fill 2's past the step to the next step's fine step 1, tapped;
+// TwoLevelGrid::set_hand_x_ends, CoarseToFine::x_ends, lbm/row_ends.hpp) against the same grid
 // storing them first (the fill as it always was, the order the rest of the suite checks against
 // analytic solutions and published data). A slot of the in-place state is read by its own
 // node's relaxation only, so both levels must agree to the last bit after every step: on every
 // rank grid of 1 to 4 ranks (ranks along x give rows with one handed end or none), with the
 // paper's boundaries, a block on the ground wall (wall and interface faces meeting) and one in
-// the middle, a body force, BGK and TRT, double and float, and a callback between the
-// sub-steps that changes the fine level away from the layer, as the immersed boundary does.
+// the middle, a body force, BGK and TRT, double and float, a callback between the sub-steps
+// that changes the fine level away from the layer, as the immersed boundary does, and a step
+// whose first sweep takes the kinetic energy from the held nodes.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -44,9 +46,23 @@ void compare(const Case& c) {
                                                     {2e-6, 1e-6, -1e-6}, grid);
     stored->set_hand_x_ends(false);
     for (int step = 1; step <= 6; ++step) {
+      const std::string at = where + ", step " + std::to_string(step);
+      if (step == 5) {  // taken by fine step 1, from the held nodes
+        handed->measure_energy_in_next_step();
+        stored->measure_energy_in_next_step();
+      }
       handed->step([&](int s) { nudge(*handed, step, s); });
       stored->step([&](int s) { nudge(*stored, step, s); });
-      test::expect_same_bits(*handed, *stored, where + ", step " + std::to_string(step));
+      // Held past the step, unless something read the fine level (the comparisons below).
+      EXPECT_TRUE(handed->holds_x_ends()) << at;
+      EXPECT_FALSE(stored->holds_x_ends()) << at;
+      if (step == 5) {
+        const double a = handed->swept_energy(), b = stored->swept_energy();
+        EXPECT_EQ(a, b) << at;
+      }
+      // Not every step: reading stores the held nodes, and steps 1 -> 2, 4 -> 5 and 5 -> 6
+      // take them from registers.
+      if (step == 3 || step == 6) test::expect_same_bits(*handed, *stored, at);
     }
   }
 }

@@ -39,9 +39,12 @@ class SolverGrid {
   // Lattice updates of one step(), all ranks.
   virtual double updates_per_step() const = 0;
 
-  // The level the wings live on.
+  // The level the wings live on (on two levels, with every value in its slots: the x-face
+  // interface nodes a step holds for the next one are stored first, TwoLevelGrid::fine).
   virtual Level<T>& finest() = 0;
   virtual const Level<T>& finest() const = 0;
+  // Its decomposition, which reading stores nothing (for the checks before every step).
+  virtual const Decomposition& finest_decomposition() const = 0;
   // The fine block (nullptr on one level) and moving it by whole coarse cells (collective).
   virtual const BlockGeometry* block() const { return nullptr; }
   virtual BlockShiftCounts shift_block(const Index3& by) = 0;

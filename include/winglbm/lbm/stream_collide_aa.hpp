@@ -140,9 +140,10 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
 
 // A row of lines as relax_in_place_row_lines does, bitwise, with each node's mass and |u|^2
 // before relaxing (lane_moments) at mass[j lanes + l], u2[j lanes + l] for lane l of line j.
-template <class T, class Collision>
+template <class T, class Collision, class Patch = NoLinePatch>
 inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int lines,
-                                             const Collision& collision, double* mass, double* u2) {
+                                             const Collision& collision, double* mass, double* u2,
+                                             const Patch& patch = {}) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
@@ -153,6 +154,7 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
     prefetch_streams_ahead(p, at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    patch(j, f);
     double* m = mass + std::int64_t(j) * lanes;
     double* s = u2 + std::int64_t(j) * lanes;
     if constexpr (lanes == 8) {
@@ -193,10 +195,11 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
 
 // Lines [j0, j1) of a row as relax_in_place_row_lines does, bitwise, with each line's
 // f^eq - f (before relaxing) in tap[j Q + i] (lbm/row_tap.hpp).
-template <class T, class Collision>
+template <class T, class Collision, class Patch = NoLinePatch>
 inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int j0, int j1,
                                             const Collision& collision,
-                                            typename Line<T>::type* __restrict tap) {
+                                            typename Line<T>::type* __restrict tap,
+                                            const Patch& patch = {}) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
@@ -207,6 +210,7 @@ inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int 
     prefetch_streams_ahead(p, at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
+    patch(j, f);
     collision.apply(f, tap + std::int64_t(j) * Q);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
@@ -248,8 +252,9 @@ inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
 // (and an operator that has one), the tapped lines' f^eq - f handed to tap->done row by row.
 // With `moments` (lbm/row_moments.hpp), every row's nodes' mass and |u|^2 before relaxing
 // handed to moments->done row by row. With `ends` (lbm/row_ends.hpp), the handed end nodes'
-// values relaxed instead of those in their slots; with a tap, moments or the node form they are
-// stored in their slots first (the plain lines alone take them from registers).
+// values relaxed (tapped, their moments taken) instead of those in their slots: the line forms
+// put them in their lanes as they load a line; a row whose moments are read from memory (a
+// tapped row's) or that is relaxed node by node has them stored in their slots first.
 template <class T, class Collision, class PlaneHook, class RowHook>
 void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collision_params,
                     const RowBlock& rows, SweepKernel kernel, PlaneHook&& after_plane,
@@ -261,10 +266,6 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
   constexpr int lanes = kLineBytes / sizeof(T);
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   const int row_lines = int(f.sy() / lanes);
-  if (ends && (!lines || tap || moments)) {
-    ends->store_rows(f, at.load, rows.y_lo, rows.y_hi, rows.z_lo, rows.z_hi);
-    ends = nullptr;
-  }
   RowEndLanes<T> end_lanes = RowEndLanes<T>::for_row_length(n[0]);
   if (moments) {
     moments->mass.resize(std::size_t(row_lines) * lanes + 1);
@@ -273,6 +274,23 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
   for (int z = rows.z_lo; z < rows.z_hi; ++z) {
     for (int y = rows.y_lo; y < rows.y_hi; ++y) {
       before_row(y, z);  // a node's slots are its own until its row is relaxed
+      if (ends) {
+        end_lanes.lo = ends->at(0, y, z);
+        end_lanes.hi = ends->at(1, y, z);
+        // The next row's handed values, asked for a row ahead: without it each row waited
+        // for its own from memory (about 0.9 ms per sweep on the paper grid).
+        if (y + 1 < rows.y_hi)
+          for (int side = 0; side < 2; ++side)
+            if (const T* v = ends->at(side, y + 1, z))
+              for (std::size_t b = 0; b < RowEnds<T>::stride * sizeof(T); b += 64)
+                __builtin_prefetch(reinterpret_cast<const char*>(v) + b, 0, 3);
+      }
+      const bool handed = end_lanes.lo || end_lanes.hi;
+      auto store_ends = [&] {  // for a row not relaxed by lines, or its moments from memory
+        if (!handed) return;
+        ends->store_rows(f, at.load, y, y + 1, z, z + 1);
+        end_lanes.lo = end_lanes.hi = nullptr;
+      };
       // The moments of a row not relaxed by plain lines, from memory before it is.
       auto moments_from_memory = [&] {
         if (!moments) return;
@@ -287,13 +305,18 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
       if constexpr (Collision::taps_non_equilibrium) {
         int head = 0, tail = row_lines;
         if (tap && tap->lines_of(y, z, row_lines, head, tail)) {
+          if (moments || !lines) store_ends();
           moments_from_memory();
           if (lines) {
             T* row = f.component(0) + f.index(-1, y, z);
-            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data());
-            relax_in_place_row_lines(row + std::int64_t(head) * lanes, at, tail - head, collision);
-            relax_in_place_row_lines_tapped(row, at, tail, row_lines, collision,
-                                            tap->buffer.data());
+            using V = typename Line<T>::type;
+            const auto middle = [&](int j, V* v) { end_lanes(j + head, v); };
+            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data(),
+                                            end_lanes);
+            relax_in_place_row_lines(row + std::int64_t(head) * lanes, at, tail - head, collision,
+                                     middle);
+            relax_in_place_row_lines_tapped(row, at, tail, row_lines, collision, tap->buffer.data(),
+                                            end_lanes);
           } else {
             relax_in_place_row_tapped(f.component(0) + f.index(0, y, z), at, n[0], collision, *tap);
           }
@@ -303,19 +326,21 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
         }
       }
       if (lines && moments) {
-        relax_in_place_row_lines_moments(f.component(0) + f.index(-1, y, z), at, row_lines,
-                                         collision, moments->mass.data(), moments->u2.data());
+        T* row = f.component(0) + f.index(-1, y, z);
+        if (handed)
+          relax_in_place_row_lines_moments(row, at, row_lines, collision, moments->mass.data(),
+                                           moments->u2.data(), end_lanes);
+        else
+          relax_in_place_row_lines_moments(row, at, row_lines, collision, moments->mass.data(),
+                                           moments->u2.data());
       } else if (lines) {
         T* row = f.component(0) + f.index(-1, y, z);
-        if (ends) {
-          end_lanes.lo = ends->at(0, y, z);
-          end_lanes.hi = ends->at(1, y, z);
-        }
-        if (end_lanes.lo || end_lanes.hi)
+        if (handed)
           relax_in_place_row_lines(row, at, row_lines, collision, end_lanes);
         else
           relax_in_place_row_lines(row, at, row_lines, collision);
       } else {
+        store_ends();
         moments_from_memory();
         relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
       }

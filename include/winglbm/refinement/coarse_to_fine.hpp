@@ -8,6 +8,9 @@
 // made the wall-interface corner of the ground-effect case diverge: docs/design/refinement.md.)
 // An interface node lies on a coarse grid plane (origin and extent are even), so its stencil
 // is the tensor product over the face's two tangential axes (up to 4 x 4 coarse nodes).
+// In place, the layer's nodes on the x faces outside the y and z faces, alone in their 15
+// cache lines, may be handed to the next sweep instead of stored (x_ends(), lbm/row_ends.hpp;
+// docs/design/refinement.md, "The x faces handed to the next sweep in registers").
 //
 // Parallel plan: each rank lists, for the interface nodes it owns on the fine level, the
 // coarse stencil nodes and their owners (from the coarse decomposition), once per node and

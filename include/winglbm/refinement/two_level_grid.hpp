@@ -75,11 +75,13 @@ class TwoLevelGrid {
 
   // One coarse step = two fine steps (collective). `after_fine_substep(s)`, if given, runs
   // after fine sub-step s = 1, 2 has its interface layer: the place of the immersed boundary,
-  // which forces the fine level at fine time t + s. After sub-step 1, in place, the layer's
-  // nodes on the block's x faces are not in the fine level's storage but held for the next
-  // sweep (hand_x_ends): the callback must not read or write them (the immersed boundary's
-  // supports stay clear of the layer). The restriction of the state at t into
-  // the coarse level's border layer is done at the start (two_level_grid.cpp), so between
+  // which forces the fine level at fine time t + s. In place, the layer's nodes on the block's
+  // x faces are then not in the fine level's storage but held for the next sweep
+  // (set_hand_x_ends): the callback must not read or write them (the immersed boundary's
+  // supports stay clear of the layer). After sub-step 2 they stay held past the step, for
+  // the next step's first sweep, until something reads the fine level or the sums (fine(),
+  // coarse(), restrict_all(), mass() ...: each stores them first). The restriction of the state at
+  // t into the coarse level's border layer is done at the start (two_level_grid.cpp), so between
   // steps the coarse nodes under the block lag behind the fine level until coarse() is read.
   void step(const std::function<void(int)>& after_fine_substep = {});
   // Makes the coarse steps of the next two step() calls one pass over memory where the block
@@ -94,14 +96,17 @@ class TwoLevelGrid {
   // work (no restriction, no interface layer: the levels then hold no solution of the coupled
   // problem), so that step()'s time against this one is the interface's.
   void step_uncoupled() {
+    store_held_ends();
     coarse_.step();
     fine_.step();
     fine_.step();
     coarse_stale_ = true;
   }
-  // Whether step() hands fill 1's x-face nodes to fine step 2 in registers (on, the default)
-  // or stores them (for tests and benchmarks; the populations are bitwise the same).
+  // Whether step() hands its fills' x-face nodes to the next fine sweep in registers (on, the
+  // default) or stores them (for tests and benchmarks; the populations are bitwise the same).
   void set_hand_x_ends(bool on) { hand_x_ends_ = on; }
+  // Whether the last fill 2's x-face nodes are held, not yet stored (inspection, for tests).
+  bool holds_x_ends() const { return held_ends_; }
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
   void set_profile(TwoLevelProfile* profile) { profile_ = profile; }
   // Each level's halo exchange adds its time to these (nullptr: none, the default).
@@ -158,9 +163,13 @@ class TwoLevelGrid {
     coarse_.measure_health_in_next_step(std::move(coarse));
     fine_.measure_health_in_next_step(std::move(fine));
   }
-  // The fine level; the non-const form marks the coarse level for restriction.
+  // The fine level, with the held x-face nodes stored (called by the callback of step(), as
+  // it stands: the callback must not read the layer); the non-const form marks the coarse level
+  // for restriction.
   Level<T>& fine();
-  const Level<T>& fine() const { return fine_; }
+  const Level<T>& fine() const;
+  // Its decomposition (reading it stores nothing).
+  const Decomposition& fine_decomposition() const { return fine_.decomposition(); }
   const CoarseToFine<T>& coarse_to_fine() const { return *c2f_; }
   const FineToCoarse<T>& fine_to_coarse() const { return *f2c_; }
   // Lattice updates per coarse step: coarse nodes + 2 x fine nodes (all ranks).
@@ -180,6 +189,8 @@ class TwoLevelGrid {
   // Per row of this rank's coarse box: held by a pair (the block's rows and two beyond).
   std::vector<char> held_coarse_rows() const;
   void refuse_in_pair(const char* what) const;
+  // Stores the x-face nodes held since the last fill 2 in their slots (held_ends_).
+  void store_held_ends() const;
 
   TwoLevelSpec spec_;
   MPI_Comm comm_ = MPI_COMM_NULL;  // for the interface messages (owned)
@@ -189,7 +200,9 @@ class TwoLevelGrid {
   TwoLevelProfile* profile_ = nullptr;
   bool pair_requested_ = false;
   bool hand_x_ends_ = true;
-  bool coarse_stale_ = true;  // the coarse nodes under the block wait for restrict_all()
+  mutable bool held_ends_ = false;  // fill 2's x-face nodes in c2f_->x_ends(), not stored
+  bool in_callback_ = false;        // within step()'s after_fine_substep
+  bool coarse_stale_ = true;        // the coarse nodes under the block wait for restrict_all()
 };
 
 }  // namespace winglbm
