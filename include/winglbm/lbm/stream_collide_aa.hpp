@@ -277,8 +277,8 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
       if (ends) {
         end_lanes.lo = ends->at(0, y, z);
         end_lanes.hi = ends->at(1, y, z);
-        // The next row's handed values, asked for a row ahead: without it each row waited
-        // for its own from memory (about 0.9 ms per sweep on the paper grid).
+        // The next row's handed values, asked for a row ahead: else each row waits for its
+        // own from memory (docs/design/refinement.md).
         if (y + 1 < rows.y_hi)
           for (int side = 0; side < 2; ++side)
             if (const T* v = ends->at(side, y + 1, z))
