@@ -90,7 +90,7 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
   if (in_place && after_plane) throw std::logic_error("in-place streaming has no after_plane hook");
   const bool even = parity_ == Parity::canonical;
   if (ends && !in_place) {  // the push sweep reads them from their slots
-    ends->store_rows(f_, slots_.at, 0, f_.interior()[1], 0, f_.interior()[2]);
+    ends->store_all(f_, slots_.at);
     ends = nullptr;
   }
   if (in_place && !even && tap) throw std::logic_error("a row tap in the odd in-place sweep");

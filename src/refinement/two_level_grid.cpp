@@ -62,8 +62,7 @@ void TwoLevelGrid<T>::store_held_ends() const {
   if (!held_ends_) return;
   // Logically const: the state is the same, only where its values lie changes.
   Level<T>& fine = const_cast<Level<T>&>(fine_);
-  c2f_->x_ends().store_rows(fine.populations(), fine.slots().at, 0,
-                            fine.populations().interior()[1], 0, fine.populations().interior()[2]);
+  c2f_->x_ends().store_all(fine.populations(), fine.slots().at);
   held_ends_ = false;
 }
 

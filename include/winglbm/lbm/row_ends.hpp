@@ -43,6 +43,10 @@ struct RowEnds {
             for (int i = 0; i < d3q15::Q; ++i) p[load[i]] = v[i];
           }
   }
+  // The same for every row of the field.
+  void store_all(Field<T>& f, const std::int64_t (&load)[d3q15::Q]) const {
+    store_rows(f, load, 0, f.interior()[1], 0, f.interior()[2]);
+  }
 };
 
 }  // namespace winglbm
