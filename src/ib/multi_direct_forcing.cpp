@@ -158,10 +158,11 @@ void MultiDirectForcing<T>::build_stencils(const Field<T>& f, const PopulationSl
 template <class T>
 void MultiDirectForcing<T>::local_sums(const std::vector<double>& node_u,
                                        std::vector<double>& point_u) const {
-  // eqs. (A.10), (A.16) over this rank's nodes: a row's four nodes are 12 consecutive values
-  // (u_x, u_y, u_z of each), weighted by w_x (x_weight_, each repeated three times) and w_y w_z
-  // and added into 12 lanes, which are summed per component at the end of the point. The lanes
-  // are locals: through point_u[] the compiler must assume that each store may change node_u.
+  // eqs. (A.10), (A.16) over this rank's nodes, W = w_x w_y w_z: a row's four nodes are 12
+  // consecutive values (u_x, u_y, u_z of each), weighted by the row's w_y w_z and added into 12
+  // lanes; the point's x weights, the same for all its rows, weight the lanes once at the end.
+  // The lanes are locals: through point_u[] the compiler must assume that each store may change
+  // node_u.
   const std::size_t n = row_begin_.size() - 1;
   point_u.resize(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -171,10 +172,11 @@ void MultiDirectForcing<T>::local_sums(const std::vector<double>& node_u,
       const double* u = &node_u[3 * std::size_t(row_slot_[r])];
       const double w = row_weight_[r];
 #pragma omp simd
-      for (int e = 0; e < 12; ++e) lanes[e] += w * (wx[e] * u[e]);
+      for (int e = 0; e < 12; ++e) lanes[e] += w * u[e];
     }
     for (int c = 0; c < 3; ++c)
-      point_u[3 * k + c] = (lanes[c] + lanes[3 + c]) + (lanes[6 + c] + lanes[9 + c]);
+      point_u[3 * k + c] = (wx[c] * lanes[c] + wx[3 + c] * lanes[3 + c]) +
+                           (wx[6 + c] * lanes[6 + c] + wx[9 + c] * lanes[9 + c]);
   }
 }
 
@@ -227,31 +229,31 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
   find_shared();
   const std::size_t nodes = node_index_.size();
 
-  // Step 0, eq. (A.13): g_0(X_k) = U_k - u*(X_k).
-  std::vector<double>& u_at_points = u_points_;
-  local_sums(node_u_star_, u_at_points);
-  reduce_points(u_at_points, false);
+  // Step 0, eq. (A.13): g_0(X_k) = U_k - u*(X_k). The interpolation is linear, so the
+  // velocity of an iteration at a point, sum_x W (u* + g_l) (eqs. (A.15), (A.16)), is u*(X_k)
+  // plus the interpolated force: only the latter is summed again in each iteration.
+  std::vector<double>& u_star_local = u_star_local_;  // this rank's partial sums of u*
+  local_sums(node_u_star_, u_star_local);
+  std::vector<double>& u_star = u_star_points_;  // the whole u*(X_k) where this rank needs it
+  u_star = u_star_local;
+  reduce_points(u_star, false);
   std::vector<double>& g_points = g_points_;
   g_points.resize(3 * std::size_t(n));
   for (Eigen::Index k = 0; k < n; ++k)
-    for (int a = 0; a < 3; ++a) g_points[3 * k + a] = points.U(a, k) - u_at_points[3 * k + a];
+    for (int a = 0; a < 3; ++a) g_points[3 * k + a] = points.U(a, k) - u_star[3 * k + a];
 
-  std::vector<double>&g_nodes = g_nodes_, &u_nodes = u_nodes_;
+  std::vector<double>& g_nodes = g_nodes_;
+  std::vector<double>& g_at_points = u_points_;  // sum_x W g_l(x) at each point
   g_nodes.resize(3 * nodes);
-  u_nodes.resize(3 * nodes);
-  auto spread_and_add = [&] {
-    spread(g_points, points.dV, g_nodes);
-    // eq. (A.15): u_l(x) = u*(x) + g_l(x)
-    for (std::size_t m = 0; m < 3 * nodes; ++m) u_nodes[m] = node_u_star_[m] + g_nodes[m];
-  };
   for (int l = 0; l < iterations_; ++l) {
-    spread_and_add();
-    local_sums(u_nodes, u_at_points);  // eq. (A.16)
-    reduce_points(u_at_points, false);
+    spread(g_points, points.dV, g_nodes);  // eq. (A.14)
+    local_sums(g_nodes, g_at_points);      // eq. (A.16), less u*(X_k)
+    reduce_points(g_at_points, false);
     for (Eigen::Index k = 0; k < n; ++k)  // eq. (A.17)
-      for (int a = 0; a < 3; ++a) g_points[3 * k + a] += points.U(a, k) - u_at_points[3 * k + a];
+      for (int a = 0; a < 3; ++a)
+        g_points[3 * k + a] += points.U(a, k) - (u_star[3 * k + a] + g_at_points[3 * k + a]);
   }
-  spread_and_add();  // the final g(x), and u(x) after forcing
+  spread(g_points, points.dV, g_nodes);  // the final g(x)
 
   // The forcing step, eq. (A.9), on this rank's touched nodes.
   ForcingResult r;
@@ -272,7 +274,11 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
   // that is not shared has its g and its whole u on one rank only, which adds its power to the
   // reduction, beside the force's sum (A.20); the shared points' power is added on every rank
   // alike after it.
-  local_sums(u_nodes, u_at_points);
+  // u(X_k) after forcing: this rank's partial sums of u* and g, every point summed over the
+  // ranks (the unshared points of other ranks come in with their whole sums).
+  std::vector<double>& u_at_points = g_at_points;
+  local_sums(g_nodes, u_at_points);
+  for (std::size_t m = 0; m < u_at_points.size(); ++m) u_at_points[m] += u_star_local[m];
   double local[4] = {local_g[0], local_g[1], local_g[2], 0.0}, total[4] = {0, 0, 0, 0};
   for (Eigen::Index k = 0; k < n; ++k)
     if (!shared_[std::size_t(k)] && row_begin_[k] < row_begin_[k + 1])

@@ -121,7 +121,8 @@ class MultiDirectForcing {
   // Scratch kept between forcings (no allocation, no page faults per step).
   std::vector<DeltaSupport> supports_;
   std::vector<std::int64_t> at_;
-  std::vector<double> partial_, reduced_, g_points_, g_nodes_, u_nodes_, u_points_;
+  std::vector<double> partial_, reduced_, g_points_, g_nodes_, u_points_, u_star_local_,
+      u_star_points_;
 };
 
 }  // namespace winglbm::ib
