@@ -270,35 +270,30 @@ ForcingResult MultiDirectForcing<T>::apply(Field<T>& f, const PopulationSlots& s
     for (int i = 0; i < d3q15::Q; ++i) p[slots.at[i]] = fi[i];
     local_g += Eigen::Vector3d(g_nodes[3 * m], g_nodes[3 * m + 1], g_nodes[3 * m + 2]);
   }
-  // The velocity after forcing at every point: power (A.21) and the remaining slip. A point
-  // that is not shared has its g and its whole u on one rank only, which adds its power to the
-  // reduction, beside the force's sum (A.20); the shared points' power is added on every rank
-  // alike after it.
-  // u(X_k) after forcing: this rank's partial sums of u* and g, every point summed over the
-  // ranks (the unshared points of other ranks come in with their whole sums).
+  // The velocity after forcing at every point, u(X_k): this rank's partial sums of u* and of
+  // the final g. From it the power (A.21) and the remaining slip. A point that is not shared
+  // has its whole u on one rank only, which adds its power and squared slip to the reduction,
+  // beside the force's sum (A.20); the shared points' u is summed in the same reduction, and
+  // their power and slip are added on every rank alike after it.
   std::vector<double>& u_at_points = g_at_points;
   local_sums(g_nodes, u_at_points);
   for (std::size_t m = 0; m < u_at_points.size(); ++m) u_at_points[m] += u_star_local[m];
-  double local[4] = {local_g[0], local_g[1], local_g[2], 0.0}, total[4] = {0, 0, 0, 0};
+  auto add_point = [&](Eigen::Index k, double& power, double& slip2) {
+    for (int a = 0; a < 3; ++a) {
+      power += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
+      const double d = points.U(a, k) - u_at_points[3 * k + a];
+      slip2 += d * d;
+    }
+  };
+  double local[5] = {local_g[0], local_g[1], local_g[2], 0.0, 0.0}, total[5] = {};
   for (Eigen::Index k = 0; k < n; ++k)
     if (!shared_[std::size_t(k)] && row_begin_[k] < row_begin_[k + 1])
-      for (int a = 0; a < 3; ++a)
-        local[3] += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
-  reduce_points(u_at_points, true, local, total, 4);
+      add_point(k, local[3], local[4]);
+  reduce_points(u_at_points, false, local, total, 5);
   r.force = -Eigen::Vector3d(total[0], total[1], total[2]);  // eq. (A.20)
   r.power = total[3];
-  double slip2 = 0;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    double s2 = 0;
-    for (int a = 0; a < 3; ++a) {
-      if (shared_[std::size_t(k)])
-        r.power += g_points[3 * k + a] * u_at_points[3 * k + a] * points.dV(k);
-      const double d = points.U(a, k) - u_at_points[3 * k + a];
-      s2 += d * d;
-    }
-    slip2 += s2;
-    r.max_slip = std::max(r.max_slip, std::sqrt(s2));
-  }
+  double slip2 = total[4];
+  for (std::int32_t k : shared_points_) add_point(k, r.power, slip2);
   r.rms_slip = n > 0 ? std::sqrt(slip2 / double(n)) : 0.0;
   return r;
 }

@@ -65,7 +65,7 @@ TEST(ForcingLocal, DirectForcingOfOnePointInFluidAtRest) {
   EXPECT_NEAR(r.force.y(), -U.y() * dV, 1e-16);
   EXPECT_NEAR(r.force.z(), -U.z() * dV, 1e-16);
   EXPECT_NEAR(r.power, U.dot(u_at_X) * dV, 1e-18);
-  EXPECT_NEAR(r.max_slip, (U - u_at_X).norm(), 1e-16);
+  EXPECT_NEAR(r.rms_slip, (U - u_at_X).norm(), 1e-16);  // one point: its slip
   // The interpolation of u*, and the interpolation after forcing with the force's sum in it.
   EXPECT_EQ(calls, 2);
 }

@@ -14,9 +14,10 @@
 // the iterations (A.16) then reduce only the points whose supports cross a cut (every rank
 // finds the same ones from the same positions); a rank's values of another rank's unshared
 // points are left unset, and nothing reads them (their spreading touches no node here). The
-// final interpolation, whose velocities give the slip and the power (A.21), reduces all
-// points, with the force (A.20) and the unshared points' power riding in the same sum. With
-// the Box constructor (no rank grid) every point is treated as shared.
+// final interpolation, whose velocities give the slip and the power (A.21), likewise reduces
+// the shared points only, with the force (A.20) and the unshared points' power and squared
+// slip (each summed on its one rank) riding in the same sum. With the Box constructor (no rank
+// grid) every point is treated as shared.
 //
 // Units: the level's lattice units with node spacing 1 (the fine level), positions measured
 // from the level's global node (0, 0, 0). Sh/dt = 1/dx = 1, so eq. (A.13) is g = U - u* and
@@ -43,7 +44,6 @@ struct ForcingResult {
   Eigen::Vector3d force{0, 0, 0};  // F_aero = -sum_x g(x) dx^3, eq. (A.20)
   double power = 0;                // P = sum_k g(X_k) . u(X_k) dV, eq. (A.21)
   double rms_slip = 0;             // sqrt(mean_k |U_k - u(X_k)|^2) after the forcing
-  double max_slip = 0;
 };
 
 // total[0 .. count) = the sum over every rank of partial[0 .. count) (collective where the
