@@ -123,6 +123,7 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, c
   using namespace node_simd;
   const double* history[3] = {history_[oldest_].data(), history_[current_].data(),
                               history_[newest_].data()};
+  const bool weighted[3] = {w.previous != 0, w.current != 0, true};
   T* base = fine.component(0);
   const std::size_t nodes = fine_offset_.size();
   // `lanes` interface nodes at a time, one lane per node.
@@ -130,6 +131,15 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, c
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
       if (!hand || x_end_[a] < 0) prefetch_populations_write(base, at, fine_offset_[a]);
+    // The history's groups are read in order, one stretch of 15 lines per time level, yet the
+    // hardware prefetchers fall behind among the loop's scattered stores, so the lines are
+    // asked for a few groups ahead (measured: docs/design/refinement.md).
+    if (k + history_groups_ahead * lanes < nodes)
+      for (int t = 0; t < 3; ++t)
+        if (weighted[t])
+          prefetch_lines_read(
+              history[t] + history_index(std::int64_t(k + history_groups_ahead * lanes), 0),
+              Q * lanes * sizeof(double));
     Vec f[Q];
     Prolongation::interpolate_time(
         w,

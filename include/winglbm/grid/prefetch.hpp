@@ -42,4 +42,10 @@ inline void prefetch_populations_write(T* data, const PopulationSlots& slots, st
   for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(data + slots.at[i] + offset, 1, 3);
 }
 
+// The cache lines of `bytes` contiguous bytes from `p`, for reading.
+inline void prefetch_lines_read(const void* p, std::size_t bytes) {
+  const char* c = static_cast<const char*>(p);
+  for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(c + b, 0, 3);
+}
+
 }  // namespace winglbm
