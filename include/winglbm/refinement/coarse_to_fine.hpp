@@ -92,12 +92,12 @@ class CoarseToFine {
   // memory per time level. (Component-major, population i of all nodes together, made the
   // fill read 15 streams per level and its samples sat on those loads; grouped, the first
   // fill takes ~8 % less: docs/design/refinement.md.)
-  // How many groups ahead the fill asks for the history's lines.
-  static constexpr std::size_t history_groups_ahead = 8;
   static std::int64_t history_index(std::int64_t n, int i) {
     constexpr std::int64_t lanes = node_simd::lanes;
     return (n / lanes * d3q15::Q + i) * lanes + n % lanes;
   }
+  // How many groups ahead the fill asks for the history's lines.
+  static constexpr std::size_t history_groups_ahead = 8;
   std::array<std::vector<double>, 3> history_;
   std::int64_t padded_nodes_ = 0;
   int newest_ = 2, current_ = 1, oldest_ = 0;
