@@ -1,6 +1,7 @@
 #include "winglbm/refinement/fine_to_coarse.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "winglbm/grid/prefetch.hpp"
@@ -205,8 +206,37 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   set.runs.push_back({{}, {}, 0, std::int32_t(set.targets.size())});
   for (std::size_t r = 0; r < rows; ++r) set.row_run[r + 1] += set.row_run[r];
   tap_.buffer.assign(std::size_t(row_lines) * d3q15::Q, typename RowTap<T>::Line{});
-  tap_.done = [this](int y, int z, const typename RowTap<T>::Line* tapped) {
-    border_.accumulate_row(y, z, tapped);
+  // The twins this rank sends, by row; their rows keep their tapped lines' populations.
+  struct TwinAt {
+    std::size_t row;
+    typename Set::RowTwin twin;
+  };
+  std::vector<TwinAt> twins_at;
+  for (int r = 0; r < size; ++r) {
+    const std::vector<std::int64_t>& offsets = set.transfer.send_offsets(r);
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      const Local at = local_of(offsets[k]);
+      const int line = (at.x + 1) / line_nodes;
+      if (line >= tap_.head[at.row] && line < tap_.tail[at.row])
+        throw std::logic_error("FineToCoarse: a twin outside its row's tapped lines");
+      twins_at.push_back({at.row, {at.x, r, std::int64_t(k)}});
+    }
+  }
+  std::stable_sort(twins_at.begin(), twins_at.end(),
+                   [](const TwinAt& a, const TwinAt& b) { return a.row < b.row; });
+  set.row_twin.assign(rows + 1, 0);
+  tap_.keep.assign(rows, 0);
+  for (const TwinAt& t : twins_at) {
+    ++set.row_twin[t.row + 1];
+    set.row_twins.push_back(t.twin);
+    tap_.keep[t.row] = 1;
+  }
+  for (std::size_t r = 0; r < rows; ++r) set.row_twin[r + 1] += set.row_twin[r];
+  tap_.populations.assign(tap_.buffer.size(), typename RowTap<T>::Line{});
+  set.twins_out.assign(std::size_t(size), nullptr);
+  tap_.done = [this](int y, int z, const typename RowTap<T>::Line* tapped,
+                     const typename RowTap<T>::Line* kept) {
+    border_.accumulate_row(y, z, tapped, kept);
   };
   std::vector<std::int64_t> recv(size);
   for (int r = 0; r < size; ++r) recv[r] = std::int64_t(asks[r].size());
@@ -225,6 +255,10 @@ void FineToCoarse<T>::Set::start(bool tapped) {
   transfer.begin_parts();
   partial_transfer.begin_parts();
   accumulated = tapped ? stencil_offset.size() : 0;
+  if (!tapped) return;
+  // The sweep writes the twins' populations (accumulate_row); finish only sends them.
+  for (std::size_t r = 0; r < twins_out.size(); ++r) twins_out[r] = transfer.packing_buffer(int(r));
+  transfer.mark_packed();
 }
 
 template <class T>
@@ -241,12 +275,22 @@ RowTap<T>* FineToCoarse<T>::start_border_tapped() {
 // groups, so that a run across two groups has both and each group is turned once per row
 // (the runs ascend in x; one that wraps on a periodic axis turns a group again).
 template <class T>
-void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped) {
+void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped,
+                                          const typename RowTap<T>::Line* kept) {
   using namespace node_simd;
   constexpr int line_nodes = RowTap<T>::lanes;
   static_assert(line_nodes % lanes == 0, "a tap line holds whole groups");
   typedef T Group __attribute__((vector_size(lanes * sizeof(T))));
   const std::size_t r = std::size_t(y) + std::size_t(ny) * std::size_t(z);
+  // The row's twins, as the sweep loaded them (the state at t: what `transfer` would pack).
+  if (kept)
+    for (std::int32_t k = row_twin[r]; k < row_twin[r + 1]; ++k) {
+      const RowTwin& t = row_twins[std::size_t(k)];
+      T* out = twins_out[std::size_t(t.to)] + t.k * d3q15::Q;
+      const typename RowTap<T>::Line* line = kept + std::size_t((t.x + 1) / line_nodes) * d3q15::Q;
+      const int lane = (t.x + 1) % line_nodes;
+      for (int i = 0; i < d3q15::Q; ++i) out[i] = line[i][lane];
+    }
   double* const sums = partial.data();
   Vec ring[2][lanes][node_blocks];  // group g in ring[g % 2]
   int held[2] = {-1, -1};
@@ -421,7 +465,8 @@ std::size_t FineToCoarse<T>::Set::bytes() const {
          coarse_offset.size() * 2 * sizeof(std::int64_t) +
          (first_entry.size() + partial_at.size() + stencil_offset.size() + first_share.size()) *
              sizeof(std::int64_t) +
-         row_run.size() * sizeof(std::int32_t) + runs.size() * sizeof(XRun) +
+         (row_run.size() + row_twin.size()) * sizeof(std::int32_t) +
+         row_twins.size() * sizeof(RowTwin) + runs.size() * sizeof(XRun) +
          targets.size() * sizeof(Share) + shares.size() * sizeof(Share) +
          partial.size() * sizeof(double);
 }
@@ -436,9 +481,10 @@ std::int64_t FineToCoarse<T>::filtered_nodes() const {
 
 // Per restricted coarse node one received fine node (and its offset), sent and received; per
 // border node the 27 filter shares of its stencil's ~12 fine nodes (offset and share range
-// each), the row tap's 9 targets and ~5.3 x-runs (counted as 6), its partial sum accumulated in
-// double and sent and received, 16 values each (padded for SIMD); per fine row of the rank
-// (about 4 per coarse row of restricted nodes) the row tap's three numbers.
+// each), the row tap's 9 targets and ~5.3 x-runs (counted as 6) and its twin's place, its
+// partial sum accumulated in double and sent and received, 16 values each (padded for SIMD);
+// per fine row of the rank (about 4 per coarse row of restricted nodes) the row tap's three
+// numbers, its keep flag and its first twin.
 template <class T>
 std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& coarse) {
   const std::int64_t restricted = block.restricted_nodes_in(coarse);
@@ -446,9 +492,10 @@ std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& co
   const std::int64_t row_nodes = std::max(1, block.extent[0] / 2 - 1);
   const std::int64_t fine_rows = 4 * restricted / row_nodes;
   return std::size_t(restricted) * (15 * sizeof(T) + 8) * 2 +
-         std::size_t(border) * ((27 + 9) * sizeof(Share) + 6 * sizeof(typename Set::XRun) +
-                                12 * 16 + 16 * 8 + 16 * sizeof(T) * 2) +
-         std::size_t(fine_rows) * 3 * sizeof(std::int32_t);
+         std::size_t(border) *
+             ((27 + 9) * sizeof(Share) + 6 * sizeof(typename Set::XRun) +
+              sizeof(typename Set::RowTwin) + 12 * 16 + 16 * 8 + 16 * sizeof(T) * 2) +
+         std::size_t(fine_rows) * (4 * sizeof(std::int32_t) + 1);
 }
 
 template class FineToCoarse<double>;

@@ -109,30 +109,28 @@ void TwoLevelGrid<T>::step(const std::function<void(int)>& after_fine_substep) {
   if (fine_.parity() != Parity::canonical)
     throw std::logic_error("TwoLevelGrid::step: the fine level is not canonical");
   //    With an operator that has a row tap (BGK), the filter's f - f^eq is the sweep's own
-  //    (the same moments), added to the partial sums row by row as it relaxes them; then only
-  //    the twins' populations are packed.
+  //    (the same moments), added to the partial sums row by row as it relaxes them, and the
+  //    twins' populations are those it loaded: nothing is packed.
   const Field<T>& state = fine_.populations();  // the state at t until the sweep ends
   const PopulationSlots at = fine_.slots();
   RowTap<T>* tap = fine_.collision_taps() ? f2c_->start_border_tapped() : nullptr;
   if (!tap) f2c_->start_border();
-  auto pack_until = [&](std::int64_t limit) {
-    if (tap)
-      f2c_->pack_twins_until(state, at, limit);
-    else
-      f2c_->pack_border_until(state, at, limit);
-  };
   //    In place, the interface layer's x-face nodes of the last fill 2 may still be held
   //    (held_ends_, step 7): the sweep relaxes them from registers. The packing reads none of
   //    the layer (the restricted nodes' stencils stay one node inside it).
-  if (fine_.spec().streaming == Streaming::aa) {
-    pack_until(INT64_MAX);
-    fine_.step({}, tap, held_ends_ ? &c2f_->x_ends() : nullptr);
-    held_ends_ = false;
+  const RowEnds<T>* ends = held_ends_ ? &c2f_->x_ends() : nullptr;
+  if (tap) {
+    fine_.step({}, tap, ends);  // ends: only in place
+  } else if (fine_.spec().streaming == Streaming::aa) {
+    f2c_->pack_border_until(state, at, INT64_MAX);
+    fine_.step({}, nullptr, ends);
   } else {
     const int planes = state.interior()[2];
-    fine_.step([&](int z) { pack_until(z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX); },
-               tap);
+    fine_.step([&](int z) {
+      f2c_->pack_border_until(state, at, z + 1 < planes ? state.index(-1, -1, z + 1) : INT64_MAX);
+    });
   }
+  held_ends_ = false;
   lap(P::fine_step_1);
   // 2. Fine-to-coarse restriction at t of the coarse nodes under the block that stream out of
   //    it next (its border layer; the rest on demand, coarse()): exchange and filter.

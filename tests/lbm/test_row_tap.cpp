@@ -3,7 +3,9 @@
 // (2) f^eq - f of the state before the sweep computed here from d3q15::equilibrium and the
 // moments summed in double, an independent evaluation of eqs. (A.4)-(A.6), within rounding;
 // (3) the in-place even sweep and the two-array push sweep read the same state, so their taps
-// must agree bitwise (the two-level grid's in-place and two-array runs rely on it).
+// must agree bitwise (the two-level grid's in-place and two-array runs rely on it); (4) the
+// populations a keeping row keeps are the state before the sweep, bitwise (the restriction
+// takes its twins from there instead of from the field).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,30 +31,42 @@ void copy_values(const Field<T>& from, Field<T>& to) {
   std::memcpy(to.component(0), from.component(0), sizeof(T) * from.stride() * Q);
 }
 
-// Every row tapped on its first `head` lines and from line `tail` on; done() keeps each row's
-// tapped values node by node.
+// Every row tapped on its first `head` lines and from line `tail` on, the rows with y + z even
+// keeping their populations too; done() keeps each row's tapped values node by node.
 template <class T>
 struct Recorder {
   RowTap<T> tap;
   Index3 n;
   std::vector<double> value;  // [((z ny + y) nx + x) Q + i], NaN where not tapped
-  std::vector<int> rows_done;
+  std::vector<T> kept;        // likewise, the kept populations, NaN where not kept
+  std::vector<int> rows_done, rows_kept;
 
+  static bool keeps(int y, int z) { return (y + z) % 2 == 0; }
   Recorder(const Field<T>& f, int head, int tail) : n(f.interior()) {
     tap.ny = n[1];
     tap.head.assign(std::size_t(n[1] * n[2]), head);
     tap.tail.assign(std::size_t(n[1] * n[2]), tail);
     tap.buffer.resize(std::size_t(f.sy() / RowTap<T>::lanes) * Q);
+    tap.populations.resize(tap.buffer.size());
+    tap.keep.assign(std::size_t(n[1] * n[2]), 0);
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y) tap.keep[std::size_t(z * n[1] + y)] = keeps(y, z);
     value.assign(std::size_t(n[0] * n[1] * n[2]) * Q, NAN);
+    kept.assign(value.size(), T(NAN));
     rows_done.assign(std::size_t(n[1] * n[2]), 0);
-    tap.done = [this, head, tail](int y, int z, const typename RowTap<T>::Line* b) {
+    rows_kept.assign(rows_done.size(), 0);
+    tap.done = [this, head, tail](int y, int z, const typename RowTap<T>::Line* b,
+                                  const typename RowTap<T>::Line* p) {
       ++rows_done[std::size_t(z * n[1] + y)];
+      rows_kept[std::size_t(z * n[1] + y)] += p != nullptr;
       for (int x = 0; x < n[0]; ++x) {
         const int line = (x + 1) / RowTap<T>::lanes;
         if (line >= head && line < tail) continue;
-        for (int i = 0; i < Q; ++i)
-          value[((std::size_t(z) * n[1] + y) * n[0] + x) * Q + i] =
-              double(b[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes]);
+        const std::size_t at = ((std::size_t(z) * n[1] + y) * n[0] + x) * Q;
+        for (int i = 0; i < Q; ++i) {
+          value[at + i] = double(b[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes]);
+          if (p) kept[at + i] = p[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes];
+        }
       }
     };
   }
@@ -87,14 +101,27 @@ void check_taps(SweepKernel kernel, double tolerance) {
 
     int tapped = 0;
     double worst = 0;
+    int kept = 0;
     for_each_node(Box{{0, 0, 0}, n}, [&](int x, int y, int z) {
-      EXPECT_EQ(in_place.rows_done[std::size_t(z * n[1] + y)], head > 0 || tail < lines ? 1 : 0);
+      const std::size_t r = std::size_t(z * n[1] + y);
+      const int done = head > 0 || tail < lines ? 1 : 0;
+      EXPECT_EQ(in_place.rows_done[r], done);
+      EXPECT_EQ(in_place.rows_kept[r], Recorder<T>::keeps(y, z) ? done : 0);
+      EXPECT_EQ(push.rows_kept[r], in_place.rows_kept[r]);
       const std::size_t at = ((std::size_t(z) * n[1] + y) * n[0] + x) * Q;
       if (std::isnan(in_place.value[at])) {
         EXPECT_TRUE(std::isnan(push.value[at]));
         return;
       }
       ++tapped;
+      if (Recorder<T>::keeps(y, z)) {
+        ++kept;
+        for (int i = 0; i < Q; ++i) {
+          // Bitwise: the same bits as the state's (NaN, never kept, fails both).
+          EXPECT_EQ(in_place.kept[at + i], state(i, x, y, z)) << x << " " << y << " " << z;
+          EXPECT_EQ(push.kept[at + i], state(i, x, y, z)) << x << " " << y << " " << z;
+        }
+      }
       double f[Q], p = 0, u[3] = {0, 0, 0};
       for (int i = 0; i < Q; ++i) {
         f[i] = double(state(i, x, y, z));
@@ -112,6 +139,7 @@ void check_taps(SweepKernel kernel, double tolerance) {
     EXPECT_LE(worst, tolerance);
     if (head > 0 || tail < lines) {
       EXPECT_GT(tapped, 0);
+      EXPECT_GT(kept, 0);
     }
   }
 }

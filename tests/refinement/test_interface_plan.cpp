@@ -311,7 +311,6 @@ TEST(InterfacePlan, RowTapFilterIsTheFilterOfThePopulations) {
         const PopulationSlots at = fine.slots();
         RowTap<double>* tap = f2c.start_border_tapped();
         ASSERT_NE(tap, nullptr) << name;
-        f2c.pack_twins_until(fine.populations(), at, INT64_MAX);
         fine.step({}, tap);
         f2c.finish_border(fine.populations(), at, tapped.populations(), tapped.slots());
         double max_diff = 0;

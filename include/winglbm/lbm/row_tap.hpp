@@ -3,6 +3,9 @@
 // non-equilibrium part of the state at the start of a step (the restriction's filter,
 // refinement/fine_to_coarse.hpp) needs neither a pass of its own over those nodes nor their
 // moments and equilibria again. The relaxed populations are bitwise those of the untapped sweep.
+// Rows may also keep their tapped lines' populations as the sweep loaded them (the state at the
+// start of the step, bitwise what the node's slots held): the restriction takes its twins'
+// populations from there instead of gathering them from the field before the sweep.
 #pragma once
 
 #include <algorithm>
@@ -29,8 +32,20 @@ struct RowTap {
   // One row's tapped values: f_i^eq - f_i of node x in lane (x + 1) % lanes of
   // buffer[((x + 1) / lanes) Q + i].
   std::vector<Line> buffer;
-  // Called after the sweep has relaxed row (y, z), if it has tapped lines, with buffer filled.
-  std::function<void(int y, int z, const Line* buffer)> done;
+  // Rows r with keep[r] != 0 (none where keep is empty) also keep their tapped lines' loaded
+  // f_i, laid out as buffer: node x's in lane (x + 1) % lanes of populations[((x + 1) / lanes)
+  // Q + i].
+  std::vector<std::uint8_t> keep;
+  std::vector<Line> populations;
+  // Called after the sweep has relaxed row (y, z), if it has tapped lines, with buffer filled,
+  // and with `kept` = populations.data() filled where the row keeps them, else nullptr.
+  std::function<void(int y, int z, const Line* buffer, const Line* kept)> done;
+
+  // Where row (y, z)'s sweep stores its loaded populations: nullptr if it keeps none.
+  Line* kept_of(int y, int z) {
+    const std::size_t r = std::size_t(y) + std::size_t(ny) * std::size_t(z);
+    return !keep.empty() && keep[r] ? populations.data() : nullptr;
+  }
 
   // Buffer element of node x, population i.
   static std::size_t at(int x, int i) { return std::size_t((x + 1) / lanes) * d3q15::Q + i; }

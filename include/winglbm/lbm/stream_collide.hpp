@@ -70,15 +70,16 @@ inline typename Line<T>::index lane_shift_mask() {
 // Lines [j0, j1) of one row: `in` and `out` point at the row's ghost node x = -1, which
 // starts a line (grid/field.hpp pads rows to whole lines); `row_shift[i]` is the y/z part of
 // c_i's offset; `prev` carries the last line's populations from one range to the next (zero
-// before line 0). Tapped (lbm/row_tap.hpp): each line's f^eq - f also in tap[j Q + i], the
-// populations bitwise the same.
+// before line 0). Tapped (lbm/row_tap.hpp): each line's f^eq - f also in tap[j Q + i] and,
+// with `kept`, its loaded populations in kept[j Q + i], the populations bitwise the same.
 template <bool tapped, class T, class Collision>
 WINGLBM_INLINE void stream_collide_lines(const T* __restrict in, T* __restrict out,
                                          std::int64_t stride,
                                          const std::int64_t (&row_shift)[d3q15::Q], int j0, int j1,
                                          const Collision& collision,
                                          typename Line<T>::type (&prev)[d3q15::Q],
-                                         typename Line<T>::type* tap = nullptr) {
+                                         typename Line<T>::type* tap = nullptr,
+                                         typename Line<T>::type* kept = nullptr) {
   using namespace d3q15;
   using V = typename Line<T>::type;
   constexpr int lanes = kLineBytes / sizeof(T);
@@ -96,6 +97,9 @@ WINGLBM_INLINE void stream_collide_lines(const T* __restrict in, T* __restrict o
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const V*>(in + i * stride + at);
     if constexpr (tapped) {
+      if (kept)
+#pragma GCC unroll 15
+        for (int i = 0; i < Q; ++i) kept[std::int64_t(j) * Q + i] = f[i];
       collision.apply(f, tap + std::int64_t(j) * Q);
     } else {
       collision.apply(f);
@@ -148,11 +152,12 @@ inline void stream_collide_row_lines_tapped(const T* __restrict in, T* __restric
                                             std::int64_t stride,
                                             const std::int64_t (&row_shift)[d3q15::Q], int lines,
                                             const Collision& collision, int head, int tail,
-                                            typename Line<T>::type* tap) {
+                                            typename Line<T>::type* tap,
+                                            typename Line<T>::type* kept) {
   typename Line<T>::type prev[d3q15::Q] = {};
-  stream_collide_lines<true>(in, out, stride, row_shift, 0, head, collision, prev, tap);
+  stream_collide_lines<true>(in, out, stride, row_shift, 0, head, collision, prev, tap, kept);
   stream_collide_lines<false>(in, out, stride, row_shift, head, tail, collision, prev);
-  stream_collide_lines<true>(in, out, stride, row_shift, tail, lines, collision, prev, tap);
+  stream_collide_lines<true>(in, out, stride, row_shift, tail, lines, collision, prev, tap, kept);
   store_last_left_lines(out, stride, row_shift, lines, prev);
 }
 
@@ -174,15 +179,19 @@ inline void stream_collide_row(const T* __restrict in, T* __restrict out, std::i
   }
 }
 
-// The same with every node's f^eq - f in the tap's buffer (lbm/row_tap.hpp, RowTap::at).
+// The same with every node's f^eq - f in the tap's buffer (lbm/row_tap.hpp, RowTap::at) and,
+// with `kept`, its loaded populations in kept (likewise).
 template <class T, class Collision>
 inline void stream_collide_row_tapped(const T* __restrict in, T* __restrict out,
                                       std::int64_t stride, const std::int64_t (&shift)[d3q15::Q],
-                                      int n, const Collision& collision, RowTap<T>& tap) {
+                                      int n, const Collision& collision, RowTap<T>& tap,
+                                      typename Line<T>::type* kept) {
   using namespace d3q15;
   for (int x = 0; x < n; ++x) {
     T f[Q], d[Q];
     for (int i = 0; i < Q; ++i) f[i] = in[i * stride + x];
+    if (kept)
+      for (int i = 0; i < Q; ++i) kept[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes] = f[i];
     collision.apply(f, d);
     for (int i = 0; i < Q; ++i) {
       out[i * stride + x + shift[i]] = f[i];
@@ -248,17 +257,18 @@ void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& c
       if constexpr (Collision::taps_non_equilibrium) {
         int head = 0, tail = row_lines;
         if (tap && tap->lines_of(y, z, row_lines, head, tail)) {
+          typename Line<T>::type* kept = tap->kept_of(y, z);
           if (kernel == SweepKernel::lines && whole_lines) {
             const std::int64_t row = src.index(-1, y, z);
             stream_collide_row_lines_tapped(src.component(0) + row, dst.component(0) + row, stride,
                                             row_shift, row_lines, collision, head, tail,
-                                            tap->buffer.data());
+                                            tap->buffer.data(), kept);
           } else {
             const std::int64_t row = src.index(0, y, z);
             stream_collide_row_tapped(src.component(0) + row, dst.component(0) + row, stride, shift,
-                                      n[0], collision, *tap);
+                                      n[0], collision, *tap, kept);
           }
-          tap->done(y, z, tap->buffer.data());
+          tap->done(y, z, tap->buffer.data(), kept);
           continue;
         }
       }

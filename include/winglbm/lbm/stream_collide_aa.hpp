@@ -194,11 +194,13 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
 }
 
 // Lines [j0, j1) of a row as relax_in_place_row_lines does, bitwise, with each line's
-// f^eq - f (before relaxing) in tap[j Q + i] (lbm/row_tap.hpp).
+// f^eq - f (before relaxing) in tap[j Q + i] (lbm/row_tap.hpp) and, with `kept`, its loaded
+// populations in kept[j Q + i].
 template <class T, class Collision, class Patch = NoLinePatch>
 inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int j0, int j1,
                                             const Collision& collision,
                                             typename Line<T>::type* __restrict tap,
+                                            typename Line<T>::type* __restrict kept,
                                             const Patch& patch = {}) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
@@ -211,6 +213,9 @@ inline void relax_in_place_row_lines_tapped(T* row, const InPlaceSlots& at, int 
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     patch(j, f);
+    if (kept)
+#pragma GCC unroll 15
+      for (int i = 0; i < Q; ++i) kept[std::int64_t(j) * Q + i] = f[i];
     collision.apply(f, tap + std::int64_t(j) * Q);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) *reinterpret_cast<U*>(p + at.store[i]) = f[i];
@@ -231,15 +236,19 @@ inline void relax_in_place_row(T* row, const InPlaceSlots& at, int n, const Coll
   }
 }
 
-// The node form with every node's f^eq - f in the tap's buffer (RowTap::at).
+// The node form with every node's f^eq - f in the tap's buffer (RowTap::at) and, with
+// `kept`, its loaded populations in kept (likewise).
 template <class T, class Collision>
 inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
-                                      const Collision& collision, RowTap<T>& tap) {
+                                      const Collision& collision, RowTap<T>& tap,
+                                      typename Line<T>::type* kept) {
   using namespace d3q15;
   constexpr int lanes = RowTap<T>::lanes;
   for (int x = 0; x < n; ++x) {
     T f[Q], d[Q];
     for (int i = 0; i < Q; ++i) f[i] = row[at.load[i] + x];
+    if (kept)
+      for (int i = 0; i < Q; ++i) kept[RowTap<T>::at(x, i)][(x + 1) % lanes] = f[i];
     collision.apply(f, d);
     for (int i = 0; i < Q; ++i) {
       row[at.store[i] + x] = f[i];
@@ -249,7 +258,8 @@ inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
 }
 
 // The sweep over the rows of `rows`, after_plane(z) after each of its planes; with a tap
-// (and an operator that has one), the tapped lines' f^eq - f handed to tap->done row by row.
+// (and an operator that has one), the tapped lines' f^eq - f (and a keeping row's loaded
+// populations) handed to tap->done row by row.
 // With `moments` (lbm/row_moments.hpp), every row's nodes' mass and |u|^2 before relaxing
 // handed to moments->done row by row. With `ends` (lbm/row_ends.hpp), the handed end nodes'
 // values relaxed (tapped, their moments taken) instead of those in their slots: the line forms
@@ -307,20 +317,22 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
         if (tap && tap->lines_of(y, z, row_lines, head, tail)) {
           if (moments || !lines) store_ends();
           moments_from_memory();
+          typename Line<T>::type* kept = tap->kept_of(y, z);
           if (lines) {
             T* row = f.component(0) + f.index(-1, y, z);
             using V = typename Line<T>::type;
             const auto middle = [&](int j, V* v) { end_lanes(j + head, v); };
-            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data(),
+            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data(), kept,
                                             end_lanes);
             relax_in_place_row_lines(row + std::int64_t(head) * lanes, at, tail - head, collision,
                                      middle);
             relax_in_place_row_lines_tapped(row, at, tail, row_lines, collision, tap->buffer.data(),
-                                            end_lanes);
+                                            kept, end_lanes);
           } else {
-            relax_in_place_row_tapped(f.component(0) + f.index(0, y, z), at, n[0], collision, *tap);
+            relax_in_place_row_tapped(f.component(0) + f.index(0, y, z), at, n[0], collision, *tap,
+                                      kept);
           }
-          tap->done(y, z, tap->buffer.data());
+          tap->done(y, z, tap->buffer.data(), kept);
           hand_moments();
           continue;
         }

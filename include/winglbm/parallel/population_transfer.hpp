@@ -48,7 +48,7 @@ class PopulationTransfer {
       std::size_t to = from;
       while (to < offsets.size() && offsets[to] < limit) ++to;
       if (to == from) continue;
-      T* out = int(r) == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
+      T* out = packing_buffer(int(r));
       pack(f, offsets.data() + from, to - from, out + from * per_node_);
       from = to;
     }
@@ -58,6 +58,17 @@ class PopulationTransfer {
     pack_until(f, INT64_MAX, pack);
     for (std::size_t r = 0; r < send_offsets_.size(); ++r)
       if (!send_offsets_[r].empty() && int(r) != rank_) send(int(r));
+  }
+  // For a producer that writes the values itself, in any order, between begin_parts() and
+  // finish_parts(): destination r's node k (send_offsets(r)[k]) takes values_per_node values
+  // at packing_buffer(r) + k values_per_node; mark_packed() then says that all are written,
+  // so that finish_parts only sends.
+  const std::vector<std::int64_t>& send_offsets(int r) const { return send_offsets_[r]; }
+  T* packing_buffer(int r) {
+    return r == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
+  }
+  void mark_packed() {
+    for (std::size_t r = 0; r < send_offsets_.size(); ++r) packed_[r] = send_offsets_[r].size();
   }
   // The packer of post(f, slots): the 15 populations of each node, where `slots` puts them.
   static auto populations(const PopulationSlots& slots) {

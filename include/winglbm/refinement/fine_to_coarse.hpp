@@ -23,7 +23,8 @@
 // those nodes (one 16-value partial sum per border node and rank; on one rank the whole
 // filter) and sends the partial sums; the coarse owner adds them in rank order. With BGK on
 // the fine level, f_neq of the stencil nodes is the first fine sweep's own (its collision's
-// f^eq - f, handed out row by row by a row tap, lbm/row_tap.hpp), and the filter is summed
+// f^eq - f, handed out row by row by a row tap, lbm/row_tap.hpp), so are the twins'
+// populations (the tap's kept loads; nothing is packed before the sweep), and the filter is summed
 // axis by axis (full_weighting_axes: each row's x part once per twin x, then added with the
 // row's weight), in the sweep's row order; with the other operators f_neq is computed here
 // from the populations and the 27 terms are added in Field order.
@@ -67,16 +68,16 @@ class FineToCoarse {
   void pack_border_until(const Field<T>& fine, const PopulationSlots& fine_at, std::int64_t limit) {
     border_.pack_until(fine, fine_at, limit);
   }
-  // The same with the filter's f - f^eq taken from the sweep itself: start_border_tapped()
-  // returns the row tap (lbm/row_tap.hpp) to hand to the first fine sweep, whose operator must
-  // have one (BGK), and whose rows then add their stencil nodes' terms to the partial sums as
-  // it relaxes them (in its order: each partial sum's order of terms is the sweep's, fixed by
-  // the decomposition); pack_twins_until packs only the twins' populations, as
-  // pack_border_until does. nullptr when there is no filter (then pack_border_until as above).
+  // The same with everything taken from the sweep itself: start_border_tapped() returns the
+  // row tap (lbm/row_tap.hpp) to hand to the first fine sweep, whose operator must have one
+  // (BGK), and whose rows then add their stencil nodes' terms to the partial sums as it relaxes
+  // them (in its order: each partial sum's order of terms is the sweep's, fixed by the
+  // decomposition) and hand over the twins' populations as it loaded them (the rows holding
+  // twins keep their tapped lines' populations: every twin lies in a tapped line of its row,
+  // the middle of an x-run). Nothing is packed before the sweep, which must be that one whole
+  // sweep, before finish_border. nullptr when there is no filter (then pack_border_until as
+  // above).
   RowTap<T>* start_border_tapped();
-  void pack_twins_until(const Field<T>& fine, const PopulationSlots& fine_at, std::int64_t limit) {
-    border_.transfer.pack_until(fine, limit, PopulationTransfer<T>::populations(fine_at));
-  }
   void finish_border(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
                      const PopulationSlots& coarse_at) {
     border_.finish(fine, fine_at, coarse, coarse_at, restriction_);
@@ -93,8 +94,8 @@ class FineToCoarse {
   std::int64_t filtered_nodes() const;
   std::size_t bytes() const {
     return border_.bytes() + interior_.bytes() +
-           (tap_.head.size() + tap_.tail.size()) * sizeof(std::int32_t) +
-           tap_.buffer.size() * sizeof(typename RowTap<T>::Line);
+           (tap_.head.size() + tap_.tail.size()) * sizeof(std::int32_t) + tap_.keep.size() +
+           (tap_.buffer.size() + tap_.populations.size()) * sizeof(typename RowTap<T>::Line);
   }
   // About bytes() of the rank whose coarse box is `coarse`, before the plan exists.
   static std::size_t bytes_for(const BlockGeometry& block, const Box& coarse);
@@ -136,9 +137,21 @@ class FineToCoarse {
     std::vector<std::int32_t> row_run;
     std::vector<XRun> runs;  // the last one an end marker (no nodes)
     std::vector<Share> targets;
+    // The twins this rank sends (transfer), row by row for the row tap: row r's are
+    // [row_twin[r], row_twin[r + 1]) in `row_twins`, each the node x of its row that goes to
+    // destination `to` as its k-th node.
+    struct RowTwin {
+      std::int32_t x, to;
+      std::int64_t k;
+    };
+    std::vector<std::int32_t> row_twin;
+    std::vector<RowTwin> row_twins;
+    std::vector<T*> twins_out;  // per destination: transfer.packing_buffer, set by start(true)
     int ny = 0;
-    void start(bool tapped);  // tapped: the stencil nodes' terms come from accumulate_row
-    void accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped);
+    // tapped: the stencil nodes' terms and the twins' populations come from accumulate_row
+    void start(bool tapped);
+    void accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped,
+                        const typename RowTap<T>::Line* kept);
     // stencil nodes up to `to`
     void accumulate(const Field<T>& fine, const PopulationSlots& at, std::size_t to);
     void pack_until(const Field<T>& fine, const PopulationSlots& at, std::int64_t limit);
