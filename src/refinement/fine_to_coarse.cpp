@@ -205,7 +205,8 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   }
   set.runs.push_back({{}, {}, 0, std::int32_t(set.targets.size())});
   for (std::size_t r = 0; r < rows; ++r) set.row_run[r + 1] += set.row_run[r];
-  tap_.buffer.assign(std::size_t(row_lines) * d3q15::Q, typename RowTap<T>::Line{});
+  tap_.row_size = std::size_t(row_lines) * d3q15::Q;
+  tap_.buffer.assign(tap_.row_size * tap_rows_per_batch, typename RowTap<T>::Line{});
   // The twins this rank sends, by row; their rows keep their tapped lines' populations.
   struct TwinAt {
     std::size_t row;
@@ -233,10 +234,17 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   }
   for (std::size_t r = 0; r < rows; ++r) set.row_twin[r + 1] += set.row_twin[r];
   tap_.populations.assign(tap_.buffer.size(), typename RowTap<T>::Line{});
+  tapped_rows_.reserve(tap_rows_per_batch);
   set.twins_out.assign(std::size_t(size), nullptr);
+  // The rows are summed tap_rows_per_batch at a time (in the sweep's order), each in its own
+  // slot of the tap's buffers until then, not one by one between the sweep's rows.
   tap_.done = [this](int y, int z, const typename RowTap<T>::Line* tapped,
                      const typename RowTap<T>::Line* kept) {
-    border_.accumulate_row(y, z, tapped, kept);
+    tapped_rows_.push_back({y, z, tapped, kept});
+    if (tapped_rows_.size() == tap_rows_per_batch)
+      sum_tapped_rows();
+    else
+      ++tap_.slot;
   };
   std::vector<std::int64_t> recv(size);
   for (int r = 0; r < size; ++r) recv[r] = std::int64_t(asks[r].size());
@@ -265,7 +273,17 @@ template <class T>
 RowTap<T>* FineToCoarse<T>::start_border_tapped() {
   if (tap_.head.empty()) return nullptr;  // no filter
   border_.start(true);
+  tap_.slot = 0;
+  tapped_rows_.clear();
   return &tap_;
+}
+
+template <class T>
+void FineToCoarse<T>::sum_tapped_rows() {
+  for (const TappedRow& row : tapped_rows_)
+    border_.accumulate_row(row.y, row.z, row.tapped, row.kept);
+  tapped_rows_.clear();
+  tap_.slot = 0;
 }
 
 // The filter of the row's stencils with the sweep's f^eq - f, axis by axis: each run's
@@ -484,7 +502,7 @@ std::int64_t FineToCoarse<T>::filtered_nodes() const {
 // each), the row tap's 9 targets and ~5.3 x-runs (counted as 6) and its twin's place, its
 // partial sum accumulated in double and sent and received, 16 values each (padded for SIMD);
 // per fine row of the rank (about 4 per coarse row of restricted nodes) the row tap's three
-// numbers, its keep flag and its first twin.
+// numbers, its keep flag and its first twin; the tap's buffers, 8 rows of 15 lines each, twice.
 template <class T>
 std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& coarse) {
   const std::int64_t restricted = block.restricted_nodes_in(coarse);
@@ -495,7 +513,9 @@ std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& co
          std::size_t(border) *
              ((27 + 9) * sizeof(Share) + 6 * sizeof(typename Set::XRun) +
               sizeof(typename Set::RowTwin) + 12 * 16 + 16 * 8 + 16 * sizeof(T) * 2) +
-         std::size_t(fine_rows) * (4 * sizeof(std::int32_t) + 1);
+         std::size_t(fine_rows) * (4 * sizeof(std::int32_t) + 1) +
+         2 * tap_rows_per_batch * std::size_t(block.extent[0] + 3 + RowTap<T>::lanes) * d3q15::Q *
+             sizeof(T);
 }
 
 template class FineToCoarse<double>;

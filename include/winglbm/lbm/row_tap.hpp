@@ -30,21 +30,26 @@ struct RowTap {
   std::vector<std::int32_t> head, tail;
   int ny = 0;
   // One row's tapped values: f_i^eq - f_i of node x in lane (x + 1) % lanes of
-  // buffer[((x + 1) / lanes) Q + i].
+  // row_buffer()[((x + 1) / lanes) Q + i]. The buffer may hold several rows, `row_size` lines
+  // each: the sweep fills slot `slot`, which done() may move on, so that a consumer can keep
+  // rows to work on later, several at a time (refinement/fine_to_coarse.cpp).
   std::vector<Line> buffer;
+  std::size_t row_size = 0;
+  int slot = 0;
+  Line* row_buffer() { return buffer.data() + std::size_t(slot) * row_size; }
   // Rows r with keep[r] != 0 (none where keep is empty) also keep their tapped lines' loaded
-  // f_i, laid out as buffer: node x's in lane (x + 1) % lanes of populations[((x + 1) / lanes)
-  // Q + i].
+  // f_i, laid out as buffer (slot by slot): node x's in lane (x + 1) % lanes of
+  // kept_of(y, z)[((x + 1) / lanes) Q + i].
   std::vector<std::uint8_t> keep;
   std::vector<Line> populations;
-  // Called after the sweep has relaxed row (y, z), if it has tapped lines, with buffer filled,
-  // and with `kept` = populations.data() filled where the row keeps them, else nullptr.
+  // Called after the sweep has relaxed row (y, z), if it has tapped lines, with row_buffer()
+  // filled, and with `kept` = kept_of(y, z) filled where the row keeps them, else nullptr.
   std::function<void(int y, int z, const Line* buffer, const Line* kept)> done;
 
   // Where row (y, z)'s sweep stores its loaded populations: nullptr if it keeps none.
   Line* kept_of(int y, int z) {
     const std::size_t r = std::size_t(y) + std::size_t(ny) * std::size_t(z);
-    return !keep.empty() && keep[r] ? populations.data() : nullptr;
+    return !keep.empty() && keep[r] ? populations.data() + std::size_t(slot) * row_size : nullptr;
   }
 
   // Buffer element of node x, population i.

@@ -195,7 +195,7 @@ inline void stream_collide_row_tapped(const T* __restrict in, T* __restrict out,
     collision.apply(f, d);
     for (int i = 0; i < Q; ++i) {
       out[i * stride + x + shift[i]] = f[i];
-      tap.buffer[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes] = d[i];
+      tap.row_buffer()[RowTap<T>::at(x, i)][(x + 1) % RowTap<T>::lanes] = d[i];
     }
   }
 }
@@ -262,13 +262,13 @@ void stream_collide_block(const Field<T>& src, Field<T>& dst, const Collision& c
             const std::int64_t row = src.index(-1, y, z);
             stream_collide_row_lines_tapped(src.component(0) + row, dst.component(0) + row, stride,
                                             row_shift, row_lines, collision, head, tail,
-                                            tap->buffer.data(), kept);
+                                            tap->row_buffer(), kept);
           } else {
             const std::int64_t row = src.index(0, y, z);
             stream_collide_row_tapped(src.component(0) + row, dst.component(0) + row, stride, shift,
                                       n[0], collision, *tap, kept);
           }
-          tap->done(y, z, tap->buffer.data(), kept);
+          tap->done(y, z, tap->row_buffer(), kept);
           continue;
         }
       }

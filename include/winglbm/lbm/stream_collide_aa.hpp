@@ -252,7 +252,7 @@ inline void relax_in_place_row_tapped(T* row, const InPlaceSlots& at, int n,
     collision.apply(f, d);
     for (int i = 0; i < Q; ++i) {
       row[at.store[i] + x] = f[i];
-      tap.buffer[RowTap<T>::at(x, i)][(x + 1) % lanes] = d[i];
+      tap.row_buffer()[RowTap<T>::at(x, i)][(x + 1) % lanes] = d[i];
     }
   }
 }
@@ -322,17 +322,17 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
             T* row = f.component(0) + f.index(-1, y, z);
             using V = typename Line<T>::type;
             const auto middle = [&](int j, V* v) { end_lanes(j + head, v); };
-            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->buffer.data(), kept,
+            relax_in_place_row_lines_tapped(row, at, 0, head, collision, tap->row_buffer(), kept,
                                             end_lanes);
             relax_in_place_row_lines(row + std::int64_t(head) * lanes, at, tail - head, collision,
                                      middle);
-            relax_in_place_row_lines_tapped(row, at, tail, row_lines, collision, tap->buffer.data(),
+            relax_in_place_row_lines_tapped(row, at, tail, row_lines, collision, tap->row_buffer(),
                                             kept, end_lanes);
           } else {
             relax_in_place_row_tapped(f.component(0) + f.index(0, y, z), at, n[0], collision, *tap,
                                       kept);
           }
-          tap->done(y, z, tap->buffer.data(), kept);
+          tap->done(y, z, tap->row_buffer(), kept);
           hand_moments();
           continue;
         }

@@ -80,6 +80,7 @@ class FineToCoarse {
   RowTap<T>* start_border_tapped();
   void finish_border(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
                      const PopulationSlots& coarse_at) {
+    sum_tapped_rows();  // the sweep's last rows
     border_.finish(fine, fine_at, coarse, coarse_at, restriction_);
   }
   // Collective: the deeper restricted coarse nodes (for output; no effect on the dynamics).
@@ -170,6 +171,17 @@ class FineToCoarse {
   Restriction restriction_;
   Set border_, interior_;
   RowTap<T> tap_;  // the border set's (start_border_tapped)
+  // The rows the tap has handed and the sum has not used yet, in the sweep's order. Summed 8 at
+  // a time, the sums cost fine step 1 0.15-0.8 ms less per coarse step than row by row
+  // between the sweep's rows (paper grid, 2 ranks; 32 rows: the same; 128: 0.2 ms more):
+  // docs/design/refinement.md, "The tapped rows summed eight at a time".
+  struct TappedRow {
+    int y, z;
+    const typename RowTap<T>::Line *tapped, *kept;
+  };
+  static constexpr std::size_t tap_rows_per_batch = 8;
+  std::vector<TappedRow> tapped_rows_;
+  void sum_tapped_rows();
 };
 
 }  // namespace winglbm

@@ -58,8 +58,8 @@ struct TwoLevelProfile {
     count
   };
   static constexpr const char* names[count] = {
-      "fine step 1 (+ packing)", "fine->coarse restriction", "coarse step",
-      "coarse->fine exchange",   "coarse->fine fill 1",      "fine step 2",
+      "fine step 1 (+ filter)", "fine->coarse restriction", "coarse step",
+      "coarse->fine exchange",  "coarse->fine fill 1",      "fine step 2",
       "coarse->fine fill 2"};
   double seconds[count] = {};
   long steps = 0;
