@@ -18,7 +18,7 @@ std::vector<RunProfile::Row> RunProfile::rows() const {
   if (two_level_) {
     // The grid step's phases less each level's halo exchange, which its step holds.
     r.push_back({"coarse_sweep", "coarse sweep", t[P::coarse_step] - halo_coarse_});
-    r.push_back({"fine_sweep", "fine sweeps (+ restriction packing)",
+    r.push_back({"fine_sweep", "fine sweeps (+ restriction filter)",
                  t[P::fine_step_1] + t[P::fine_step_2] - halo_fine_});
     r.push_back({"interface_c2f", "interface coarse->fine",
                  t[P::post_complete] + t[P::fill_1] + t[P::fill_2]});
