@@ -502,7 +502,7 @@ std::int64_t FineToCoarse<T>::filtered_nodes() const {
 // each), the row tap's 9 targets and ~5.3 x-runs (counted as 6) and its twin's place, its
 // partial sum accumulated in double and sent and received, 16 values each (padded for SIMD);
 // per fine row of the rank (about 4 per coarse row of restricted nodes) the row tap's three
-// numbers, its keep flag and its first twin; the tap's buffers, 8 rows of 15 lines each, twice.
+// numbers, its keep flag and its first twin; the tap's two buffers, 8 rows of 15 populations.
 template <class T>
 std::size_t FineToCoarse<T>::bytes_for(const BlockGeometry& block, const Box& coarse) {
   const std::int64_t restricted = block.restricted_nodes_in(coarse);

@@ -171,10 +171,9 @@ class FineToCoarse {
   Restriction restriction_;
   Set border_, interior_;
   RowTap<T> tap_;  // the border set's (start_border_tapped)
-  // The rows the tap has handed and the sum has not used yet, in the sweep's order. Summed 8 at
-  // a time, the sums cost fine step 1 0.15-0.8 ms less per coarse step than row by row
-  // between the sweep's rows (paper grid, 2 ranks; 32 rows: the same; 128: 0.2 ms more):
-  // docs/design/refinement.md, "The tapped rows summed eight at a time".
+  // The rows the tap has handed and the sum has not used yet, in the sweep's order, summed
+  // tap_rows_per_batch at a time rather than one by one between the sweep's rows (why 8:
+  // docs/design/refinement.md, "The tapped rows summed eight at a time").
   struct TappedRow {
     int y, z;
     const typename RowTap<T>::Line *tapped, *kept;
