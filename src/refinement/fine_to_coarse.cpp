@@ -291,7 +291,8 @@ void FineToCoarse<T>::sum_tapped_rows() {
 // w_y w_z, on whole vectors of a node's values. The run's nodes come from groups of `lanes`
 // consecutive nodes of the tap's buffer turned into nodes (to_nodes) in a small ring of two
 // groups, so that a run across two groups has both and each group is turned once per row
-// (the runs ascend in x; one that wraps on a periodic axis turns a group again).
+// (the runs ascend in x; one that wraps on a periodic axis turns a group again). First, where
+// the row keeps its loaded populations, its twins are copied to their places in `transfer`.
 template <class T>
 void FineToCoarse<T>::Set::accumulate_row(int y, int z, const typename RowTap<T>::Line* tapped,
                                           const typename RowTap<T>::Line* kept) {

@@ -61,8 +61,8 @@ class PopulationTransfer {
   }
   // For a producer that writes the values itself, in any order, between begin_parts() and
   // finish_parts(): destination r's node k (send_offsets(r)[k]) takes values_per_node values
-  // at packing_buffer(r) + k values_per_node; mark_packed() then says that all are written,
-  // so that finish_parts only sends.
+  // at packing_buffer(r) + k values_per_node. mark_packed(), at any time after begin_parts(),
+  // says that the producer writes them all before finish_parts, which then only sends.
   const std::vector<std::int64_t>& send_offsets(int r) const { return send_offsets_[r]; }
   T* packing_buffer(int r) {
     return r == rank_ ? recv_.data() + recv_first_[r] * per_node_ : send_buf_[r].data();
