@@ -105,12 +105,15 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
       overlap_ ? interior_rows(dec_, n, halo_.has_x_self()) : std::nullopt;
   std::visit(
       [&](const auto& collision) {
+        RowBlock every_row = RowBlock::all(f_);
+        every_row.hole = unswept_;
         if (!interior) {  // every row, then the exchange
           constexpr SweepKernel lines = SweepKernel::lines;
           if (in_place && even)  // eq. (A.8), the collision half
-            collide_swap(f_, collision, lines, NoPlaneHook{}, before_row, tap, moments, ends);
+            collide_swap_rows(f_, collision, every_row, lines, before_row, tap, moments, ends);
           else if (in_place)  // eq. (A.8)
-            stream_collide_in_place(f_, collision, lines, NoPlaneHook{}, before_row, moments, ends);
+            stream_collide_in_place_rows(f_, collision, every_row, lines, before_row, moments,
+                                         ends);
           else if (after_plane)  // eq. (A.8)
             stream_collide(f_, f_next_, collision, lines, after_plane, before_row, tap);
           else
@@ -141,7 +144,8 @@ void Level<T>::step(const std::function<void(int)>& after_plane, RowTap<T>* tap,
           before_row(y, z);
         };
         // eq. (A.8) over a block of rows, in place the collision half (even) or all of it
-        auto sweep = [&](const RowBlock& rows) {
+        auto sweep = [&](RowBlock rows) {
+          rows.hole = unswept_;
           if (x_rows && pulled) {  // the even in-place sweep
             collide_swap_rows(f_, collision, rows, SweepKernel::lines, before_row_copying, tap,
                               moments, ends);

@@ -104,7 +104,8 @@ template <class T>
 void Level<T>::pair_rows(bool odd, int y0, int y1, int z) {
   if (y0 >= y1) return;
   using Move = typename PopulationHalo<T>::Move;
-  const RowBlock block{y0, y1, z, z + 1};
+  RowBlock block{y0, y1, z, z + 1};
+  block.hole = unswept_;
   const Move move = odd ? Move::push : Move::pull;
   const bool x_rows = halo_.has_x_self();
   int pending = -1;

@@ -127,21 +127,45 @@ std::int64_t BlockGeometry::interface_nodes_in(const Box& fine) const {
   return fine.cells() - inner;
 }
 
+bool BlockGeometry::restricted_along(int a, int c, bool beyond_wall) const {
+  const Index3 n = fine_nodes(), nc = coarse_nodes();
+  if (periodic[a]) c = ((c % nc[a]) + nc[a]) % nc[a];
+  if (c < 0 || c >= nc[a]) return beyond_wall;
+  const int q = fine_index(a, 2 * c);
+  return q >= 0 && !(faces[a][0] == FaceKind::interface && q == 0) &&
+         !(faces[a][1] == FaceKind::interface && q == n[a] - 1);
+}
+
 // Both sets are tensor products of per-axis sets.
 std::int64_t BlockGeometry::restricted_nodes_in(const Box& coarse, bool deep) const {
-  const Index3 n = fine_nodes(), nc = coarse_nodes();
   std::int64_t r = 1;
   for (int a = 0; a < 3; ++a) {
-    auto restricted = [&](int c) {
-      if (periodic[a]) c = (c + nc[a]) % nc[a];
-      if (c < 0 || c >= nc[a]) return deep;  // beyond a wall: no neighbour to stream to
-      const int q = fine_index(a, 2 * c);
-      return q >= 0 && !(faces[a][0] == FaceKind::interface && q == 0) &&
-             !(faces[a][1] == FaceKind::interface && q == n[a] - 1);
-    };
+    // beyond a wall (deep): no neighbour to stream to
+    auto restricted = [&](int c) { return restricted_along(a, c, deep); };
     r *= count_axis(coarse.lo[a], coarse.hi[a], [&](int c) {
       return restricted(c) && (!deep || (restricted(c - 1) && restricted(c + 1)));
     });
+  }
+  return r;
+}
+
+Box BlockGeometry::unread_coarse_box(const Box& coarse) const {
+  Box r;
+  for (int a = 0; a < 3; ++a) {
+    if (faces[a][0] == FaceKind::periodic) return Box{};  // the block spans the axis
+    auto unread = [&](int c) {
+      return restricted_along(a, c, false) && restricted_along(a, c - 1, false) &&
+             restricted_along(a, c + 1, false);
+    };
+    int lo = coarse.lo[a];
+    while (lo < coarse.hi[a] && !unread(lo)) ++lo;
+    int hi = lo;
+    while (hi < coarse.hi[a] && unread(hi)) ++hi;
+    for (int c = hi; c < coarse.hi[a]; ++c)
+      if (unread(c)) return Box{};  // two runs: the block wraps around a periodic axis
+    if (hi <= lo) return Box{};
+    r.lo[a] = lo;
+    r.hi[a] = hi;
   }
   return r;
 }

@@ -80,6 +80,28 @@ void TwoLevelGrid<T>::rebuild_interface() {
       levels, Restriction(spec_.fine.collision, spec_.tau_fine, spec_.tau_coarse),
       spec_.restriction_filter);
   c2f_->prime(coarse_.populations(), coarse_.slots());
+  leave_unread_coarse_nodes();
+}
+
+// The coarse nodes deep under the block: nothing reads their swept values. What they stream
+// reaches only restricted nodes: the deep ones are read by nothing but each other (the
+// interface stencils lie on the interface faces' coarse planes, outside the restricted nodes),
+// and the border layer's states are replaced by the restriction at the start of the next step
+// before the coarse sweep reads them; readers of the coarse level between steps get every
+// restricted node restricted anew (coarse(), restrict_all). So the coarse sweeps leave them.
+template <class T>
+void TwoLevelGrid<T>::leave_unread_coarse_nodes() {
+  Box local{};
+  if (leave_unread_) {
+    const Box& box = coarse_.decomposition().box;
+    const Box global = spec_.block.unread_coarse_box(box);
+    if (!global.empty())
+      for (int a = 0; a < 3; ++a) {
+        local.lo[a] = global.lo[a] - box.lo[a];
+        local.hi[a] = global.hi[a] - box.lo[a];
+      }
+  }
+  coarse_.leave_unswept(local);
 }
 
 // The refinement time step (DESIGN.md section 3), from coarse time t to t + 2 fine steps.

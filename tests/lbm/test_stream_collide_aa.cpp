@@ -171,3 +171,54 @@ TEST(StreamCollideAA, BlocksOfRowsEqualTheWholeSweeps) {
   test::for_each_row_block_case(
       [](const Index3& n, const auto& collision) { compare_row_blocks(n, collision); });
 }
+
+// A hole (RowBlock::hole, Level::leave_unswept): its nodes keep their 15 slots as they were
+// (in the lines form the whole lines within it: line j holds nodes j lanes - 1 to j lanes +
+// lanes - 2), and every other slot is the whole sweep's, bitwise.
+template <class T>
+void compare_hole(const Index3& n, const Box& hole) {
+  constexpr int lanes = detail::kLineBytes / sizeof(T);
+  const BGK<T> collision(0.56);
+  for (SweepKernel kernel : {SweepKernel::lines, SweepKernel::nodes})
+    for (bool even : {true, false}) {
+      Field<T> start(Q, n), whole(Q, n), holed(Q, n), expected(Q, n);
+      for (Field<T>* f : {&start, &whole, &holed, &expected}) test::fill_random(*f, 43);
+      RowBlock rows = RowBlock::all(holed);
+      rows.hole = hole;
+      if (even) {
+        collide_swap(whole, collision, kernel);
+        collide_swap(expected, collision, kernel);
+        collide_swap_rows(holed, collision, rows, kernel);
+      } else {
+        stream_collide_in_place(whole, collision, kernel);
+        stream_collide_in_place(expected, collision, kernel);
+        stream_collide_in_place_rows(holed, collision, rows, kernel);
+      }
+      int left_lo = hole.lo[0], left_hi = hole.hi[0];
+      if (kernel == SweepKernel::lines) {
+        left_lo = (hole.lo[0] + lanes) / lanes * lanes - 1;
+        left_hi = (hole.hi[0] + 1) / lanes * lanes - 1;
+      }
+      ASSERT_LT(left_lo, left_hi) << "the case leaves no line";
+      const detail::InPlaceSlots at =
+          even ? detail::InPlaceSlots::even(start) : detail::InPlaceSlots::odd(start);
+      int left = 0;
+      for_each_node(Box{{left_lo, hole.lo[1], hole.lo[2]}, {left_hi, hole.hi[1], hole.hi[2]}},
+                    [&](int x, int y, int z) {
+                      for (int i = 0; i < Q; ++i) {
+                        const std::int64_t k = at.load[i] + start.index(x, y, z);
+                        expected.component(0)[k] = start.component(0)[k];
+                      }
+                      ++left;
+                    });
+      EXPECT_GT(left, 0);
+      EXPECT_TRUE(test::same_storage(expected, holed))
+          << (even ? "even" : "odd") << " sweep, kernel " << int(kernel);
+      EXPECT_FALSE(test::same_storage(whole, holed)) << "nothing was left";
+    }
+}
+
+TEST(StreamCollideAA, AHolesNodesKeepTheirSlots) {
+  compare_hole<double>({40, 5, 4}, Box{{3, 1, 1}, {36, 4, 3}});
+  compare_hole<float>({40, 5, 4}, Box{{3, 1, 1}, {36, 4, 3}});
+}

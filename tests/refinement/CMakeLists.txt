@@ -23,3 +23,5 @@ winglbm_test(test_refinement_two_level_pair SOURCES test_two_level_pair.cpp PROC
              LABELS unit mpi)
 winglbm_test(test_refinement_two_level_x_ends SOURCES test_two_level_x_ends.cpp PROCESSES 1 2 4
              LABELS unit mpi)
+winglbm_test(test_refinement_two_level_unswept SOURCES test_two_level_unswept.cpp
+             PROCESSES 1 2 4 LABELS unit mpi)

@@ -26,18 +26,11 @@ namespace {
 using Case = test::TwoLevelCase;
 
 template <class T>
-std::unique_ptr<TwoLevelGrid<T>> make_grid(const Case& c, const Index3& requested) {
-  return test::make_wavy_two_level_grid<T>(c.domain, c.origin, c.extent, c.collision,
-                                           {2e-6, 1e-6, -1e-6}, requested);
-}
-
-template <class T>
 void compare(const Case& c) {
   for (const Index3& grid : test::rank_grids(test::world_size())) {
-    const std::string where = c.name + ", rank grid " + std::to_string(grid[0]) + "x" +
-                              std::to_string(grid[1]) + "x" + std::to_string(grid[2]);
-    auto paired = make_grid<T>(c, grid);
-    auto reference = make_grid<T>(c, grid);
+    const std::string where = test::case_where(c, grid);
+    auto paired = test::make_case_grid<T>(c, grid);
+    auto reference = test::make_case_grid<T>(c, grid);
     const Index3 dims = paired->coarse().decomposition().dims;
     const Index3 coarse_nodes = paired->block().coarse_nodes();
     const bool pairs =

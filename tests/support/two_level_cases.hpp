@@ -56,6 +56,19 @@ std::unique_ptr<TwoLevelGrid<T>> make_wavy_two_level_grid(const Index3& domain,
   return grid;
 }
 
+// A case's grid on the requested rank grid, with the comparisons' small body force.
+template <class T>
+std::unique_ptr<TwoLevelGrid<T>> make_case_grid(const TwoLevelCase& c, const Index3& requested) {
+  return make_wavy_two_level_grid<T>(c.domain, c.origin, c.extent, c.collision, {2e-6, 1e-6, -1e-6},
+                                     requested);
+}
+
+// "name, rank grid AxBxC": where a comparison failed.
+inline std::string case_where(const TwoLevelCase& c, const Index3& grid) {
+  return c.name + ", rank grid " + std::to_string(grid[0]) + "x" + std::to_string(grid[1]) + "x" +
+         std::to_string(grid[2]);
+}
+
 // Every population of both levels (rank 0: all of them; collective).
 template <class T>
 std::vector<double> all_populations(TwoLevelGrid<T>& g) {

@@ -113,6 +113,14 @@ class Level {
   // messages first and the rest while they fly (level.cpp); off, it sweeps every row before
   // the exchange, as a level with no neighbour rank does. The populations are bitwise the same.
   void set_overlap(bool on) { overlap_ = on; }
+  // Nodes of this rank's box (local indices) that the in-place sweeps of step() and the pairs
+  // leave as they are, in the lines form the whole lines among them: for nodes whose swept
+  // values nothing reads (the coarse nodes deep under a finer level, whose states the
+  // restriction replaces: BlockGeometry::unread_coarse_box). What they stream then reaches
+  // only other such nodes, or nodes whose states are replaced before they are read. An empty
+  // box (the default) sweeps every node; the push sweeps (two arrays) always do.
+  void leave_unswept(const Box& local) { unswept_ = local; }
+  const Box& unswept() const { return unswept_; }
   // Whether step()'s operator hands a row tap f^eq - f (lbm/row_tap.hpp; BGK).
   bool collision_taps() const {
     return std::visit([](const auto& c) { return std::decay_t<decltype(c)>::taps_non_equilibrium; },
@@ -196,6 +204,7 @@ class Level {
   AnyCollision<T> collision_;  // chosen once, from spec.collision and spec.tau
   double* halo_timer_ = nullptr;
   bool overlap_ = true;
+  Box unswept_{};
   int pair_tile_rows_ = 16;
   bool pair_open_ = false;                             // between begin_pair and finish_pair
   bool pair_linked_ = false;                           // a z halo in the open pair

@@ -210,6 +210,9 @@ enum class SweepKernel { lines, nodes };
 // first and the rest while the messages fly).
 struct RowBlock {
   int y_lo, y_hi, z_lo, z_hi;
+  // Nodes the in-place sweeps leave as they are (Level::leave_unswept): local nodes of `hole`,
+  // in the lines form the whole lines among them. The push sweeps relax every node.
+  Box hole{};
 
   template <class T>
   static RowBlock all(const Field<T>& f) {

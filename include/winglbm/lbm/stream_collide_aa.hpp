@@ -78,6 +78,15 @@ struct NoLinePatch {
   void operator()(int, V*) const {}
 };
 
+// Where a part of a row before lines it leaves (RowBlock::hole) asks for the lines after them
+// instead: line j >= from prefetches `by` values further on (relax_in_place_row_lines' default:
+// never), so that the part after the hole finds its first lines on the way and the hole's lines
+// are not fetched.
+struct PrefetchJump {
+  int from = INT32_MAX;
+  std::int64_t by = 0;
+};
+
 // The handed values of a row's end nodes (lbm/row_ends.hpp), put in their lanes of the lines
 // just loaded: x = 0 is lane 1 of line 0, x = nx - 1 lane nx % lanes of line nx / lanes (a
 // row's lines start at its ghost node x = -1). A vector select per population: the other lanes
@@ -120,7 +129,8 @@ struct RowEndLanes {
 // `patch(j, f)` sees line j's loaded values before they are relaxed.
 template <class T, class Collision, class Patch = NoLinePatch>
 inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
-                                     const Collision& collision, const Patch& patch = {}) {
+                                     const Collision& collision, const Patch& patch = {},
+                                     PrefetchJump jump = {}) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
@@ -128,7 +138,7 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
   for (int j = 0; j < lines; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
-    prefetch_streams_ahead(p, at);
+    prefetch_streams_ahead(p + (j >= jump.from ? jump.by : 0), at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     patch(j, f);
@@ -143,7 +153,7 @@ inline void relax_in_place_row_lines(T* row, const InPlaceSlots& at, int lines,
 template <class T, class Collision, class Patch = NoLinePatch>
 inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int lines,
                                              const Collision& collision, double* mass, double* u2,
-                                             const Patch& patch = {}) {
+                                             const Patch& patch = {}, PrefetchJump jump = {}) {
   using namespace d3q15;
   using U = typename UnalignedLine<T>::type;
   using V = typename Line<T>::type;
@@ -151,7 +161,7 @@ inline void relax_in_place_row_lines_moments(T* row, const InPlaceSlots& at, int
   for (int j = 0; j < lines; ++j) {
     T* p = row + std::int64_t(j) * lanes;
     V f[Q];
-    prefetch_streams_ahead(p, at);
+    prefetch_streams_ahead(p + (j >= jump.from ? jump.by : 0), at);
 #pragma GCC unroll 15
     for (int i = 0; i < Q; ++i) f[i] = *reinterpret_cast<const U*>(p + at.load[i]);
     patch(j, f);
@@ -277,6 +287,11 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
   const bool lines = kernel == SweepKernel::lines && f.sy() % lanes == 0 && f.stride() % lanes == 0;
   const int row_lines = int(f.sy() / lanes);
   RowEndLanes<T> end_lanes = RowEndLanes<T>::for_row_length(n[0]);
+  // The hole's whole lines [hole_lo, hole_hi) (line j holds nodes j lanes - 1 to j lanes +
+  // lanes - 2), and its nodes [hole.lo[0], hole.hi[0]) in the node form.
+  const Box& hole = rows.hole;
+  const int hole_lo = (hole.lo[0] + lanes) / lanes, hole_hi = (hole.hi[0] + 1) / lanes;
+  const bool line_hole = !hole.empty() && hole_hi > hole_lo;
   if (moments) {
     moments->mass.resize(std::size_t(row_lines) * lanes + 1);
     moments->u2.resize(std::size_t(row_lines) * lanes + 1);
@@ -337,24 +352,52 @@ void relax_in_place(Field<T>& f, const InPlaceSlots& at, const Collision& collis
           continue;
         }
       }
-      if (lines && moments) {
-        T* row = f.component(0) + f.index(-1, y, z);
-        if (handed)
-          relax_in_place_row_lines_moments(row, at, row_lines, collision, moments->mass.data(),
-                                           moments->u2.data(), end_lanes);
-        else
-          relax_in_place_row_lines_moments(row, at, row_lines, collision, moments->mass.data(),
-                                           moments->u2.data());
+      const bool in_hole =
+          !hole.empty() && y >= hole.lo[1] && y < hole.hi[1] && z >= hole.lo[2] && z < hole.hi[2];
+      // Lines [j0, j1) of the row, with each node's moments where asked.
+      auto relax_lines = [&](int j0, int j1, PrefetchJump jump) {
+        T* row = f.component(0) + f.index(-1, y, z) + std::int64_t(j0) * lanes;
+        using V = typename Line<T>::type;
+        const auto shifted = [&](int j, V* v) { end_lanes(j + j0, v); };
+        if (moments) {
+          double* mass = moments->mass.data() + std::int64_t(j0) * lanes;
+          double* u2 = moments->u2.data() + std::int64_t(j0) * lanes;
+          if (handed)
+            relax_in_place_row_lines_moments(row, at, j1 - j0, collision, mass, u2, shifted, jump);
+          else
+            relax_in_place_row_lines_moments(row, at, j1 - j0, collision, mass, u2, NoLinePatch{},
+                                             jump);
+        } else if (handed) {
+          relax_in_place_row_lines(row, at, j1 - j0, collision, shifted, jump);
+        } else {
+          relax_in_place_row_lines(row, at, j1 - j0, collision, NoLinePatch{}, jump);
+        }
+      };
+      if (lines && in_hole && line_hole) {
+        // the lines before the hole ask for those after it (kPrefetchBytes ahead)
+        constexpr int ahead = kPrefetchBytes / kLineBytes;
+        relax_lines(0, hole_lo, {hole_lo - ahead, std::int64_t(hole_hi - hole_lo) * lanes});
+        relax_lines(hole_hi, row_lines, {});
+        // The left nodes hand zero moments: they lie under a finer level, where the energy
+        // weighs nothing and the health check looks at none (row_energy.hpp, row_health.hpp).
+        if (moments)
+          for (int k = hole_lo * lanes; k < hole_hi * lanes; ++k)
+            moments->mass[std::size_t(k)] = moments->u2[std::size_t(k)] = 0;
       } else if (lines) {
-        T* row = f.component(0) + f.index(-1, y, z);
-        if (handed)
-          relax_in_place_row_lines(row, at, row_lines, collision, end_lanes);
-        else
-          relax_in_place_row_lines(row, at, row_lines, collision);
+        relax_lines(0, row_lines, {});
       } else {
         store_ends();
         moments_from_memory();
-        relax_in_place_row(f.component(0) + f.index(0, y, z), at, n[0], collision);
+        T* row = f.component(0) + f.index(0, y, z);
+        if (in_hole) {
+          if (moments)
+            for (int x = hole.lo[0]; x < hole.hi[0]; ++x)
+              moments->mass[std::size_t(x) + 1] = moments->u2[std::size_t(x) + 1] = 0;
+          relax_in_place_row(row, at, hole.lo[0], collision);
+          relax_in_place_row(row + hole.hi[0], at, n[0] - hole.hi[0], collision);
+        } else {
+          relax_in_place_row(row, at, n[0], collision);
+        }
       }
       hand_moments();
     }

@@ -68,6 +68,15 @@ struct BlockGeometry {
   // neighbours are all restricted too (or beyond a wall).
   std::int64_t interface_nodes_in(const Box& fine) const;
   std::int64_t restricted_nodes_in(const Box& coarse, bool deep = false) const;
+  // Whether coarse index c on `axis` lies in the restricted range of that axis (restricted
+  // nodes are the product of these ranges); an index beyond a wall gives `beyond_wall`.
+  bool restricted_along(int axis, int c, bool beyond_wall) const;
+  // The nodes of a box of coarse nodes whose swept values nothing reads (the coarse sweep may
+  // leave them, Level::leave_unswept): restricted, off the walls, and with every neighbour
+  // restricted too, so that what they stream reaches only restricted nodes, whose states the
+  // restriction replaces before anything reads them (refinement/two_level_grid.cpp, step).
+  // Empty where they are not one box: a block wrapping around a periodic axis, or spanning it.
+  Box unread_coarse_box(const Box& coarse) const;
 };
 
 // The block of `extent` fine cells per axis whose low corner is at domain fine position `lo`

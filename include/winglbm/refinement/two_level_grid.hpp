@@ -105,6 +105,13 @@ class TwoLevelGrid {
   // Whether step() hands its fills' x-face nodes to the next fine sweep in registers (on, the
   // default) or stores them (for tests and benchmarks; the populations are bitwise the same).
   void set_hand_x_ends(bool on) { hand_x_ends_ = on; }
+  // Whether the coarse sweeps leave the coarse nodes deep under the block (on, the default:
+  // BlockGeometry::unread_coarse_box, Level::leave_unswept) or relax them too (for tests and
+  // benchmarks; what any reader sees, through coarse() or fine(), is bitwise the same).
+  void set_leave_unread(bool on) {
+    leave_unread_ = on;
+    leave_unread_coarse_nodes();
+  }
   // Whether the last fill 2's x-face nodes are held, not yet stored (inspection, for tests).
   bool holds_x_ends() const { return held_ends_; }
   // With a profile set, step() adds the time of each phase to it (nullptr: none, the default).
@@ -180,6 +187,8 @@ class TwoLevelGrid {
   static std::size_t bytes_for(const TwoLevelSpec& spec, const Box& coarse, const Box& fine);
 
  private:
+  // The coarse level's unswept nodes (Level::leave_unswept) for the current block.
+  void leave_unread_coarse_nodes();
   template <class Fn>
   double weighted_sum(Fn&& per_node) const;
   // The BlockGeometry weights of the rows of this rank's box of each level (lbm/row_energy.hpp).
@@ -200,6 +209,7 @@ class TwoLevelGrid {
   TwoLevelProfile* profile_ = nullptr;
   bool pair_requested_ = false;
   bool hand_x_ends_ = true;
+  bool leave_unread_ = true;
   mutable bool held_ends_ = false;  // fill 2's x-face nodes in c2f_->x_ends(), not stored
   bool in_callback_ = false;        // within step()'s after_fine_substep
   bool coarse_stale_ = true;        // the coarse nodes under the block wait for restrict_all()
