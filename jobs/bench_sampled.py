@@ -160,9 +160,16 @@ def two_level_figures(winglbm, roofline, rounds, out):
     paired = summary([r["paired"] for r in rows])
     print("two-level (bench --cells 480 --fine-fraction 0.25 --pair, 2 ranks, "
           f"{len(rows)} repeats; ceiling {before:.1f} before, {after:.1f} after):")
+    # run --pair auto measures both as it goes and keeps the faster (app/pair_choice.hpp); the
+    # lower of a repeat's two noisy figures is at best what it reaches
+    for r in rows:
+        r["chosen_overhead"] = min(r["overhead"], r["paired_overhead"])
     print(f"  multi-block overhead, one step at a time: {describe_overheads(rows, 'overhead', 10)}")
-    print("  multi-block overhead, coarse steps paired as runs make them: "
+    print("  multi-block overhead, coarse steps paired (run --pair always): "
           f"{describe_overheads(rows, 'paired_overhead', 10)}")
+    print("  multi-block overhead, the faster of the two in each repeat (at best run --pair "
+          "auto): "
+          f"{describe_overheads(rows, 'chosen_overhead', 10)}")
     print(f"  coupling (interface) overhead: {describe_overheads(rows, 'coupling_overhead', 10)}")
     print(f"  paired two-level MLUPS median {paired['median']:.1f}: "
           f"{paired['median'] / ((before + after) / 2):.2f} of the mean ceiling", flush=True)

@@ -24,9 +24,15 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override an input key: section.key=value");
   run_cmd->add_option("--out", run.out_dir, "output directory (overrides output.dir)");
   run_cmd->add_option("--restart", run.restart, "restart from a checkpoint: latest or FILE");
-  run_cmd->add_flag("--no-pair", run.no_pair,
-                    "step the coarse level one step at a time instead of two per pass over "
-                    "memory away from the fine block (the same results to the last bit)");
+  std::string pair = "auto";
+  bool no_pair = false;
+  auto* pair_option = run_cmd->add_option(
+      "--pair", pair,
+      "the coarse level's steps two per pass over memory away from the fine block: "
+      "auto (default: whichever is faster, measured in turn as the run goes), "
+      "always or never (the same results to the last bit)");
+  pair_option->check(CLI::IsMember({"auto", "always", "never"}));
+  run_cmd->add_flag("--no-pair", no_pair, "the same as --pair never")->excludes(pair_option);
   run_cmd->add_flag("--profile", run.profile,
                     "print where the wall time went at the end (always in summary.json)");
 
@@ -82,7 +88,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run_cmd) status = winglbm::run_command(run, MPI_COMM_WORLD);
+    if (*run_cmd) {
+      run.pair = no_pair ? winglbm::PairMode::never : winglbm::pair_mode_named(pair);
+      status = winglbm::run_command(run, MPI_COMM_WORLD);
+    }
     if (*check_cmd) status = winglbm::check_command(check, MPI_COMM_WORLD);
     if (*bench_cmd) status = winglbm::bench_command(bench, MPI_COMM_WORLD);
   } catch (const std::exception& e) {

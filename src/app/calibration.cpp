@@ -205,8 +205,10 @@ EstimateRate estimate_rate(const RunPlan& plan, std::string path) {
   if (two_level && why_no_coarse_pairs(plan).empty()) {
     if (block_follows_body(plan))
       pairing = " (unpaired: the block follows the body)";
-    else if (best->two_level_paired_mlups_per_rank > 0)
+    else if (best->two_level_paired_mlups_per_rank > mlups)  // run --pair auto: the faster
       mlups = best->two_level_paired_mlups_per_rank, pairing = " with its coarse steps paired";
+    else if (best->two_level_paired_mlups_per_rank > 0)
+      pairing = " (one at a time: faster than paired in the entry, as run --pair auto finds)";
     else
       pairing = " (unpaired: the entry has none paired; bench --calibrate times it)";
   }

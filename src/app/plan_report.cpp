@@ -157,7 +157,8 @@ std::string describe(const RunPlan& p, const EstimateRate& r) {
     const std::string no = why_no_coarse_pairs(p);
     s << "pairs       "
       << (no.empty() ? "the coarse level two steps per pass over memory away from the block, "
-                       "where nothing reads it between them (run --no-pair: one at a time)\n"
+                       "where nothing reads it between them and where that is the faster (run "
+                       "--pair auto, the default; always; never)\n"
                      : "none, one coarse step per pass: " + no + "\n");
   }
   s << "ranks       " << p.ranks << ", most loaded rank " << p.max_cells_per_rank

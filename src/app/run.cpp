@@ -22,6 +22,7 @@
 #include "winglbm/analysis/flight_stats.hpp"
 #include "winglbm/app/commands.hpp"
 #include "winglbm/app/health.hpp"
+#include "winglbm/app/pair_choice.hpp"
 #include "winglbm/app/plan.hpp"
 #include "winglbm/app/run_profile.hpp"
 #include "winglbm/app/simulation.hpp"
@@ -89,6 +90,11 @@ struct RunState {
   long long diverged_step = -1;   // the step at which non-finite values were found
   std::string stopped;            // why the run stopped early (the fine block at a wall), if it did
   long long paired_advances = 0;  // advances whose coarse step shared a pass with the next's
+  // How the pairs were chosen (app/pair_choice.hpp): the mode, its trials, the last trial's
+  // seconds per unit of two advances (slowest rank) paired and one at a time.
+  std::string pair_mode = "never";
+  int pair_trials = 0;
+  double pair_trial_paired = 0, pair_trial_single = 0;
 };
 
 // Free flight's per-stroke values next to the means: the flight statistics of the period
@@ -135,7 +141,11 @@ void write_summary(const fs::path& dir, const RunPlan& plan, long long step,
       .add("ranks", number(plan.ranks))
       .add("wall_seconds", number(r.seconds))
       .add("mlups", number(r.mlups))
-      .add("coarse_steps_paired", number(2 * r.paired_advances));
+      .add("coarse_steps_paired", number(2 * r.paired_advances))
+      .add("pair_mode", quote(r.pair_mode))
+      .add("pair_trials", number(r.pair_trials))
+      .add("pair_trial_seconds_paired", number(r.pair_trial_paired))
+      .add("pair_trial_seconds_single", number(r.pair_trial_single));
   if (c.case_.model == Model::none) {
     o.add("kinetic_energy_start", number(r.energy_start))
         .add("kinetic_energy_end", number(r.energy_end));
@@ -210,7 +220,8 @@ std::map<std::string, double> with_model_parameters(std::map<std::string, double
 
 template <class T>
 int run_with(const RunPlan& input_plan, const std::optional<std::string>& restart, MPI_Comm world,
-             int rank, bool print_profile, bool pair) {
+             int rank, bool print_profile, PairMode pair_mode) {
+  const bool pair = pair_mode != PairMode::never;
   const Config& c = input_plan.config;
   const fs::path dir = c.output.dir;
 
@@ -422,14 +433,30 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   // (SolverGrid::pair_next_two_steps, bitwise the same): only where nothing between them reads
   // the coarse level. Between them the loop records the forces and nothing else; what turns up
   // there unasked (a signal, a non-finite force, a progress line) waits one advance.
-  const bool may_pair = pair && !history->reads_levels() && !std::getenv("WINGLBM_TEST_POISON");
+  // Whether a unit of two advances pairs: always, never, or (auto) whichever is faster here,
+  // measured in turn (PairChoice). A unit one at a time is the two advances from its start.
+  // Units begin only where a pair could (the coarse level canonical): an advance outside a
+  // unit (after a progress line's health check, say) leaves the next one to start it.
+  const bool may_pair = pair && why_no_coarse_pairs(plan).empty() && !history->reads_levels() &&
+                        !std::getenv("WINGLBM_TEST_POISON");
+  PairChoice choice(world, pair_mode);
+  long long unit_start = -1;  // the step at which the open unit began
   while (sim.step() < plan.derived.total_steps) {
     const long long before = sim.step();
     if (may_pair && !sim.mid_pair()) {
       const long long between = before + sim.fine_steps_per_advance();
-      if (between < plan.derived.total_steps && swept_step < 0 && !sim.block_may_shift_soon() &&
-          !fields_due_between(before, between) && !checkpoint_due_between(before, between))
-        sim.pair_next_two_advances();
+      const bool in_unit = unit_start >= 0 && before == unit_start + sim.fine_steps_per_advance();
+      if (choice.unit_open() && !in_unit) choice.end(MPI_Wtime());  // its two advances done
+      if (in_unit) {
+        // the second advance of a unit one at a time
+      } else if (sim.can_pair_next() && between < plan.derived.total_steps && swept_step < 0 &&
+                 !sim.block_may_shift_soon() && !fields_due_between(before, between) &&
+                 !checkpoint_due_between(before, between)) {
+        unit_start = before;
+        if (choice.begin(MPI_Wtime())) sim.pair_next_two_advances();
+      } else {
+        unit_start = -1;
+      }
     }
     try {
       sim.advance();
@@ -481,6 +508,8 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
     if (fields_due) write_fields(step);
     if (checkpoint_due) checkpoint(step);
+    // a unit with other work inside is no measure of its mode
+    if (fields_due || checkpoint_due || measured >= 0 || any[0] || last_step) choice.discard();
     if (any[0]) {
       state.interrupted = true;
       break;
@@ -498,6 +527,10 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
   state.energy_end = sim.mid_pair() ? std::numeric_limits<double>::quiet_NaN()
                                     : sim.kinetic_energy_density() * energy_scale;
   state.seconds = progress.elapsed_seconds();
+  state.pair_mode = may_pair ? pair_mode_name(pair_mode) : "never";
+  state.pair_trials = choice.trials();
+  state.pair_trial_paired = choice.last_paired_seconds();
+  state.pair_trial_single = choice.last_single_seconds();
   state.mlups = progress.mean_mlups(step - state.start_step);
 
   // 4. What it writes at the end.
@@ -526,9 +559,19 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     }
     if (plan.two_level) {
       const long long coarse_steps = (step - state.start_step) / 2;
+      std::string how = pair ? "" : " (--pair never)";
+      if (state.pair_trials > 0) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      " (--pair auto: %d trials, the last %.1f ms per advance paired, %.1f one "
+                      "at a time)",
+                      state.pair_trials, 500 * state.pair_trial_paired,
+                      500 * state.pair_trial_single);
+        how = text;
+      }
       std::printf(
           "coarse level %lld of %lld coarse steps two per pass over memory away from the block%s\n",
-          2 * state.paired_advances, coarse_steps, pair ? "" : " (--no-pair)");
+          2 * state.paired_advances, coarse_steps, how.c_str());
     }
     std::printf("%s after %lld steps (t/T = %.4f) in %s, %.1f MLUPS\n",
                 state.diverged ? "DIVERGED (non-finite values; the checkpoints are of steps before)"
@@ -613,8 +656,8 @@ int run_command(const RunOptions& options, MPI_Comm world) {
   }
   MPI_Barrier(world);
   return plan.config.lattice.precision == Precision::double_
-             ? run_with<double>(plan, restart, world, rank, options.profile, !options.no_pair)
-             : run_with<float>(plan, restart, world, rank, options.profile, !options.no_pair);
+             ? run_with<double>(plan, restart, world, rank, options.profile, options.pair)
+             : run_with<float>(plan, restart, world, rank, options.profile, options.pair);
 }
 
 }  // namespace winglbm

@@ -82,6 +82,7 @@ class RefinedGrid final : public SolverGrid<T> {
   int fine_steps_per_step() const override { return 2; }
   void pair_next_two_steps() override { grid_.pair_next_two_steps(); }
   bool in_pair() const override { return grid_.in_pair(); }
+  bool can_pair_next() const override { return grid_.can_pair_next(); }
   double updates_per_step() const override { return grid_.updates_per_step(); }
   Level<T>& finest() override { return grid_.fine(); }
   const Level<T>& finest() const override { return grid_.fine(); }

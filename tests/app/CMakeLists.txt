@@ -54,3 +54,6 @@ add_test(NAME app_run_profile
                  $<TARGET_FILE:winglbm> ${WINGLBM_MPIEXEC} ${WINGLBM_MPIEXEC_FLAGS})
 set_tests_properties(app_run_profile PROPERTIES PROCESSORS 2 LABELS "mpi;unit" TIMEOUT 300
                                                 ENVIRONMENT OMPI_MCA_mpi_yield_when_idle=1)
+
+# The run's choice of pairing its coarse steps, against a clock set by the test.
+winglbm_test(test_app_pair_choice SOURCES test_pair_choice.cpp PROCESSES 1 2 LABELS unit mpi)

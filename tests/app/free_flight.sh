@@ -10,7 +10,7 @@
 #   streaming in-place streaming (lattice.streaming = "aa") with block shifts: forces.h5 (body
 #             state included) and the final populations bitwise those of two arrays, also
 #             through a restart from an aa checkpoint written at an odd coarse step.
-#   pair      the coarse steps paired (the default) against one at a time (--no-pair), with
+#   pair      the coarse steps paired (--pair always) against one at a time (--no-pair), with
 #             block shifts: forces.h5 (body state included) and the final populations bitwise
 #             equal (no shift fell within a pair: the log says none came late), and the
 #             paired run did pair.
@@ -36,7 +36,7 @@ shifts() { sed -n 's/.*followed the body: \([0-9]*\) shifts.*/\1/p' "$1"; }
 case $test in
 pair)
   run 2 --out single --set time.periods=0.6 --no-pair >single.log
-  run 2 --out paired --set time.periods=0.6 >paired.log
+  run 2 --out paired --set time.periods=0.6 --pair always >paired.log
   grep "followed the body" single.log paired.log
   [ "$(shifts paired.log)" -ge 2 ] || { echo "expected block shifts"; exit 1; }
   if grep -q "one coarse step late" paired.log; then echo "a shift fell within a pair"; exit 1; fi

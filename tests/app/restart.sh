@@ -17,10 +17,11 @@
 #                forces.h5 and the final populations of both levels bitwise those of two
 #                arrays, on 2 and 1 ranks, also after a restart from a checkpoint written at
 #                an odd coarse step (the coarse level swapped) and from a two_array checkpoint.
-#   pair         two coarse steps per pass over memory away from the block (the default)
+#   pair         two coarse steps per pass over memory away from the block (--pair always)
 #                against one at a time (--no-pair): forces.h5 and the final populations
 #                bitwise equal, on 2 and 1 ranks, and with checkpoints every 7 fine steps
-#                (boundaries where no pair may straddle) and a restart from one of them.
+#                (boundaries where no pair may straddle) and a restart from one of them; the
+#                default, --pair auto (both in turn, then the faster), likewise.
 #   mismatch     a restart from another configuration, a missing or a corrupt file: exit
 #                status 2 and a message naming the key or the file.
 # Usage: restart.sh WINGLBM_BINARY INPUT WORKDIR TEST
@@ -136,12 +137,20 @@ streaming_two_level)
 pair)
   for np in 2 1; do
     run $np --out single_$np --set time.periods=0.16666667 --no-pair
-    run $np --out paired_$np --set time.periods=0.16666667
+    run $np --out paired_$np --set time.periods=0.16666667 --pair always
     /usr/bin/python3 "$compare" single_$np paired_$np 0
     # the paired run did pair (50 coarse steps, all of them), the other none
     grep -q '"coarse_steps_paired": 50,' paired_$np/summary.json
     grep -q '"coarse_steps_paired": 0,' single_$np/summary.json
   done
+  # --pair auto (the default) mixes both modes (a trial of 8 units, 4 paired, then the faster
+  # one): the same results; its trial is in summary.json.
+  run 2 --out auto --set time.periods=0.16666667
+  /usr/bin/python3 "$compare" single_2 auto 0
+  grep -q '"pair_mode": "auto",' auto/summary.json
+  grep -q '"pair_trials": [1-9]' auto/summary.json
+  n=$(sed -n 's/.*"coarse_steps_paired": \([0-9]*\),.*/\1/p' auto/summary.json)
+  [ "$n" -ge 8 ] || { echo "auto paired $n coarse steps, expected its trial's 8 or more"; exit 1; }
   run 2 --out ticked --set time.periods=0.08333333 --set output.checkpoint_every_steps=7
   run 2 --out ticked --set time.periods=0.16666667 --set output.checkpoint_every_steps=7 \
     --restart latest

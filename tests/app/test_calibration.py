@@ -152,6 +152,13 @@ class Calibration(unittest.TestCase):
             self.assertFalse(plan["coarse_pairs"], why)
             self.assertEqual(plan["assumed_mlups_per_rank"], 25.0, why)
             self.assertNotIn("paired", plan["rate_source"], why)
+        # Paired slower than one at a time in the entry: run --pair auto steps one at a time,
+        # so the estimate takes that rate.
+        self.write(entry(kernel=40.0, two_level=25.0, two_level_paired_mlups_per_rank=22.0))
+        plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json"))
+        self.assertEqual(plan["assumed_mlups_per_rank"], 25.0)
+        self.assertIn("one at a time: faster than paired", plan["rate_source"])
+        self.write(entry(kernel=40.0, two_level=25.0, two_level_paired_mlups_per_rank=32.0))
         # A block that follows a moving body pairs only now and then: the unpaired rate.
         plan = json.loads(self.check(TWO_LEVEL, "--ranks", 2, "--json", "--set",
                                      "body.velocity=[-1,0,0]", "--set", "grid.fine_L=4"))

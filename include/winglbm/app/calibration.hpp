@@ -67,7 +67,8 @@ struct EstimateRate {
 
 // From the entries of `path` (calibration_path() when empty) of the plan's precision: the
 // two-level rate for a two-level plan (the paired one where the plan's coarse steps pair,
-// why_no_coarse_pairs, and its block stays put: a block that follows the body pairs only
+// why_no_coarse_pairs, its block stays put and the paired rate is the faster, as run --pair
+// auto chooses: a block that follows the body pairs only
 // while the body is near its centre, so it gets the unpaired rate; the unpaired one also where
 // the entry has no paired rate), the kernel rate for one level, of the entry whose rank
 // count is nearest the plan's (ties: the larger, whose per-rank rate is the lower); the

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "winglbm/app/pair_choice.hpp"
+
 namespace winglbm {
 
 struct RunOptions {
@@ -15,7 +17,9 @@ struct RunOptions {
   std::string out_dir;                 // --out, overrides output.dir when not empty
   std::string restart;                 // --restart latest|FILE (issue #5)
   bool profile = false;                // --profile: print where the wall time went at the end
-  bool no_pair = false;  // --no-pair: step the coarse level one step at a time (same results)
+  // --pair auto|always|never (--no-pair: never): whether the coarse steps go two per pass over
+  // memory; auto measures which is faster (app/pair_choice.hpp). The same results to the bit.
+  PairMode pair = PairMode::automatic;
 };
 
 struct CheckOptions {

@@ -64,6 +64,8 @@ class Simulation {
   // pair_next_two_steps); mid_pair() between them, when only the forces may be read.
   void pair_next_two_advances() { grid_->pair_next_two_steps(); }
   bool mid_pair() const { return grid_->in_pair(); }
+  // Whether pair_next_two_advances() now would pair (the coarse level's parity allows it).
+  bool can_pair_next() const { return grid_->can_pair_next(); }
   // Whether the block may have to follow the body at the start of the next advance but one
   // (then the next two advances are not paired): block_may_shift_soon (simulation.cpp).
   bool block_may_shift_soon() const;

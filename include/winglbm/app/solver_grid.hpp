@@ -36,6 +36,8 @@ class SolverGrid {
   // the forces may be read (the other readers throw std::logic_error).
   virtual void pair_next_two_steps() {}
   virtual bool in_pair() const { return false; }
+  // Whether asking now would pair the next two steps (the coarse level's parity allows it).
+  virtual bool can_pair_next() const { return false; }
   // Lattice updates of one step(), all ranks.
   virtual double updates_per_step() const = 0;
 

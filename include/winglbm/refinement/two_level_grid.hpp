@@ -91,6 +91,9 @@ class TwoLevelGrid {
   // immersed boundary, forces), and the calls that read the coarse level (coarse(), the sums,
   // set_equilibrium, shift_block, measuring the energy) throw std::logic_error.
   void pair_next_two_steps() { pair_requested_ = true; }
+  // Whether the next step() would begin a pair if asked (the coarse level canonical, no pair
+  // open, nothing measured by its next sweep: Level::can_step_pair).
+  bool can_pair_next() const { return !coarse_.pair_open() && coarse_.can_step_pair(); }
   bool in_pair() const { return coarse_.pair_open(); }
   // For benchmarks: the coarse step and the two fine steps of step() alone, with no interface
   // work (no restriction, no interface layer: the levels then hold no solution of the coupled
