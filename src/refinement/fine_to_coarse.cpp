@@ -449,9 +449,14 @@ void FineToCoarse<T>::Set::store(Field<T>& coarse, const PopulationSlots& at,
   // `lanes` restricted nodes at a time: their twins' moments and equilibria as vectors.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
-    // the coarse nodes' lines, prefetch_ahead nodes ahead (docs/design/kernel.md)
-    for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
+    // prefetch_ahead nodes ahead (docs/design/kernel.md): the coarse nodes' lines, and the
+    // twins' populations and partial sums, which lie in the buffers in the senders' order
+    for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a) {
       prefetch_populations_write(base, at, coarse_offset[a]);
+      prefetch_lines_read(in + twin[a] * Q, Q * sizeof(T));
+      for (std::int64_t e = first_entry[a]; e < first_entry[a + 1]; ++e)
+        prefetch_lines_read(sums + partial_at[e] * neq_values, neq_values * sizeof(T));
+    }
     Vec f[Q], veq[Q];
     for (int i = 0; i < Q; ++i)
       for (int l = 0; l < lanes; ++l) f[i][l] = double(in[twin[k + std::min(l, n - 1)] * Q + i]);

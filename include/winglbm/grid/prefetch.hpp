@@ -42,10 +42,12 @@ inline void prefetch_populations_write(T* data, const PopulationSlots& slots, st
   for (int i = 0; i < d3q15::Q; ++i) __builtin_prefetch(data + slots.at[i] + offset, 1, 3);
 }
 
-// The cache lines of `bytes` contiguous bytes from `p`, for reading.
+// The cache lines of `bytes` contiguous bytes from `p`, for reading: every line they touch,
+// `p` on a line boundary or not.
 inline void prefetch_lines_read(const void* p, std::size_t bytes) {
   const char* c = static_cast<const char*>(p);
-  for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(c + b, 0, 3);
+  const std::size_t lead = reinterpret_cast<std::uintptr_t>(p) % 64;
+  for (std::size_t b = 0; b < bytes + lead; b += 64) __builtin_prefetch(c - lead + b, 0, 3);
 }
 
 }  // namespace winglbm
