@@ -25,6 +25,11 @@ winglbm_cli_test(cli_check_streaming_two_level EXPECT_RC 0
                  EXPECT_REGEX "level +coarse.*level +fine.*streaming aa \\(one population array\\).*: ok"
                  LABELS unit ARGS check ${WINGLBM_INPUTS}/default_revolving_re100_a45.toml
                  --set lattice.streaming=\"aa\")
+# --pair takes auto, always or never, and not with --no-pair.
+winglbm_cli_test(cli_error_pair_mode EXPECT_RC 2 EXPECT_REGEX "--pair.*sometimes"
+                 LABELS unit ARGS run ${tg} --pair sometimes)
+winglbm_cli_test(cli_error_pair_twice EXPECT_RC 2 EXPECT_REGEX "--no-pair.*--pair|--pair.*--no-pair"
+                 LABELS unit ARGS run ${tg} --pair always --no-pair)
 winglbm_cli_test(cli_run_default EXPECT_RC 0 EXPECT_REGEX "finished after 320 steps.*output in"
                  PROCESSES 2 LABELS unit mpi
                  ARGS run ${tg} --set time.periods=0.2 --out tg_short)
