@@ -7,7 +7,7 @@
 #      paper coarse level's boundaries), 2 ranks, double and float (a binary without it skips);
 #   2. the two-level step of the paper's grid (`bench --cells 480 --fine-fraction 0.25`) on 2
 #      ranks against one level of as many updates (bench prints both), stepped one step at a
-#      time and with its coarse steps paired as runs make them (--pair; a binary without it
+#      time and with its coarse steps paired as `run --pair always` makes them (--pair; a binary without it
 #      skips);
 #   3. the whole paper-grid flapping run (inputs/flapping_re100_base.toml, L = 40, Re_f = 100,
 #      IB, forces every step) for 1,000 fine steps on 2 ranks with --profile, then the same grid

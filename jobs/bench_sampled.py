@@ -18,7 +18,8 @@ Figures (--figures, comma-separated; both by default):
              (coarse 240^3, fine block 121^3). One bench of --rounds repeats, the modes of a
              repeat timed in turn, the order reversed every other repeat; per repeat the
              multi-block overhead against one level of as many updates, one step at a time
-             and with the coarse steps paired as runs make them; the medians over the repeats
+             with the coarse steps paired (run --pair always), and the faster of the two (at best
+             run --pair auto, the default); the medians over the repeats
              against the target of 10 % (issue 15, target 3), and the paired two-level's
              fraction of the ceilings around the bench.
 

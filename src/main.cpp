@@ -68,11 +68,12 @@ int main(int argc, char** argv) {
                       "time the kernel and the two-level step (fine fraction 0.25 unless "
                       "given) and keep their per-rank rates for check's estimates "
                       "($WINGLBM_CALIBRATION, else ~/.config/winglbm/calibration.json)");
-  bench_cmd->add_flag("--pair", bench.pair,
-                      "time two in-place steps in one pass (temporal blocking) against two "
-                      "steps, on a cube walled in y and z and periodic in x (the paper's "
-                      "coarse level), split along z; with --fine-fraction, the two-level step "
-                      "with its coarse steps paired as runs make them (even --steps)");
+  bench_cmd->add_flag(
+      "--pair", bench.pair,
+      "time two in-place steps in one pass (temporal blocking) against two "
+      "steps, on a cube walled in y and z and periodic in x (the paper's "
+      "coarse level), split along z; with --fine-fraction, the two-level step "
+      "with its coarse steps paired as run --pair always makes them (even --steps)");
   bench_cmd->add_flag("--ib", bench.ib,
                       "time the immersed boundary's forcing (5 iterations) alone: two spheres "
                       "of points, 0.25 and 0.75 of the cube's side across, in ms per forcing");
