@@ -12,15 +12,8 @@ PairMode pair_mode_named(const std::string& name) {
 }
 
 const char* pair_mode_name(PairMode mode) {
-  switch (mode) {
-    case PairMode::automatic:
-      return "auto";
-    case PairMode::always:
-      return "always";
-    case PairMode::never:
-      break;
-  }
-  return "never";
+  if (mode == PairMode::automatic) return "auto";
+  return mode == PairMode::always ? "always" : "never";
 }
 
 PairChoice::PairChoice(MPI_Comm comm, PairMode mode, int trial_units, int run_units)

@@ -445,17 +445,16 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
     const long long before = sim.step();
     if (may_pair && !sim.mid_pair()) {
       const long long between = before + sim.fine_steps_per_advance();
+      // The second advance of a unit one at a time: nothing to decide.
       const bool in_unit = unit_start >= 0 && before == unit_start + sim.fine_steps_per_advance();
-      if (choice.unit_open() && !in_unit) choice.end(MPI_Wtime());  // its two advances done
-      if (in_unit) {
-        // the second advance of a unit one at a time
-      } else if (sim.can_pair_next() && between < plan.derived.total_steps && swept_step < 0 &&
-                 !sim.block_may_shift_soon() && !fields_due_between(before, between) &&
-                 !checkpoint_due_between(before, between)) {
-        unit_start = before;
-        if (choice.begin(MPI_Wtime())) sim.pair_next_two_advances();
-      } else {
-        unit_start = -1;
+      if (!in_unit) {
+        if (choice.unit_open()) choice.end(MPI_Wtime());  // its two advances done
+        const bool can_start = sim.can_pair_next() && between < plan.derived.total_steps &&
+                               swept_step < 0 && !sim.block_may_shift_soon() &&
+                               !fields_due_between(before, between) &&
+                               !checkpoint_due_between(before, between);
+        unit_start = can_start ? before : -1;
+        if (can_start && choice.begin(MPI_Wtime())) sim.pair_next_two_advances();
       }
     }
     try {
@@ -565,8 +564,8 @@ int run_with(const RunPlan& input_plan, const std::optional<std::string>& restar
         std::snprintf(text, sizeof text,
                       " (--pair auto: %d trials, the last %.1f ms per advance paired, %.1f one "
                       "at a time)",
-                      state.pair_trials, 500 * state.pair_trial_paired,
-                      500 * state.pair_trial_single);
+                      state.pair_trials, 1e3 * state.pair_trial_paired / 2,
+                      1e3 * state.pair_trial_single / 2);  // a unit is two advances
         how = text;
       }
       std::printf(
