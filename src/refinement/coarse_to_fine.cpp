@@ -70,24 +70,6 @@ CoarseToFine<T>::CoarseToFine(const InterfaceLevels<T>& levels, const Prolongati
   x_ends_.values.assign(std::size_t(handed) * RowEnds<T>::stride, T(0));
   const std::int64_t lanes = node_simd::lanes;
   padded_nodes_ = (std::int64_t(fine_offset_.size()) + lanes - 1) / lanes * lanes;
-  // 5. The groups of `lanes` nodes whose stencils lie wholly in this rank's own part of the
-  //    receive buffer come first in complete(): they are interpolated before the wait.
-  {
-    int rank = 0;
-    MPI_Comm_rank(levels.comm, &rank);
-    const std::int64_t own = transfer_.first_node_from(rank);
-    const std::int64_t own_end = own + transfer_.nodes_from(rank);
-    std::vector<std::int32_t> remote;
-    const std::int64_t nodes = std::int64_t(fine_offset_.size());
-    for (std::int64_t k = 0; k < nodes; k += lanes) {
-      bool local = true;
-      for (std::int64_t e = first_entry_[k]; e < first_entry_[std::min(nodes, k + lanes)]; ++e)
-        local = local && entries_[e].node >= own && entries_[e].node < own_end;
-      (local ? group_order_ : remote).push_back(std::int32_t(k / lanes));
-    }
-    local_groups_ = group_order_.size();
-    group_order_.insert(group_order_.end(), remote.begin(), remote.end());
-  }
   for (auto& h : history_) h.assign(std::size_t(padded_nodes_) * d3q15::Q, 0.0);
 }
 
@@ -98,26 +80,16 @@ void CoarseToFine<T>::post(const Field<T>& coarse, const PopulationSlots& at) {
 
 template <class T>
 void CoarseToFine<T>::complete() {
-  // The groups whose stencils are all this rank's own (copied by post()) while the other
-  // ranks' messages may still be on their way, then the rest.
-  interpolate_groups(0, local_groups_);
-  transfer_.wait();
-  interpolate_groups(local_groups_, group_order_.size());
-}
-
-// Prolongation::interpolate_space on whole vectors of a node's populations, `lanes` nodes at a
-// time, then turned into lanes for the history (a group's Q vectors together): the groups
-// group_order_[from .. to).
-template <class T>
-void CoarseToFine<T>::interpolate_groups(std::size_t from, std::size_t to) {
   using namespace node_simd;
+  transfer_.wait();
   const T* in = transfer_.received().data();
   double* out = history_[newest_].data();
   const StencilNode* entries = entries_.data();
   const std::int64_t* first = first_entry_.data();
   const std::size_t nodes = fine_offset_.size();
-  for (std::size_t g = from; g < to; ++g) {
-    const std::size_t k = std::size_t(group_order_[g]) * lanes;
+  // Prolongation::interpolate_space on whole vectors of a node's populations, `lanes` nodes at
+  // a time, then turned into lanes for the history (a group's Q vectors together).
+  for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     Vec I[lanes][node_blocks] = {};
     for (int l = 0; l < n; ++l)
@@ -227,8 +199,7 @@ std::size_t CoarseToFine<T>::bytes() const {
                   fine_offset_.size() * (sizeof(std::int64_t) * 2 + sizeof(Index3)) +
                   x_end_.size() * sizeof(std::int32_t) + x_ends_.values.size() * sizeof(T) +
                   (x_ends_.node[0].size() + x_ends_.node[1].size()) * sizeof(std::int32_t) +
-                  received_node_.size() * sizeof(std::int64_t) +
-                  group_order_.size() * sizeof(std::int32_t);
+                  received_node_.size() * sizeof(std::int64_t);
   for (const auto& h : history_) n += h.size() * sizeof(double);
   return n;
 }

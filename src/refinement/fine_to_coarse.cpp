@@ -90,11 +90,9 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
   //    want its share of; its partial sums are numbered in the order asked (rank by rank),
   //    and each owned stencil node lists the partial sums it adds to, with its weight.
   interior_.first_entry.assign(interior_.coarse_offset.size() + 1, 0);  // never filtered
-  interior_.order_groups();
   Set& set = border_;
   if (!filtered) {
     set.first_entry.assign(set.coarse_offset.size() + 1, 0);
-    set.order_groups();
     return;
   }
   const std::vector<std::vector<std::int64_t>> asked = exchange_wanted(comm, asks);
@@ -258,33 +256,6 @@ FineToCoarse<T>::FineToCoarse(const InterfaceLevels<T>& levels, const Restrictio
                                shares_of[s].index);
     set.first_entry.push_back(std::int64_t(set.partial_at.size()));
   }
-  set.order_groups();
-}
-
-// The groups of `lanes` restricted nodes whose twins and partial sums are all this rank's own
-// first (store() restores them before the wait for the other ranks' parts), then the rest.
-template <class T>
-void FineToCoarse<T>::Set::order_groups() {
-  const int rank = transfer.rank();
-  const std::int64_t own = transfer.first_node_from(rank);
-  const std::int64_t own_end = own + transfer.nodes_from(rank);
-  const bool sums = !partial_at.empty();
-  const std::int64_t own_sums = sums ? partial_transfer.first_node_from(rank) : 0;
-  const std::int64_t own_sums_end = sums ? own_sums + partial_transfer.nodes_from(rank) : 0;
-  const std::size_t nodes = coarse_offset.size(), lanes = node_simd::lanes;
-  std::vector<std::int32_t> remote;
-  group_order.clear();
-  for (std::size_t k = 0; k < nodes; k += lanes) {
-    bool local = true;
-    for (std::size_t c = k; c < std::min(nodes, k + lanes); ++c) {
-      local = local && twin[c] >= own && twin[c] < own_end;
-      for (std::int64_t e = first_entry[c]; e < first_entry[c + 1]; ++e)
-        local = local && partial_at[e] >= own_sums && partial_at[e] < own_sums_end;
-    }
-    (local ? group_order : remote).push_back(std::int32_t(k / lanes));
-  }
-  local_groups = group_order.size();
-  group_order.insert(group_order.end(), remote.begin(), remote.end());
 }
 
 template <class T>
@@ -459,38 +430,28 @@ void FineToCoarse<T>::Set::finish(const Field<T>& fine, const PopulationSlots& f
           }
         }
       });
-  // The nodes whose inputs are all this rank's own while the other ranks' may still be on their
-  // way, then the rest.
-  restriction.rescale.with_form([&](auto form) {
-    store<decltype(form)::value>(coarse, coarse_at, restriction, 0, local_groups);
-    transfer.wait();
-    partial_transfer.wait();
-    store<decltype(form)::value>(coarse, coarse_at, restriction, local_groups, group_order.size());
-  });
+  transfer.wait();
+  partial_transfer.wait();
+  restriction.rescale.with_form(
+      [&](auto form) { store<decltype(form)::value>(coarse, coarse_at, restriction); });
 }
 
 template <class T>
 template <bool by_moment>
 void FineToCoarse<T>::Set::store(Field<T>& coarse, const PopulationSlots& at,
-                                 const Restriction& restriction, std::size_t from,
-                                 std::size_t to) const {
+                                 const Restriction& restriction) const {
   using namespace node_simd;
   constexpr int Q = d3q15::Q;
   const T* in = transfer.received().data();
   const T* sums = partial_transfer.received().data();
   T* base = coarse.component(0);
   const std::size_t nodes = coarse_offset.size();
-  // `lanes` restricted nodes at a time (the groups group_order[from .. to)): their twins'
-  // moments and equilibria as vectors.
-  constexpr std::size_t groups_ahead = prefetch_ahead / lanes;
-  for (std::size_t g = from; g < to; ++g) {
-    const std::size_t k = std::size_t(group_order[g]) * lanes;
+  // `lanes` restricted nodes at a time: their twins' moments and equilibria as vectors.
+  for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     // prefetch_ahead nodes ahead (docs/design/kernel.md): the coarse nodes' lines, and the
     // twins' populations and partial sums, which lie in the buffers in the senders' order
-    const std::size_t ahead =
-        g + groups_ahead < to ? std::size_t(group_order[g + groups_ahead]) * lanes : nodes;
-    for (std::size_t a = ahead; a < std::min(nodes, ahead + lanes); ++a) {
+    for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a) {
       prefetch_populations_write(base, at, coarse_offset[a]);
       prefetch_lines_read(in + twin[a] * Q, Q * sizeof(T));
       for (std::int64_t e = first_entry[a]; e < first_entry[a + 1]; ++e)
@@ -531,7 +492,7 @@ std::size_t FineToCoarse<T>::Set::bytes() const {
          (row_run.size() + row_twin.size()) * sizeof(std::int32_t) +
          row_twins.size() * sizeof(RowTwin) + runs.size() * sizeof(XRun) +
          targets.size() * sizeof(Share) + shares.size() * sizeof(Share) +
-         partial.size() * sizeof(double) + group_order.size() * sizeof(std::int32_t);
+         partial.size() * sizeof(double);
 }
 
 template <class T>

@@ -24,7 +24,6 @@
 #include "winglbm/refinement/coarse_to_fine.hpp"
 #include "winglbm/refinement/fine_to_coarse.hpp"
 #include "winglbm/refinement/lagrange.hpp"
-#include "winglbm/refinement/node_simd.hpp"
 #include "winglbm/refinement/two_level_grid.hpp"
 
 using namespace winglbm;
@@ -163,40 +162,6 @@ TEST(InterfacePlan, EveryStencilNodeArrivesOnceAndCubicsAreExact) {
     }
     EXPECT_LT(max_err, 1e-12) << c.name;
   }
-}
-
-// Both directions do this rank's own part before they wait for the other ranks' messages: the
-// groups of nodes whose inputs are all local, then the rest (CoarseToFine::complete,
-// FineToCoarse::finish_border). On one rank everything is local; on more both parts are there,
-// so the split is used, and the tests above and below check what both parts give (the cubic
-// data; every covered node restricted from its twin).
-TEST(InterfacePlan, OwnPartsComeBeforeTheWait) {
-  std::int64_t local_over_cases[2] = {0, 0};
-  for (const Case& c : cases) {
-    CubicCoarseToFine setup(c, TimeInterpolation::linear);
-    const CoarseToFine<double>& c2f = setup.c2f;
-    FineToCoarse<double> f2c(
-        {MPI_COMM_WORLD, setup.block, setup.coarse.decomposition(), setup.fine.decomposition(),
-         setup.coarse.populations(), setup.fine.populations()},
-        Restriction({}, setup.spec.tau_fine, setup.spec.tau_coarse));
-    const std::size_t lanes = node_simd::lanes;
-    EXPECT_EQ(c2f.groups(), (std::size_t(c2f.interface_nodes()) + lanes - 1) / lanes) << c.name;
-    EXPECT_EQ(f2c.border_groups(), (std::size_t(f2c.border_nodes()) + lanes - 1) / lanes) << c.name;
-    const std::int64_t local[2] = {sum_over_ranks(std::int64_t(c2f.local_groups())),
-                                   sum_over_ranks(std::int64_t(f2c.local_border_groups()))};
-    const std::int64_t all[2] = {sum_over_ranks(std::int64_t(c2f.groups())),
-                                 sum_over_ranks(std::int64_t(f2c.border_groups()))};
-    for (int k = 0; k < 2; ++k) {
-      local_over_cases[k] += local[k];
-      if (world_size() == 1)
-        EXPECT_EQ(local[k], all[k]) << c.name;
-      else  // every case's block spans ranks
-        EXPECT_LT(local[k], all[k]) << c.name;
-    }
-  }
-  // On these small blocks a rank's part may be all remote at 4 ranks, not over every case.
-  EXPECT_GT(local_over_cases[0], 0);
-  EXPECT_GT(local_over_cases[1], 0);
 }
 
 TEST(InterfacePlan, FillRebuildsTheInterfaceLayerAndNothingElse) {

@@ -42,18 +42,22 @@ class PopulationTransfer {
   void begin_parts();
   template <class Pack>
   void pack_until(const Field<T>& f, std::int64_t limit, Pack&& pack) {
-    for (std::size_t r = 0; r < send_offsets_.size(); ++r) pack_below(f, int(r), limit, pack);
+    for (std::size_t r = 0; r < send_offsets_.size(); ++r) {
+      const std::vector<std::int64_t>& offsets = send_offsets_[r];
+      std::size_t& from = packed_[r];
+      std::size_t to = from;
+      while (to < offsets.size() && offsets[to] < limit) ++to;
+      if (to == from) continue;
+      T* out = packing_buffer(int(r));
+      pack(f, offsets.data() + from, to - from, out + from * per_node_);
+      from = to;
+    }
   }
-  // The other ranks' messages are packed and sent first, this rank's own part after them, so
-  // that a receiver waiting for them does not wait for the copy to this rank too.
   template <class Pack>
   void finish_parts(const Field<T>& f, Pack&& pack) {
+    pack_until(f, INT64_MAX, pack);
     for (std::size_t r = 0; r < send_offsets_.size(); ++r)
-      if (int(r) != rank_ && !send_offsets_[r].empty()) {
-        pack_rest(f, int(r), pack);
-        send(int(r));
-      }
-    if (std::size_t(rank_) < send_offsets_.size()) pack_rest(f, rank_, pack);  // not a default one
+      if (!send_offsets_[r].empty() && int(r) != rank_) send(int(r));
   }
   // For a producer that writes the values itself, in any order, between begin_parts() and
   // finish_parts(): destination r's node k (send_offsets(r)[k]) takes values_per_node values
@@ -78,10 +82,6 @@ class PopulationTransfer {
       }
     };
   }
-  // The received values from `rank` are [first_node_from(rank), + nodes_from(rank)) nodes;
-  // this rank's own (rank()) are there as soon as they are packed, before wait().
-  std::int64_t nodes_from(int rank) const { return recv_count_[rank]; }
-  int rank() const { return rank_; }
   // Waits for everything posted; then received() holds the values.
   void wait();
 
@@ -93,21 +93,6 @@ class PopulationTransfer {
   std::size_t bytes() const;                    // buffers held
 
  private:
-  // Packs destination r's nodes at offsets below `limit` not packed yet (pack_rest: all).
-  template <class Pack>
-  void pack_below(const Field<T>& f, int r, std::int64_t limit, Pack&& pack) {
-    const std::vector<std::int64_t>& offsets = send_offsets_[r];
-    std::size_t& from = packed_[r];
-    std::size_t to = from;
-    while (to < offsets.size() && offsets[to] < limit) ++to;
-    if (to == from) return;
-    pack(f, offsets.data() + from, to - from, packing_buffer(r) + from * per_node_);
-    from = to;
-  }
-  template <class Pack>
-  void pack_rest(const Field<T>& f, int r, Pack&& pack) {
-    pack_below(f, r, INT64_MAX, pack);
-  }
   void begin();         // posts the receives; nothing packed yet
   void send(int rank);  // sends the packed buffer to `rank`
 

@@ -66,16 +66,11 @@ class CoarseToFine {
   // positions (node index) and weights of each interface node's stencil.
   const std::vector<std::int64_t>& received_coarse_nodes() const { return received_node_; }
   std::vector<std::pair<std::int64_t, double>> stencil_of(std::int64_t n) const;
-  // Groups of node_simd::lanes interface nodes, and those complete() interpolates before it
-  // waits (their stencils all this rank's own).
-  std::size_t groups() const { return group_order_.size(); }
-  std::size_t local_groups() const { return local_groups_; }
   std::size_t bytes() const;
   // About bytes() of the rank whose fine box is `fine`, before the plan exists.
   static std::size_t bytes_for(const BlockGeometry& block, const Box& fine);
 
  private:
-  void interpolate_groups(std::size_t from, std::size_t to);
   template <bool by_moment>  // prolongation_.rescale.by_moment()
   void fill_weighted(Field<T>& fine, const PopulationSlots& at, const TimeWeights& w, bool hand);
   PopulationTransfer<T> transfer_;
@@ -91,10 +86,6 @@ class CoarseToFine {
   std::vector<std::int64_t> first_entry_;  // stencil of node n: [first_entry_[n], [n + 1])
   std::vector<StencilNode> entries_;       // node: position in the receive buffer, in nodes
   std::vector<std::int64_t> received_node_;
-  // The groups of `lanes` interface nodes in the order complete() interpolates them: first the
-  // local_groups_ whose stencils lie wholly in this rank's own received part.
-  std::vector<std::int32_t> group_order_;
-  std::size_t local_groups_ = 0;
   // I at t - 2, t, t + 2 (ring), in groups of `lanes` nodes (node_simd::lanes): the Q vectors
   // of group g (population i of its nodes at [(g Q + i) lanes, + lanes)) lie together, padded
   // with zeros to whole groups, so that the fill loads a group's 15 vectors from one stretch of

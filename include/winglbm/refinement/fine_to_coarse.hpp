@@ -93,10 +93,6 @@ class FineToCoarse {
   std::int64_t interior_nodes() const { return interior_.nodes(); }
   std::int64_t restricted_nodes() const { return border_nodes() + interior_nodes(); }
   std::int64_t filtered_nodes() const;
-  // Groups of node_simd::lanes border nodes, and those finish_border() stores before it waits
-  // (their twins and partial sums all this rank's own).
-  std::size_t border_groups() const { return border_.group_order.size(); }
-  std::size_t local_border_groups() const { return border_.local_groups; }
   std::size_t bytes() const {
     return border_.bytes() + interior_.bytes() +
            (tap_.head.size() + tap_.tail.size()) * sizeof(std::int32_t) + tap_.keep.size() +
@@ -120,10 +116,6 @@ class FineToCoarse {
     std::vector<std::int64_t> twin;            // buffer position of its coincident fine node
     std::vector<std::int64_t> first_entry{0};  // its filter's partial sums: [first_entry[k],
     std::vector<std::int64_t> partial_at;      // [k + 1]) in partial_transfer's buffer
-    // The groups of `lanes` nodes in the order store() takes them: first the local_groups
-    // whose twins and partial sums are all this rank's own (order_groups).
-    std::vector<std::int32_t> group_order;
-    std::size_t local_groups = 0;
     // Fine side: the filter stencils' nodes this rank owns and what each adds to which partial.
     PopulationTransfer<T> partial_transfer;    // the partial sums, to the coarse owners
     std::vector<std::int64_t> stencil_offset;  // ascending Field offsets
@@ -167,9 +159,7 @@ class FineToCoarse {
     void finish(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
                 const PopulationSlots& coarse_at, const Restriction& restriction);
     template <bool by_moment>  // restriction.rescale.by_moment()
-    void store(Field<T>& coarse, const PopulationSlots& at, const Restriction& restriction,
-               std::size_t from, std::size_t to) const;
-    void order_groups();
+    void store(Field<T>& coarse, const PopulationSlots& at, const Restriction& restriction) const;
     void apply(const Field<T>& fine, const PopulationSlots& fine_at, Field<T>& coarse,
                const PopulationSlots& coarse_at, const Restriction& restriction) {
       start(false);
