@@ -129,8 +129,17 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, c
   // `lanes` interface nodes at a time, one lane per node.
   for (std::size_t k = 0; k < nodes; k += lanes) {
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
-    for (std::size_t a = k + prefetch_ahead; a < std::min(nodes, k + prefetch_ahead + lanes); ++a)
-      if (!hand || x_end_[a] < 0) prefetch_populations_write(base, at, fine_offset_[a]);
+    const std::size_t a0 = k + prefetch_ahead, a1 = std::min(nodes, a0 + lanes);
+    if (a1 == a0 + lanes && fine_offset_[a1 - 1] == fine_offset_[a0] + lanes - 1) {
+      // `lanes` nodes of a row (the y and z faces): the first node's and the last node's
+      // lines are all the group's, so 2 x 15 prefetches instead of 8 x 15 (both fills
+      // 0.05-0.15 ms less per coarse step on the paper grid, docs/design/refinement.md)
+      prefetch_populations_write(base, at, fine_offset_[a0]);
+      prefetch_populations_write(base, at, fine_offset_[a1 - 1]);
+    } else {
+      for (std::size_t a = a0; a < a1; ++a)
+        if (!hand || x_end_[a] < 0) prefetch_populations_write(base, at, fine_offset_[a]);
+    }
     // The history's groups are read in order, one stretch of 15 lines per time level, yet the
     // hardware prefetchers fall behind among the loop's scattered stores, so the lines are
     // asked for a few groups ahead (measured: docs/design/refinement.md).
