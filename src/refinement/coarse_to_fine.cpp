@@ -132,8 +132,8 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, c
     const std::size_t a0 = k + prefetch_ahead, a1 = std::min(nodes, a0 + lanes);
     if (a1 == a0 + lanes && fine_offset_[a1 - 1] == fine_offset_[a0] + lanes - 1) {
       // `lanes` nodes of a row (the y and z faces): the first node's and the last node's
-      // lines are all the group's, so 2 x 15 prefetches instead of 8 x 15 (both fills
-      // 0.05-0.15 ms less per coarse step on the paper grid, docs/design/refinement.md)
+      // lines are all the group's, so 2 x 15 prefetches instead of 8 x 15 (measured:
+      // docs/design/refinement.md, "The coupling taken apart")
       prefetch_populations_write(base, at, fine_offset_[a0]);
       prefetch_populations_write(base, at, fine_offset_[a1 - 1]);
     } else {
