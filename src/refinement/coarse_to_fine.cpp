@@ -131,8 +131,9 @@ void CoarseToFine<T>::fill_weighted(Field<T>& fine, const PopulationSlots& at, c
     const int n = int(std::min<std::size_t>(lanes, nodes - k));
     const std::size_t a0 = k + prefetch_ahead, a1 = std::min(nodes, a0 + lanes);
     if (a1 == a0 + lanes && fine_offset_[a1 - 1] == fine_offset_[a0] + lanes - 1) {
-      // `lanes` nodes of a row (the y and z faces): the first node's and the last node's
-      // lines are all the group's, so 2 x 15 prefetches instead of 8 x 15 (measured:
+      // `lanes` nodes of a row (the y and z faces; no handed x end, which is alone in its
+      // row's interface nodes): the first node's and the last node's lines are all the
+      // group's, so 2 x 15 prefetches instead of 8 x 15 (measured:
       // docs/design/refinement.md, "The coupling taken apart")
       prefetch_populations_write(base, at, fine_offset_[a0]);
       prefetch_populations_write(base, at, fine_offset_[a1 - 1]);
